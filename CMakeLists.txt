@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.22)
+project(marionette VERSION 0.1.0 LANGUAGES CXX)
+
+# Build options. An option adds or removes an adapter; it never changes core behaviour.
+option(MARIONETTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MARIONETTE_BUILD_TESTS "Build the gtest suite" ON)
+option(MARIONETTE_WITH_KDL "Build the KDL cross-check adapter (tests, benchmarks)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MarionetteHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+if(MARIONETTE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+# Where the data files (robots, worlds, configs) live; the binary finds them at run time
+# through MARIONETTE_DATA_DIR or this compiled-in default.
+set(MARIONETTE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(MARIONETTE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared")
+
+add_subdirectory(core)
+add_subdirectory(adapters)
+add_subdirectory(missions)
+add_subdirectory(apps)

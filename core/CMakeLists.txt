@@ -1,0 +1,19 @@
+# marionette::core — Eigen + std only: kinematics, control laws, engines. No I/O, no clocks.
+add_library(marionette_core
+  src/kinematics/rigid_transform.cc
+  src/kinematics/kinematic_model.cc
+  src/kinematics/forward_kinematics.cc
+  src/control/joint_velocity_bounds.cc
+  src/control/differential_ik.cc
+)
+add_library(marionette::core ALIAS marionette_core)
+marionette_target_defaults(marionette_core)
+target_include_directories(marionette_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(marionette_core PUBLIC Eigen3::Eigen)
+# Lets tests assert that control steps never allocate (Eigen::internal::set_is_malloc_allowed).
+target_compile_definitions(marionette_core PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+
+if(MARIONETTE_BUILD_TESTS)
+  marionette_add_test(NAME kinematics_test SOURCES test/kinematics_test.cc LIBS marionette::core)
+  marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
+endif()

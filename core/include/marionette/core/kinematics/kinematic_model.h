@@ -1,0 +1,127 @@
+#pragma once
+// KinematicModel: the fixed description of a robot's kinematic tree (links joined by joints),
+// built once from a robot description (URDF, MJCF) and validated at build time. It holds no
+// per-configuration state; see KinematicData and forward_kinematics.h for that.
+//
+// Conventions
+// - Each joint connects a parent link P to a child link C. At configuration q the pose of C in P
+//   is X_PC(q) = X_PJ * M(q) * X_JC, with X_PJ the joint frame in the parent at q = 0, M(q) a
+//   rotation about (revolute, continuous) or a translation along (prismatic) the unit axis given
+//   in the joint frame, and X_JC the child frame in the moved joint frame (identity for URDF;
+//   MJCF joints anchored away from the body origin use it).
+// - Movable joints are numbered in the order they were added (the file order): joint j with
+//   `q_index >= 0` reads q[q_index]. Fixed joints have q_index = -1.
+// - The root link is the unique link without a parent joint; all poses are in its frame.
+// - Units: metres, radians, seconds, N and N·m.
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "marionette/core/kinematics/rigid_transform.h"
+
+namespace marionette {
+
+enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
+
+std::string_view ToString(JointType type);
+
+struct JointLimits {
+  double lower = -std::numeric_limits<double>::infinity();     // rad or m
+  double upper = std::numeric_limits<double>::infinity();      // rad or m
+  double velocity = std::numeric_limits<double>::infinity();   // rad/s or m/s
+  double effort = std::numeric_limits<double>::infinity();     // N·m or N
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::kFixed;
+  int parent_link = -1;
+  int child_link = -1;
+  RigidTransform X_PJ;                                  // joint frame in parent link frame
+  Eigen::Vector3d axis_J = Eigen::Vector3d::UnitX();   // unit axis in the joint frame
+  RigidTransform X_JC;                                  // child link frame in moved joint frame
+  JointLimits limits;
+  int q_index = -1;  // index into q, -1 for fixed joints
+
+  bool is_movable() const { return type != JointType::kFixed; }
+};
+
+struct Link {
+  std::string name;
+  int parent_joint = -1;          // -1 for the root link
+  std::vector<int> child_joints;  // joint indices
+};
+
+// Collects links and joints, then Build() validates them into a KinematicModel.
+// All errors are std::invalid_argument with a message naming the offending element.
+class KinematicModelBuilder {
+ public:
+  // Adds a link; throws if the name is empty or already used.
+  int AddLink(std::string name);
+  // Adds a joint between two links added before (by name); throws on unknown links, duplicate
+  // names, a child link that already has a parent, non-finite numbers, a zero axis, or
+  // lower > upper. The axis is normalised.
+  int AddJoint(Joint joint, std::string_view parent_link, std::string_view child_link);
+  int FindLink(std::string_view name) const;
+  // Validates the tree (exactly one root, every link reachable, no cycles) and returns the model.
+  class KinematicModel Build() &&;
+
+ private:
+  std::vector<Link> links_;
+  std::vector<Joint> joints_;
+};
+
+class KinematicModel {
+ public:
+  KinematicModel() = default;
+
+  int num_q() const { return static_cast<int>(movable_joints_.size()); }
+  int num_links() const { return static_cast<int>(links_.size()); }
+  int num_joints() const { return static_cast<int>(joints_.size()); }
+  const std::vector<Link>& links() const { return links_; }
+  const std::vector<Joint>& joints() const { return joints_; }
+  const Link& link(int index) const { return links_.at(index); }
+  const Joint& joint(int index) const { return joints_.at(index); }
+  int root_link() const { return root_link_; }
+
+  // Joint indices of the movable joints in q order (movable_joints()[i].q_index == i).
+  const std::vector<int>& movable_joints() const { return movable_joints_; }
+  // Joint indices in an order where every joint comes after the joint of its parent link.
+  const std::vector<int>& topological_joints() const { return topological_joints_; }
+
+  // Index or -1.
+  int FindLink(std::string_view name) const;
+  int FindJoint(std::string_view name) const;
+  // Index or throws std::invalid_argument naming the link and listing a few valid ones.
+  int LinkIndex(std::string_view name) const;
+  int JointIndex(std::string_view name) const;
+  // q index of a movable joint by name, or throws.
+  int QIndex(std::string_view joint_name) const;
+
+  // q indices of the movable joints between the root and `link`, root first.
+  const std::vector<int>& ChainQIndices(int link) const { return chain_q_.at(link); }
+  // All joint indices (fixed included) from the root to `link`, root first.
+  std::vector<int> ChainJoints(int link) const;
+
+  // Joint-space limits in q order (size num_q()).
+  Eigen::VectorXd LowerLimits() const;
+  Eigen::VectorXd UpperLimits() const;
+  Eigen::VectorXd VelocityLimits() const;
+  Eigen::VectorXd EffortLimits() const;
+  // The configuration nearest to zero inside the position limits.
+  Eigen::VectorXd NeutralConfiguration() const;
+
+ private:
+  friend class KinematicModelBuilder;
+  std::vector<Link> links_;
+  std::vector<Joint> joints_;
+  std::vector<int> movable_joints_;
+  std::vector<int> topological_joints_;
+  std::vector<std::vector<int>> chain_q_;  // per link
+  int root_link_ = -1;
+};
+
+}  // namespace marionette

@@ -1,0 +1,182 @@
+#include "marionette/core/control/differential_ik.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace marionette {
+
+DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIkParams& params,
+                               int max_tasks)
+    : model_(model), params_(params), max_tasks_(max_tasks), tasks_(max_tasks) {
+  const int n = model.num_q();
+  const int max_rows = 6 * max_tasks;
+  posture_qdot_ = Eigen::VectorXd::Zero(n);
+  posture_weights_ = Eigen::VectorXd::Zero(n);
+  level_begin_.reserve(max_tasks + 1);
+  J_all_.resize(max_rows, n);
+  xdot_all_.resize(max_rows);
+  J6_.resize(6, n);
+  A_.resize(kMaxLevelRows, n);
+  AtU_.resize(n, kMaxLevelRows);
+  e_.resize(kMaxLevelRows);
+  y_.resize(kMaxLevelRows);
+  scratch_q_.resize(n);
+  P_.resize(n, n);
+  qdot_.resize(n);
+  fixed_qdot_.resize(n);
+  free_.resize(n);
+  order_.resize(max_tasks);
+}
+
+bool DifferentialIk::AddTask(const CartesianTask& task) {
+  if (num_tasks_ >= max_tasks_) return false;
+  assert(task.link >= 0 && task.link < model_.num_links());
+  int rows_at_priority = 0;
+  for (int i = 0; i < num_tasks_; ++i)
+    if (tasks_[i].priority == task.priority) rows_at_priority += (tasks_[i].weights.array() > 0).count();
+  if (rows_at_priority + (task.weights.array() > 0).count() > kMaxLevelRows) return false;
+  tasks_[num_tasks_++] = task;
+  return true;
+}
+
+void DifferentialIk::SetPosture(const Eigen::Ref<const Eigen::VectorXd>& qdot_posture,
+                                const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  posture_qdot_ = qdot_posture;
+  posture_weights_ = weights.cwiseMax(0.0).cwiseMin(1.0);
+}
+
+void DifferentialIk::BuildRows(const KinematicData& data) {
+  // Stable sort of task indices by priority (insertion sort: few tasks, no allocation).
+  for (int i = 0; i < num_tasks_; ++i) order_[i] = i;
+  for (int i = 1; i < num_tasks_; ++i)
+    for (int k = i; k > 0 && tasks_[order_[k]].priority < tasks_[order_[k - 1]].priority; --k)
+      std::swap(order_[k], order_[k - 1]);
+  num_rows_ = 0;
+  level_begin_.clear();
+  for (int i = 0; i < num_tasks_; ++i) {
+    const CartesianTask& task = tasks_[order_[i]];
+    if (i == 0 || task.priority != tasks_[order_[i - 1]].priority) level_begin_.push_back(num_rows_);
+    PointJacobian(model_, data, task.link, task.p_LP, J6_);
+    for (int r = 0; r < 6; ++r) {
+      const double w = task.weights[r];
+      if (!(w > 0.0)) continue;
+      J_all_.row(num_rows_) = w * J6_.row(r);
+      xdot_all_[num_rows_] = w * task.velocity[r];
+      ++num_rows_;
+    }
+  }
+  level_begin_.push_back(num_rows_);
+}
+
+double DifferentialIk::SolveCascade(IkResult* result) {
+  const int n = model_.num_q();
+  // Start from the saturated joints' fixed velocities; the free joints span the search space.
+  P_.setZero();
+  for (int i = 0; i < n; ++i) {
+    qdot_[i] = free_[i] ? 0.0 : fixed_qdot_[i];
+    P_(i, i) = free_[i] ? 1.0 : 0.0;
+  }
+  const double lambda2_max = params_.damping * params_.damping;
+  const double eps2 = params_.singular_threshold * params_.singular_threshold;
+  double max_error = 0.0;
+  double min_sigma = std::numeric_limits<double>::infinity();
+  for (std::size_t level = 0; level + 1 < level_begin_.size(); ++level) {
+    const int r0 = level_begin_[level];
+    const int m = level_begin_[level + 1] - r0;
+    if (m == 0) continue;
+    const auto J = J_all_.middleRows(r0, m);
+    const auto xdot = xdot_all_.segment(r0, m);
+    // This level sees only the null space of the levels above: A = J P.
+    auto A = A_.topRows(m);
+    A.noalias() = J * P_;
+    auto e = e_.head(m);
+    e = xdot;
+    e.noalias() -= J * qdot_;
+    AAt_.resize(m, m);
+    AAt_.noalias() = A * A.transpose();
+    eigen_solver_.compute(AAt_);
+    const auto& U = eigen_solver_.eigenvectors();
+    const auto& s2 = eigen_solver_.eigenvalues();
+    // Damped least squares: Δq̇ = Aᵀ U diag(1 / (σ² + λ²(σ))) Uᵀ e, λ² ramps in below ε.
+    auto y = y_.head(m);
+    y.noalias() = U.transpose() * e;
+    for (int k = 0; k < m; ++k) {
+      const double sigma2 = std::max(s2[k], 0.0);
+      min_sigma = std::min(min_sigma, std::sqrt(sigma2));
+      const double lambda2 = sigma2 < eps2 ? lambda2_max * (1.0 - sigma2 / eps2) : 0.0;
+      const double denominator = sigma2 + lambda2;
+      y[k] = denominator > params_.rank_tolerance ? y[k] / denominator : 0.0;
+    }
+    auto AtU = AtU_.leftCols(m);
+    AtU.noalias() = A.transpose() * U;
+    qdot_.noalias() += AtU * y;
+    // Exact projector onto what is left: P -= Aᵀ U_r Σ_r⁻² U_rᵀ A over the kept directions.
+    for (int k = 0; k < m; ++k) {
+      if (s2[k] > params_.rank_tolerance)
+        P_.noalias() -= (AtU.col(k) / s2[k]) * AtU.col(k).transpose();
+    }
+    e = xdot;
+    e.noalias() -= J * qdot_;
+    max_error = std::max(max_error, e.norm());
+  }
+  // Posture in the remaining null space.
+  scratch_q_ = posture_weights_.cwiseProduct(posture_qdot_ - qdot_);
+  qdot_.noalias() += P_ * scratch_q_;
+  result->min_singular_value = std::isfinite(min_sigma) ? min_sigma : 0.0;
+  return max_error;
+}
+
+IkResult DifferentialIk::Solve(const KinematicData& data, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                               const Eigen::Ref<const Eigen::VectorXd>& upper,
+                               Eigen::Ref<Eigen::VectorXd> qdot) {
+  const int n = model_.num_q();
+  assert(lower.size() == n && upper.size() == n && qdot.size() == n);
+  IkResult result;
+  BuildRows(data);
+  const bool finite_input = J_all_.topRows(num_rows_).allFinite() && xdot_all_.head(num_rows_).allFinite() &&
+                            posture_qdot_.allFinite() && !lower.hasNaN() && !upper.hasNaN();
+  if (!finite_input) {
+    // Hold still, as far as finite bounds allow.
+    for (int i = 0; i < n; ++i) {
+      const double lo = std::isfinite(lower[i]) ? lower[i] : 0.0;
+      const double hi = std::isfinite(upper[i]) ? upper[i] : 0.0;
+      qdot[i] = std::clamp(0.0, std::min(lo, hi), std::max(lo, hi));
+    }
+    result.status = IkStatus::kNonFinite;
+    return result;
+  }
+  // Joints with an empty interval are fixed from the start.
+  for (int i = 0; i < n; ++i) {
+    free_[i] = (upper[i] - lower[i]) > 1e-12;
+    fixed_qdot_[i] = 0.5 * (lower[i] + upper[i]);
+  }
+  double error = 0.0;
+  for (int round = 0; round <= n; ++round) {
+    error = SolveCascade(&result);
+    // The free joint most out of bounds, relative to its interval width, gets saturated.
+    int worst = -1;
+    double worst_violation = 1e-9;
+    for (int i = 0; i < n; ++i) {
+      if (!free_[i]) continue;
+      const double span = upper[i] - lower[i];
+      const double width = std::isfinite(span) ? std::max(span, 1e-9) : 1.0;
+      const double violation = std::max(qdot_[i] - upper[i], lower[i] - qdot_[i]) / width;
+      if (violation > worst_violation) {
+        worst_violation = violation;
+        worst = i;
+      }
+    }
+    if (worst < 0) break;
+    free_[worst] = 0;
+    fixed_qdot_[worst] = std::clamp(qdot_[worst], lower[worst], upper[worst]);
+    ++result.saturated_joints;
+  }
+  for (int i = 0; i < n; ++i) qdot[i] = std::clamp(qdot_[i], lower[i], upper[i]);
+  result.max_task_error = error;
+  result.status = result.saturated_joints > 0 ? IkStatus::kSaturated : IkStatus::kOk;
+  return result;
+}
+
+}  // namespace marionette

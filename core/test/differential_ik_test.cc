@@ -1,0 +1,226 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "marionette/core/control/differential_ik.h"
+#include "marionette/core/control/joint_velocity_bounds.h"
+#include "test_robots.h"
+
+namespace marionette {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+class DifferentialIkTest : public ::testing::Test {
+ protected:
+  DifferentialIkTest() : model_(testing::BranchingRobot()), data_(model_) {
+    q_ = Eigen::VectorXd::Constant(model_.num_q(), 0.3);
+    ForwardKinematics(model_, q_, &data_);
+  }
+  Eigen::MatrixXd Jacobian(int link, const Eigen::Vector3d& p = Eigen::Vector3d::Zero()) {
+    Eigen::MatrixXd J(6, model_.num_q());
+    PointJacobian(model_, data_, link, p, J);
+    return J;
+  }
+  KinematicModel model_;
+  KinematicData data_;
+  Eigen::VectorXd q_;
+};
+
+TEST_F(DifferentialIkTest, AchievesAFeasiblePositionTaskExactly) {
+  DifferentialIk ik(model_, {}, 4);
+  CartesianTask task;
+  task.link = model_.LinkIndex("a_tool");
+  task.velocity << 0.05, -0.02, 0.03, 0, 0, 0;
+  task.weights << 1, 1, 1, 0, 0, 0;
+  ik.AddTask(task);
+  Eigen::VectorXd qdot(model_.num_q());
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -kInf);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), kInf);
+  const IkResult result = ik.Solve(data_, lo, hi, qdot);
+  EXPECT_EQ(result.status, IkStatus::kOk);
+  EXPECT_LT((Jacobian(task.link).topRows<3>() * qdot - task.velocity.head<3>()).norm(), 1e-9);
+}
+
+TEST_F(DifferentialIkTest, LowerPriorityTaskNeverDisturbsHigherOne) {
+  DifferentialIk ik(model_, {}, 4);
+  CartesianTask primary;
+  primary.priority = 0;
+  primary.link = model_.LinkIndex("a_tool");
+  primary.velocity << 0.1, 0, 0, 0, 0, 0;
+  primary.weights << 1, 1, 1, 0, 0, 0;
+  CartesianTask secondary;  // conflicts: asks the same tool to move the other way
+  secondary.priority = 1;
+  secondary.link = primary.link;
+  secondary.velocity << -0.1, 0.2, 0, 0.5, 0.5, 0.5;
+  ik.AddTask(secondary);
+  ik.AddTask(primary);
+  ik.SetPosture(Eigen::VectorXd::Constant(model_.num_q(), 1.0), Eigen::VectorXd::Ones(model_.num_q()));
+  Eigen::VectorXd qdot(model_.num_q());
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -kInf);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), kInf);
+  ik.Solve(data_, lo, hi, qdot);
+  EXPECT_LT((Jacobian(primary.link).topRows<3>() * qdot - primary.velocity.head<3>()).norm(), 1e-9);
+}
+
+TEST_F(DifferentialIkTest, SaturatesJointsAndKeepsPrimaryTaskWhenRedundancyAllows) {
+  // Arm "a" alone has 5 DoF for a 3-D task; tight bounds on one joint must be honoured
+  // exactly and the task still achieved with the others.
+  DifferentialIk ik(model_, {}, 4);
+  CartesianTask task;
+  task.link = model_.LinkIndex("a_tool");
+  task.velocity << 0.05, 0.05, 0.0, 0, 0, 0;
+  task.weights << 1, 1, 1, 0, 0, 0;
+  ik.AddTask(task);
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -1.0);
+  Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), 1.0);
+  Eigen::VectorXd qdot(model_.num_q());
+  ik.Solve(data_, lo, hi, qdot);
+  const Eigen::VectorXd free_solution = qdot;
+  int busiest = 0;
+  free_solution.cwiseAbs().maxCoeff(&busiest);
+  lo[busiest] = -0.1 * std::abs(free_solution[busiest]);
+  hi[busiest] = 0.1 * std::abs(free_solution[busiest]);
+  const IkResult result = ik.Solve(data_, lo, hi, qdot);
+  EXPECT_EQ(result.status, IkStatus::kSaturated);
+  EXPECT_GE(result.saturated_joints, 1);
+  EXPECT_LE(qdot[busiest], hi[busiest] + 1e-15);
+  EXPECT_GE(qdot[busiest], lo[busiest] - 1e-15);
+  EXPECT_LT((Jacobian(task.link).topRows<3>() * qdot - task.velocity.head<3>()).norm(), 1e-8);
+}
+
+TEST_F(DifferentialIkTest, NeverExceedsBoundsForRandomTasks) {
+  DifferentialIk ik(model_, {}, 4);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd qdot(model_.num_q());
+  for (int trial = 0; trial < 200; ++trial) {
+    ik.ClearTasks();
+    for (const char* link : {"a_tool", "b2"}) {
+      CartesianTask task;
+      task.link = model_.LinkIndex(link);
+      task.priority = trial % 2;
+      for (int r = 0; r < 6; ++r) task.velocity[r] = 2.0 * u(rng);
+      ik.AddTask(task);
+    }
+    Eigen::VectorXd lo(model_.num_q()), hi(model_.num_q());
+    for (int i = 0; i < model_.num_q(); ++i) {
+      lo[i] = -0.5 * std::abs(u(rng));
+      hi[i] = 0.5 * std::abs(u(rng));
+    }
+    ik.Solve(data_, lo, hi, qdot);
+    ASSERT_TRUE(qdot.allFinite());
+    for (int i = 0; i < model_.num_q(); ++i) {
+      ASSERT_LE(qdot[i], hi[i]);
+      ASSERT_GE(qdot[i], lo[i]);
+    }
+  }
+}
+
+TEST_F(DifferentialIkTest, StaysBoundedAtASingularity) {
+  // Planar 2-link arm stretched straight: the radial direction is singular.
+  KinematicModelBuilder b;
+  for (const char* name : {"root", "l1", "l2", "tip"}) b.AddLink(name);
+  Joint j;
+  j.type = JointType::kRevolute;
+  j.axis_J = Eigen::Vector3d::UnitZ();
+  j.limits = {-3, 3, 2, 10};
+  j.name = "j1";
+  b.AddJoint(j, "root", "l1");
+  j.name = "j2";
+  j.X_PJ.translation = Eigen::Vector3d(1, 0, 0);
+  b.AddJoint(j, "l1", "l2");
+  Joint fixed;
+  fixed.name = "tip_joint";
+  fixed.X_PJ.translation = Eigen::Vector3d(1, 0, 0);
+  b.AddJoint(fixed, "l2", "tip");
+  const KinematicModel arm = std::move(b).Build();
+  KinematicData data(arm);
+  const Eigen::Vector2d q(0.0, 1e-6);
+  ForwardKinematics(arm, q, &data);
+  DifferentialIk ik(arm, {}, 1);
+  CartesianTask task;
+  task.link = arm.LinkIndex("tip");
+  task.velocity << 0.5, 0.0, 0, 0, 0, 0;  // pull outwards along the stretched arm
+  task.weights << 1, 1, 0, 0, 0, 0;
+  ik.AddTask(task);
+  Eigen::VectorXd qdot(2);
+  const IkResult result =
+      ik.Solve(data, Eigen::Vector2d::Constant(-kInf), Eigen::Vector2d::Constant(kInf), qdot);
+  EXPECT_TRUE(qdot.allFinite());
+  EXPECT_LT(qdot.norm(), 1.0);
+  EXPECT_LT(result.min_singular_value, 1e-3);
+}
+
+TEST_F(DifferentialIkTest, NonFiniteTaskGivesZeroVelocity) {
+  DifferentialIk ik(model_, {}, 2);
+  CartesianTask task;
+  task.link = model_.LinkIndex("b2");
+  task.velocity[0] = std::numeric_limits<double>::quiet_NaN();
+  ik.AddTask(task);
+  Eigen::VectorXd qdot(model_.num_q());
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -1.0);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), 1.0);
+  EXPECT_EQ(ik.Solve(data_, lo, hi, qdot).status, IkStatus::kNonFinite);
+  EXPECT_TRUE(qdot.isZero());
+}
+
+TEST_F(DifferentialIkTest, SolveDoesNotAllocate) {
+  DifferentialIk ik(model_, {}, 3);
+  CartesianTask task;
+  task.link = model_.LinkIndex("a_tool");
+  task.velocity << 0.3, 0.1, -0.2, 0.1, 0.0, 0.2;
+  Eigen::VectorXd qdot(model_.num_q());
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -0.05);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), 0.05);
+  const Eigen::VectorXd posture = Eigen::VectorXd::Constant(model_.num_q(), 0.01);
+  Eigen::internal::set_is_malloc_allowed(false);
+  ik.ClearTasks();
+  ik.AddTask(task);
+  ik.SetPosture(posture, Eigen::VectorXd::Ones(model_.num_q()).eval());
+  ik.Solve(data_, lo, hi, qdot);
+  ForwardKinematics(model_, q_, &data_);
+  Eigen::internal::set_is_malloc_allowed(true);
+}
+
+TEST(JointVelocityBounds, StopBeforeThePositionLimit) {
+  JointBoundsParams params;
+  params.dt = 0.01;
+  params.position_margin = 0.0;
+  Eigen::VectorXd lower(1), upper(1);
+  const Eigen::VectorXd q_min = Eigen::VectorXd::Constant(1, -1.0);
+  const Eigen::VectorXd q_max = Eigen::VectorXd::Constant(1, 1.0);
+  const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(1, 2.0);
+  const Eigen::VectorXd a_max = Eigen::VectorXd::Constant(1, 10.0);
+  // 1 cm from the limit: at most sqrt(2 * 10 * 0.01) = 0.447 rad/s and 1 rad/s (0.01/dt).
+  ComputeJointVelocityBounds(params, q_min, q_max, v_max, a_max, Eigen::VectorXd::Constant(1, 0.99),
+                             Eigen::VectorXd::Constant(1, 0.4), lower, upper);
+  EXPECT_NEAR(upper[0], std::sqrt(0.2), 1e-12);
+  EXPECT_NEAR(lower[0], 0.4 - 0.1, 1e-12);  // acceleration-limited
+  // Outside the limit: may only come back.
+  ComputeJointVelocityBounds(params, q_min, q_max, v_max, a_max, Eigen::VectorXd::Constant(1, 1.2),
+                             Eigen::VectorXd::Zero(1), lower, upper);
+  EXPECT_LE(upper[0], 0.0);
+  EXPECT_LT(lower[0], 0.0);
+}
+
+TEST(JointVelocityBounds, SimulatedMotionNeverCrossesLimits) {
+  JointBoundsParams params;
+  params.dt = 0.001;
+  const Eigen::VectorXd q_min = Eigen::VectorXd::Constant(1, -0.5);
+  const Eigen::VectorXd q_max = Eigen::VectorXd::Constant(1, 0.5);
+  const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(1, 3.0);
+  const Eigen::VectorXd a_max = Eigen::VectorXd::Constant(1, 20.0);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(1), qdot = Eigen::VectorXd::Zero(1), lo(1), hi(1);
+  for (int k = 0; k < 5000; ++k) {
+    ComputeJointVelocityBounds(params, q_min, q_max, v_max, a_max, q, qdot, lo, hi);
+    ASSERT_LE(lo[0], hi[0]);
+    qdot[0] = (k / 1000) % 2 == 0 ? hi[0] : lo[0];  // slam into each limit in turn
+    q += qdot * params.dt;
+    ASSERT_LE(q[0], 0.5);
+    ASSERT_GE(q[0], -0.5);
+  }
+}
+
+}  // namespace
+}  // namespace marionette
