@@ -1,5 +1,6 @@
 # Adapters wrap one third-party library each; their headers stay inside.
 add_subdirectory(urdf)     # tinyxml2: URDF -> KinematicModel
+add_subdirectory(config)   # yaml-cpp: robot and mission configuration
 add_subdirectory(mujoco)   # MuJoCo: simulation, MJCF -> KinematicModel, RobotIo
 add_subdirectory(render)   # MuJoCo + EGL: headless RGB-D rendering
 add_subdirectory(report)   # CSV, gnuplot plots, HTML report, ffmpeg video

@@ -1,1 +1,1 @@
-# placeholder
+add_subdirectory(marionette)

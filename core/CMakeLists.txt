@@ -5,6 +5,7 @@ add_library(marionette_core
   src/kinematics/forward_kinematics.cc
   src/control/joint_velocity_bounds.cc
   src/control/differential_ik.cc
+  src/control/whole_body_controller.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)

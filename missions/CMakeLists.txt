@@ -1,1 +1,21 @@
-# placeholder
+# marionette::missions — simulated experiments: scene set-up, scripted operators, success
+# checks from the simulator state, and their reports.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(marionette_missions
+  src/mission_registry.cc
+  src/simulated_robot.cc
+  src/mission_recorder.cc
+  src/reach_demo.cc
+)
+add_library(marionette::missions ALIAS marionette_missions)
+marionette_target_defaults(marionette_missions)
+target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(marionette_missions
+  PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
+  PRIVATE marionette::render)
+
+if(MARIONETTE_BUILD_TESTS)
+  marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
+                      LIBS marionette::missions LABELS integration)
+endif()

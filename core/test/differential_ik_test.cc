@@ -152,6 +152,38 @@ TEST_F(DifferentialIkTest, StaysBoundedAtASingularity) {
   EXPECT_LT(result.min_singular_value, 1e-3);
 }
 
+TEST_F(DifferentialIkTest, InequalityTaskBindsOnlyWhenViolated) {
+  const int tool = model_.LinkIndex("a_tool");
+  CartesianTask limit;  // the tool may not move along +x faster than 0.01 m/s
+  limit.priority = 0;
+  limit.link = tool;
+  limit.upper_bound_only = true;
+  limit.velocity << 0.01, 0, 0, 0, 0, 0;
+  limit.weights << 1, 0, 0, 0, 0, 0;
+  CartesianTask motion;
+  motion.priority = 1;
+  motion.link = tool;
+  motion.weights << 1, 1, 1, 0, 0, 0;
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -kInf);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), kInf);
+  Eigen::VectorXd qdot(model_.num_q());
+  DifferentialIk ik(model_, {}, 4);
+  for (const double vx : {0.1, -0.1}) {
+    ik.ClearTasks();
+    motion.velocity << vx, 0.05, 0, 0, 0, 0;
+    ik.AddTask(limit);
+    ik.AddTask(motion);
+    ik.Solve(data_, lo, hi, qdot);
+    const Eigen::Vector3d v = Jacobian(tool).topRows<3>() * qdot;
+    if (vx > 0) {
+      EXPECT_NEAR(v.x(), 0.01, 1e-9);  // held at the bound
+      EXPECT_NEAR(v.y(), 0.05, 1e-9);  // the rest of the task still done
+    } else {
+      EXPECT_LT((v - motion.velocity.head<3>()).norm(), 1e-9);  // inactive: task exact
+    }
+  }
+}
+
 TEST_F(DifferentialIkTest, NonFiniteTaskGivesZeroVelocity) {
   DifferentialIk ik(model_, {}, 2);
   CartesianTask task;

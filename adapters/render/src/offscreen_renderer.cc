@@ -33,6 +33,9 @@ bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene) {
   mjv_initGeom(geom, mjGEOM_ARROW, nullptr, nullptr, nullptr, arrow.rgba.data());
   mjv_makeConnector(geom, mjGEOM_ARROW, arrow.width_m, arrow.from_W.x(), arrow.from_W.y(),
                     arrow.from_W.z(), arrow.to_W.x(), arrow.to_W.y(), arrow.to_W.z());
+  // mjv_makeConnector sets size[2] to the full length, but MuJoCo 2.2's renderer draws an
+  // mjGEOM_ARROW only size[2] / 2 long (measured; see the overlay test), so double it.
+  geom->size[2] = 2.0f * static_cast<float>((arrow.to_W - arrow.from_W).norm());
   geom->category = mjCAT_DECOR;
   geom->objtype = mjOBJ_UNKNOWN;
   geom->objid = -1;
@@ -57,6 +60,7 @@ struct OffscreenRenderer::Impl {
   mjvScene scene;
   mjvOption option;
   mjrContext context;
+  bool model_has_skybox = false;
   std::vector<OverlayArrow> arrows;
   std::function<void(mjvScene*)> overlay_callback;
   std::vector<unsigned char> rgb_bottom_up;  // mjr_readPixels output (buffer size x 3)
@@ -69,6 +73,7 @@ struct OffscreenRenderer::Impl {
     mjModel sized = *model;
     if (options.buffer_width > 0) sized.vis.global.offwidth = options.buffer_width;
     if (options.buffer_height > 0) sized.vis.global.offheight = options.buffer_height;
+    if (options.multisamples >= 0) sized.vis.quality.offsamples = options.multisamples;
 
     mjv_defaultScene(&scene);
     mjv_makeScene(model, &scene, options.max_geoms);
@@ -84,6 +89,9 @@ struct OffscreenRenderer::Impl {
                                std::to_string(sized.vis.global.offheight) +
                                " offscreen framebuffer with GL renderer '" + egl.gl_renderer() +
                                "'");
+    }
+    for (int i = 0; i < model->ntex; ++i) {
+      if (model->tex_type[i] == mjTEXTURE_SKYBOX) model_has_skybox = true;
     }
     const std::size_t pixels = static_cast<std::size_t>(context.offWidth) * context.offHeight;
     rgb_bottom_up.resize(pixels * 3);
@@ -122,11 +130,21 @@ struct OffscreenRenderer::Impl {
     scene.flags[mjRND_SHADOW] = options.shadows;
     scene.flags[mjRND_REFLECTION] = options.reflections;
 
-    // Render offscreen and read back (bottom-up rows, depth buffer values in [0, 1]).
+    // Render offscreen and read back (bottom-up rows, depth buffer values in [0, 1]). The
+    // skybox is a large sphere that writes depth, so when it is drawn the depth comes from a
+    // first pass without it.
     const mjrRect viewport = {0, 0, width, height};
     mjr_setBuffer(mjFB_OFFSCREEN, &context);
+    const bool draws_skybox = options.skybox && model_has_skybox;
+    if (with_depth && draws_skybox) {
+      scene.flags[mjRND_SKYBOX] = 0;
+      mjr_render(viewport, &scene, &context);
+      mjr_readPixels(nullptr, depth_bottom_up.data(), viewport, &context);
+    }
+    scene.flags[mjRND_SKYBOX] = options.skybox;
     mjr_render(viewport, &scene, &context);
-    mjr_readPixels(rgb_bottom_up.data(), with_depth ? depth_bottom_up.data() : nullptr, viewport,
+    mjr_readPixels(rgb_bottom_up.data(),
+                   with_depth && !draws_skybox ? depth_bottom_up.data() : nullptr, viewport,
                    &context);
 
     // Colour: flip rows so that row 0 is the top of the image.

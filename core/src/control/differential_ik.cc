@@ -18,6 +18,7 @@ DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIk
   J_all_.resize(max_rows, n);
   xdot_all_.resize(max_rows);
   J6_.resize(6, n);
+  scratch_rows_.resize(3, n);
   A_.resize(kMaxLevelRows, n);
   AtU_.resize(n, kMaxLevelRows);
   e_.resize(kMaxLevelRows);
@@ -27,6 +28,8 @@ DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIk
   qdot_.resize(n);
   fixed_qdot_.resize(n);
   free_.resize(n);
+  row_one_sided_.resize(max_rows);
+  row_active_.resize(max_rows);
   order_.resize(max_tasks);
 }
 
@@ -59,11 +62,20 @@ void DifferentialIk::BuildRows(const KinematicData& data) {
     const CartesianTask& task = tasks_[order_[i]];
     if (i == 0 || task.priority != tasks_[order_[i - 1]].priority) level_begin_.push_back(num_rows_);
     PointJacobian(model_, data, task.link, task.p_LP, J6_);
+    if (!task.R_RT.isIdentity(0.0)) {
+      // Rows in the task frame: J_T = blockdiag(R_RTᵀ, R_RTᵀ) J.
+      for (int half = 0; half < 2; ++half) {
+        scratch_rows_.noalias() = task.R_RT.transpose() * J6_.middleRows<3>(3 * half);
+        J6_.middleRows<3>(3 * half) = scratch_rows_;
+      }
+    }
     for (int r = 0; r < 6; ++r) {
       const double w = task.weights[r];
       if (!(w > 0.0)) continue;
       J_all_.row(num_rows_) = w * J6_.row(r);
       xdot_all_[num_rows_] = w * task.velocity[r];
+      row_one_sided_[num_rows_] = task.upper_bound_only;
+      row_active_[num_rows_] = !task.upper_bound_only;
       ++num_rows_;
     }
   }
@@ -94,6 +106,13 @@ double DifferentialIk::SolveCascade(IkResult* result) {
     auto e = e_.head(m);
     e = xdot;
     e.noalias() -= J * qdot_;
+    // Inactive inequality rows take no part (zero rows give zero singular values).
+    for (int r = 0; r < m; ++r) {
+      if (!row_active_[r0 + r]) {
+        A.row(r).setZero();
+        e[r] = 0.0;
+      }
+    }
     AAt_.resize(m, m);
     AAt_.noalias() = A * A.transpose();
     eigen_solver_.compute(AAt_);
@@ -119,6 +138,9 @@ double DifferentialIk::SolveCascade(IkResult* result) {
     }
     e = xdot;
     e.noalias() -= J * qdot_;
+    for (int r = 0; r < m; ++r) {
+      if (!row_active_[r0 + r]) e[r] = 0.0;
+    }
     max_error = std::max(max_error, e.norm());
   }
   // Posture in the remaining null space.
@@ -126,6 +148,38 @@ double DifferentialIk::SolveCascade(IkResult* result) {
   qdot_.noalias() += P_ * scratch_q_;
   result->min_singular_value = std::isfinite(min_sigma) ? min_sigma : 0.0;
   return max_error;
+}
+
+double DifferentialIk::SolveWithSaturation(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                                           const Eigen::Ref<const Eigen::VectorXd>& upper, IkResult* result) {
+  const int n = model_.num_q();
+  // Joints with an empty interval are fixed from the start.
+  for (int i = 0; i < n; ++i) {
+    free_[i] = (upper[i] - lower[i]) > 1e-12;
+    fixed_qdot_[i] = 0.5 * (lower[i] + upper[i]);
+  }
+  double error = 0.0;
+  for (int round = 0; round <= n; ++round) {
+    error = SolveCascade(result);
+    // The free joint most out of bounds, relative to its interval width, gets saturated.
+    int worst = -1;
+    double worst_violation = 1e-9;
+    for (int i = 0; i < n; ++i) {
+      if (!free_[i]) continue;
+      const double span = upper[i] - lower[i];
+      const double width = std::isfinite(span) ? std::max(span, 1e-9) : 1.0;
+      const double violation = std::max(qdot_[i] - upper[i], lower[i] - qdot_[i]) / width;
+      if (violation > worst_violation) {
+        worst_violation = violation;
+        worst = i;
+      }
+    }
+    if (worst < 0) break;
+    free_[worst] = 0;
+    fixed_qdot_[worst] = std::clamp(qdot_[worst], lower[worst], upper[worst]);
+    ++result->saturated_joints;
+  }
+  return error;
 }
 
 IkResult DifferentialIk::Solve(const KinematicData& data, const Eigen::Ref<const Eigen::VectorXd>& lower,
@@ -147,31 +201,19 @@ IkResult DifferentialIk::Solve(const KinematicData& data, const Eigen::Ref<const
     result.status = IkStatus::kNonFinite;
     return result;
   }
-  // Joints with an empty interval are fixed from the start.
-  for (int i = 0; i < n; ++i) {
-    free_[i] = (upper[i] - lower[i]) > 1e-12;
-    fixed_qdot_[i] = 0.5 * (lower[i] + upper[i]);
-  }
-  double error = 0.0;
-  for (int round = 0; round <= n; ++round) {
-    error = SolveCascade(&result);
-    // The free joint most out of bounds, relative to its interval width, gets saturated.
-    int worst = -1;
-    double worst_violation = 1e-9;
-    for (int i = 0; i < n; ++i) {
-      if (!free_[i]) continue;
-      const double span = upper[i] - lower[i];
-      const double width = std::isfinite(span) ? std::max(span, 1e-9) : 1.0;
-      const double violation = std::max(qdot_[i] - upper[i], lower[i] - qdot_[i]) / width;
-      if (violation > worst_violation) {
-        worst_violation = violation;
-        worst = i;
+  // Active-set rounds for inequality rows: activate each violated one and solve again.
+  double error = SolveWithSaturation(lower, upper, &result);
+  for (int round = 0; round < num_rows_; ++round) {
+    bool activated = false;
+    for (int r = 0; r < num_rows_; ++r) {
+      if (row_one_sided_[r] && !row_active_[r] && J_all_.row(r).dot(qdot_) > xdot_all_[r] + 1e-9) {
+        row_active_[r] = 1;
+        activated = true;
       }
     }
-    if (worst < 0) break;
-    free_[worst] = 0;
-    fixed_qdot_[worst] = std::clamp(qdot_[worst], lower[worst], upper[worst]);
-    ++result.saturated_joints;
+    if (!activated) break;
+    result.saturated_joints = 0;
+    error = SolveWithSaturation(lower, upper, &result);
   }
   for (int i = 0; i < n; ++i) qdot[i] = std::clamp(qdot_[i], lower[i], upper[i]);
   result.max_task_error = error;

@@ -41,15 +41,23 @@ typedef struct mjvScene_ mjvScene;
 namespace marionette {
 
 struct OffscreenRendererOptions {
-  // Offscreen buffer size, pixels; 0 = the model's vis.global.offwidth / offheight. A larger
-  // value than the model's enlarges the buffer (needed e.g. for 1280 x 720 with MuJoCo's
-  // default model settings).
+  // Offscreen buffer size, pixels; 0 = the model's vis.global.offwidth / offheight. A non-zero
+  // value replaces the model's (e.g. 1280 x 720 for a model with MuJoCo's default 640 x 480),
+  // without changing the model.
   int buffer_width = 0;
   int buffer_height = 0;
+  // Multisample anti-aliasing of the offscreen buffer; -1 = the model's vis.quality.offsamples
+  // (MuJoCo's default 4). With multisampling, colour edges are smooth but each depth pixel is
+  // MSAA sample 0, about (-0.125, +0.375) px from the pixel centre (u, v), which biases depth on
+  // slanted surfaces by that much; 0 gives exact per-pixel depth and aliased edges.
+  int multisamples = -1;
   // Shadows and reflections roughly triple the time per frame with llvmpipe; keep them off
   // for sensor images and turn them on for pretty videos.
   bool shadows = false;
   bool reflections = false;
+  // Draw the model's skybox texture, if it has one, behind the scene in colour images (depth
+  // stays 0 there; a model with a skybox then costs a second pass per RGB-D frame).
+  bool skybox = true;
   // Capacity of the abstract scene: model geoms plus decorations plus overlays.
   int max_geoms = 10000;
   // Overlays (arrows, callback) are drawn in free views; camera images are sensor data and

@@ -38,14 +38,21 @@ struct DifferentialIkParams {
   double rank_tolerance = 1e-8;      // σ² below which a direction counts as lost
 };
 
-// One Cartesian task on a point P fixed to a link: desired spatial velocity of P in the root
-// frame, [v_P (m/s); ω (rad/s)], with per-axis weights (0 removes the axis from the task).
+// One Cartesian task on a point P fixed to a link: desired spatial velocity of P,
+// [v_P (m/s); ω (rad/s)], expressed in a task frame T with orientation R_RT in the root frame
+// (identity: root axes), with per-axis weights in T (0 removes the axis from the task). A task
+// frame lets one constrain a single direction, e.g. the base's approach along a wall normal.
 struct CartesianTask {
   int priority = 0;
   int link = -1;
   Eigen::Vector3d p_LP = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_RT = Eigen::Matrix3d::Identity();
   Eigen::Matrix<double, 6, 1> velocity = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
+  // Inequality task: each weighted row only asks (J q̇)_r <= velocity_r. Such rows are
+  // activated (as equalities at their bound) only when the solution would violate them — an
+  // active-set scheme for safety limits such as "do not approach this wall faster than k·d".
+  bool upper_bound_only = false;
 };
 
 enum class IkStatus {
@@ -85,6 +92,9 @@ class DifferentialIk {
   void BuildRows(const KinematicData& data);
   // One pass of the cascade with the current free set; fills qdot_, returns max task error.
   double SolveCascade(IkResult* result);
+  // Saturation rounds (SNS) for the current set of active rows; returns the max task error.
+  double SolveWithSaturation(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                             const Eigen::Ref<const Eigen::VectorXd>& upper, IkResult* result);
 
   const KinematicModel& model_;
   DifferentialIkParams params_;
@@ -103,6 +113,7 @@ class DifferentialIk {
   Eigen::MatrixXd J_all_;        // (6 max_tasks) x num_q
   Eigen::VectorXd xdot_all_;     // 6 max_tasks
   Eigen::MatrixXd J6_;           // 6 x num_q scratch for one task
+  Eigen::MatrixXd scratch_rows_; // 3 x num_q
   Eigen::MatrixXd A_, AtU_;
   LevelMatrix AAt_;
   Eigen::SelfAdjointEigenSolver<LevelMatrix> eigen_solver_;
@@ -110,6 +121,7 @@ class DifferentialIk {
   Eigen::MatrixXd P_;
   Eigen::VectorXd qdot_, fixed_qdot_;
   std::vector<char> free_;
+  std::vector<char> row_one_sided_, row_active_;  // per row
   std::vector<int> order_;
 };
 

@@ -1,0 +1,150 @@
+#include "marionette/config/robot_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace marionette {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::filesystem::path path) : path_(std::move(path)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
+    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw std::invalid_argument(path_.string() + ":" + std::to_string(line) + ": " + field + ": " + message);
+  }
+
+  YAML::Node Required(const YAML::Node& parent, const std::string& key, const std::string& field) const {
+    const YAML::Node node = parent[key];
+    if (!node) Fail(parent, field, "missing (expected a value for '" + key + "')");
+    return node;
+  }
+
+  double Number(const YAML::Node& node, const std::string& field, bool positive) const {
+    double v = 0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(node, field, "'" + Text(node) + "' is not a number");
+    }
+    if (!std::isfinite(v)) Fail(node, field, "must be finite");
+    if (positive && !(v > 0)) Fail(node, field, "is " + Text(node) + ", expected a number > 0");
+    return v;
+  }
+
+  std::string String(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) Fail(node, field, "expected a text value");
+    return node.as<std::string>();
+  }
+
+  Eigen::VectorXd Vector(const YAML::Node& node, const std::string& field, std::size_t size, bool positive) const {
+    if (!node.IsSequence() || node.size() != size)
+      Fail(node, field, "expected a list of " + std::to_string(size) + " numbers");
+    Eigen::VectorXd v(size);
+    for (std::size_t i = 0; i < size; ++i) v[i] = Number(node[i], field + "[" + std::to_string(i) + "]", positive);
+    return v;
+  }
+
+  static std::string Text(const YAML::Node& node) {
+    return node.IsScalar() ? node.Scalar() : std::string("<non-scalar>");
+  }
+
+  RobotConfig Read() {
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(path_.string());
+    } catch (const YAML::BadFile&) {
+      throw std::invalid_argument(path_.string() + ": cannot open file");
+    } catch (const YAML::ParserException& e) {
+      throw std::invalid_argument(path_.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    }
+    if (!root.IsMap()) throw std::invalid_argument(path_.string() + ": expected a YAML mapping at the top level");
+    RobotConfig c;
+    c.source = path_;
+    c.name = String(Required(root, "name", "name"), "name");
+    c.root_body = String(Required(root, "root_body", "root_body"), "root_body");
+    if (const YAML::Node base = root["base"]) {
+      const YAML::Node joints = Required(base, "joints", "base.joints");
+      if (!joints.IsSequence() || joints.size() != 3) Fail(joints, "base.joints", "expected [x joint, y joint, yaw joint]");
+      for (int i = 0; i < 3; ++i) c.base_joints[i] = String(joints[i], "base.joints");
+      c.base_velocity = Vector(Required(base, "max_velocity", "base.max_velocity"), "base.max_velocity", 3, true);
+      c.base_acceleration =
+          Vector(Required(base, "max_acceleration", "base.max_acceleration"), "base.max_acceleration", 3, true);
+    }
+    if (const YAML::Node gripper = root["gripper"]) {
+      c.gripper_joint = String(Required(gripper, "joint", "gripper.joint"), "gripper.joint");
+      c.gripper_closed = Number(Required(gripper, "closed", "gripper.closed"), "gripper.closed", false);
+      c.gripper_open = Number(Required(gripper, "open", "gripper.open"), "gripper.open", false);
+      if (c.gripper_open == c.gripper_closed) Fail(gripper, "gripper", "open and closed must differ");
+    }
+    const YAML::Node joints = Required(root, "joints", "joints");
+    if (!joints.IsSequence() || joints.size() == 0) Fail(joints, "joints", "expected a non-empty list");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const YAML::Node j = joints[i];
+      const std::string field = "joints[" + std::to_string(i) + "]";
+      JointConfig jc;
+      jc.name = String(Required(j, "name", field + ".name"), field + ".name");
+      if (!names.insert(jc.name).second) Fail(j, field + ".name", "duplicate joint '" + jc.name + "'");
+      jc.velocity = Number(Required(j, "velocity", field + ".velocity"), field + ".velocity", true);
+      jc.acceleration = Number(Required(j, "acceleration", field + ".acceleration"), field + ".acceleration", true);
+      jc.kp = Number(Required(j, "kp", field + ".kp"), field + ".kp", true);
+      jc.kd = Number(Required(j, "kd", field + ".kd"), field + ".kd", false);
+      if (const YAML::Node ik = j["ik"]) {
+        try {
+          jc.ik = ik.as<bool>();
+        } catch (const YAML::Exception&) {
+          Fail(ik, field + ".ik", "'" + Text(ik) + "' is not true/false");
+        }
+      }
+      c.joints.push_back(jc);
+    }
+    if (const YAML::Node postures = root["postures"]) {
+      if (!postures.IsMap()) Fail(postures, "postures", "expected a mapping name -> list of joint values");
+      for (const auto& item : postures) {
+        const std::string name = item.first.as<std::string>();
+        c.postures[name] = Vector(item.second, "postures." + name, c.joints.size(), false);
+      }
+    }
+    if (const YAML::Node ee = root["end_effectors"]) {
+      if (!ee.IsMap()) Fail(ee, "end_effectors", "expected a mapping name -> {site: ...}");
+      for (const auto& item : ee) {
+        const std::string name = item.first.as<std::string>();
+        c.end_effectors[name].site = String(Required(item.second, "site", "end_effectors." + name + ".site"),
+                                            "end_effectors." + name + ".site");
+      }
+    }
+    if (const YAML::Node ik = root["ik"]) {
+      if (ik["damping"]) c.ik_damping = Number(ik["damping"], "ik.damping", true);
+      if (ik["singular_threshold"]) c.ik_singular_threshold = Number(ik["singular_threshold"], "ik.singular_threshold", true);
+      if (ik["position_margin"]) c.position_margin = Number(ik["position_margin"], "ik.position_margin", false);
+    }
+    return c;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+const JointConfig* RobotConfig::FindJoint(const std::string& joint_name) const {
+  for (const JointConfig& j : joints)
+    if (j.name == joint_name) return &j;
+  return nullptr;
+}
+
+const Eigen::VectorXd& RobotConfig::Posture(const std::string& posture_name) const {
+  const auto it = postures.find(posture_name);
+  if (it == postures.end())
+    throw std::invalid_argument(source.string() + ": postures: no posture named '" + posture_name + "'");
+  return it->second;
+}
+
+RobotConfig LoadRobotConfig(const std::filesystem::path& path) { return Reader(path).Read(); }
+
+}  // namespace marionette

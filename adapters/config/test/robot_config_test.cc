@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "marionette/config/robot_config.h"
+
+namespace marionette {
+namespace {
+
+std::filesystem::path Write(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+constexpr const char* kGood = R"(name: test_bot
+root_body: base
+base: {joints: [bx, by, byaw], max_velocity: [0.5, 0.5, 1.0], max_acceleration: [1, 1, 2]}
+gripper: {joint: grip, closed: 0.0, open: 1.0}
+joints:
+  - {name: shoulder, velocity: 2.0, acceleration: 10, kp: 300, kd: 20}
+  - {name: elbow, velocity: 2.0, acceleration: 10, kp: 300, kd: 20, ik: false}
+postures:
+  home: [0.1, -0.2]
+end_effectors:
+  right: {site: tip}
+)";
+
+TEST(RobotConfig, ReadsAllSections) {
+  const RobotConfig c = LoadRobotConfig(Write("marionette_good.yaml", kGood));
+  EXPECT_EQ(c.name, "test_bot");
+  EXPECT_EQ(c.base_joints[2], "byaw");
+  EXPECT_DOUBLE_EQ(c.base_velocity[2], 1.0);
+  ASSERT_EQ(c.joints.size(), 2u);
+  EXPECT_FALSE(c.joints[1].ik);
+  EXPECT_DOUBLE_EQ(c.Posture("home")[1], -0.2);
+  EXPECT_EQ(c.end_effectors.at("right").site, "tip");
+}
+
+std::string ErrorOf(const std::string& text) {
+  const auto path = Write("marionette_bad.yaml", text);
+  try {
+    LoadRobotConfig(path);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobotConfig, ErrorsNameFileLineAndField) {
+  std::string bad = kGood;
+  bad.replace(bad.find("velocity: 2.0"), 13, "velocity: -1");
+  const std::string e1 = ErrorOf(bad);
+  EXPECT_NE(e1.find("marionette_bad.yaml:5: joints[0].velocity: is -1, expected a number > 0"), std::string::npos) << e1;
+  bad = kGood;
+  bad.replace(bad.find("home: [0.1, -0.2]"), 17, "home: [0.1]");
+  EXPECT_NE(ErrorOf(bad).find("postures.home: expected a list of 2 numbers"), std::string::npos) << ErrorOf(bad);
+  EXPECT_NE(ErrorOf("name: [unclosed").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\n").find("root_body: missing"), std::string::npos) << ErrorOf("name: x\n");
+  EXPECT_NE(ErrorOf(std::string(kGood) + "ik: {damping: abc}\n").find("ik.damping: 'abc' is not a number"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace marionette

@@ -1,0 +1,235 @@
+#include "marionette/kdl/kdl_chain_kinematics.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jacobian.hpp>
+#include <kdl/jntarray.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+namespace marionette {
+
+namespace {
+
+KDL::Frame ToKdl(const RigidTransform& X) {
+  const Eigen::Matrix3d& R = X.rotation;
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                  R(2, 1), R(2, 2)),
+                    KDL::Vector(X.translation.x(), X.translation.y(), X.translation.z()));
+}
+
+KDL::Vector ToKdl(const Eigen::Vector3d& v) { return KDL::Vector(v.x(), v.y(), v.z()); }
+
+// A few link names of `tree`, for error messages.
+std::string SomeLinkNames(const KDL::Tree& tree) {
+  std::string names;
+  int count = 0;
+  for (const auto& [name, element] : tree.getSegments()) {
+    if (count == 8) {
+      names += ", ...";
+      break;
+    }
+    names += (count++ == 0 ? "" : ", ") + name;
+  }
+  return names;
+}
+
+struct ExtractedChain {
+  KDL::Chain chain;
+  std::string base_link;
+  std::string tip_link;
+};
+
+// Extracts base_link → tip_link from `tree`; throws naming the link when either is unknown or
+// the tip is not below the base. `source` names the model in messages.
+ExtractedChain ExtractChain(const KDL::Tree& tree, std::string_view base_link, std::string_view tip_link,
+                            const std::string& source) {
+  ExtractedChain result{KDL::Chain(), std::string(base_link), std::string(tip_link)};
+  const std::string& base = result.base_link;
+  const std::string& tip = result.tip_link;
+  const KDL::SegmentMap& segments = tree.getSegments();
+  for (const auto& [role, name] : {std::pair{"base", &base}, std::pair{"tip", &tip}}) {
+    if (segments.find(*name) == segments.end()) {
+      throw std::invalid_argument(source + ": unknown " + role + " link '" + *name +
+                                  "'; links include " + SomeLinkNames(tree));
+    }
+  }
+  // Walk up from the tip until the base or the root (whose parent iterator KDL leaves unset).
+  const std::string& root = tree.getRootSegment()->first;
+  auto it = segments.find(tip);
+  while (it->first != base && it->first != root) it = GetTreeElementParent(it->second);
+  if (it->first != base) {
+    throw std::invalid_argument(source + ": tip link '" + tip + "' is not below base link '" + base +
+                                "' (a chain runs from a link down to one of its descendants)");
+  }
+  // An empty chain (base == tip) is valid; KDL's getChain is only asked for real ones.
+  if (base != tip && !tree.getChain(base, tip, result.chain)) {
+    throw std::invalid_argument(source + ": KDL could not extract the chain from link '" + base +
+                                "' to link '" + tip + "'");
+  }
+  return result;
+}
+
+}  // namespace
+
+struct KdlChainKinematics::Impl {
+  // The solvers keep a reference to `chain`; Impl lives on the heap and never moves.
+  explicit Impl(ExtractedChain&& extracted)
+      : base_link(std::move(extracted.base_link)),
+        tip_link(std::move(extracted.tip_link)),
+        chain(std::move(extracted.chain)),
+        fk_solver(chain),
+        jacobian_solver(chain),
+        q(chain.getNrOfJoints()),
+        jacobian(chain.getNrOfJoints()) {
+    for (unsigned int i = 0; i < chain.getNrOfSegments(); ++i) {
+      const KDL::Joint& joint = chain.getSegment(i).getJoint();
+      if (joint.getType() != KDL::Joint::None) joint_names.push_back(joint.getName());
+    }
+  }
+
+  void SetQ(const Eigen::VectorXd& q_chain, const char* caller) {
+    if (q_chain.size() != q.data.size()) {
+      std::fprintf(stderr, "KdlChainKinematics::%s: q_chain has size %ld, the chain %s -> %s has %ld joints\n",
+                   caller, static_cast<long>(q_chain.size()), base_link.c_str(), tip_link.c_str(),
+                   static_cast<long>(q.data.size()));
+      std::abort();
+    }
+    q.data = q_chain;  // same size: no allocation
+  }
+
+  static void CheckSolver(int status, const char* what) {
+    if (status < 0) {
+      std::fprintf(stderr, "KdlChainKinematics: KDL %s failed with error %d\n", what, status);
+      std::abort();
+    }
+  }
+
+  void Fk(Eigen::Matrix3d* R, Eigen::Vector3d* p) {
+    CheckSolver(fk_solver.JntToCart(q, frame), "ChainFkSolverPos_recursive::JntToCart");
+    // KDL::Rotation::data is row-major.
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) (*R)(r, c) = frame.M.data[3 * r + c];
+      (*p)(r) = frame.p.data[r];
+    }
+  }
+
+  void Jac(Eigen::Matrix<double, 6, Eigen::Dynamic>* J) {
+    CheckSolver(jacobian_solver.JntToJac(q, jacobian), "ChainJntToJacSolver::JntToJac");
+    *J = jacobian.data;
+  }
+
+  std::string base_link;
+  std::string tip_link;
+  KDL::Chain chain;
+  KDL::ChainFkSolverPos_recursive fk_solver;
+  KDL::ChainJntToJacSolver jacobian_solver;
+  std::vector<std::string> joint_names;
+  // Scratch, sized at construction.
+  KDL::JntArray q;
+  KDL::Jacobian jacobian;
+  KDL::Frame frame;
+};
+
+KdlChainKinematics::KdlChainKinematics(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+KdlChainKinematics::KdlChainKinematics(const KinematicModel& model, std::string_view base_link,
+                                       std::string_view tip_link) {
+  // One KDL segment per joint, named after the child link, hooked onto the parent link's segment.
+  // KDL::Segment(joint, f_tip) has pose(q) = joint.pose(q) * joint.pose(0)⁻¹ * f_tip; with the
+  // joint placed at p_PJ with axis R_PJ * axis_J (both in P) and f_tip = X_PJ * X_JC this is
+  // X_PJ * M(q) * X_JC.
+  KDL::Tree tree(model.link(model.root_link()).name);
+  for (int j : model.topological_joints()) {
+    const Joint& joint = model.joint(j);
+    const KDL::Vector origin_P = ToKdl(joint.X_PJ.translation);
+    const KDL::Vector axis_P = ToKdl(joint.X_PJ.rotation * joint.axis_J);
+    KDL::Joint kdl_joint(joint.name, KDL::Joint::None);
+    switch (joint.type) {
+      case JointType::kFixed:
+        break;
+      case JointType::kRevolute:
+      case JointType::kContinuous:
+        kdl_joint = KDL::Joint(joint.name, origin_P, axis_P, KDL::Joint::RotAxis);
+        break;
+      case JointType::kPrismatic:
+        kdl_joint = KDL::Joint(joint.name, origin_P, axis_P, KDL::Joint::TransAxis);
+        break;
+    }
+    const KDL::Segment segment(model.link(joint.child_link).name, kdl_joint,
+                               ToKdl(joint.X_PJ * joint.X_JC));
+    if (!tree.addSegment(segment, model.link(joint.parent_link).name)) {
+      throw std::invalid_argument("KinematicModel: KDL rejected joint '" + joint.name + "' (child link '" +
+                                  model.link(joint.child_link).name + "')");
+    }
+  }
+  impl_ = std::make_unique<Impl>(ExtractChain(tree, base_link, tip_link, "KinematicModel"));
+}
+
+KdlChainKinematics KdlChainKinematics::FromUrdfFile(const std::filesystem::path& path,
+                                                    std::string_view base_link,
+                                                    std::string_view tip_link) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw std::invalid_argument(path.string() + ": URDF file does not exist or is not a regular file");
+  }
+  KDL::Tree tree;
+  if (!kdl_parser::treeFromFile(path.string(), tree)) {
+    throw std::invalid_argument(path.string() +
+                                ": kdl_parser could not read the URDF (its reasons are on stderr)");
+  }
+  return KdlChainKinematics(std::make_unique<Impl>(ExtractChain(tree, base_link, tip_link, path.string())));
+}
+
+KdlChainKinematics KdlChainKinematics::FromUrdfString(const std::string& xml, std::string_view base_link,
+                                                      std::string_view tip_link,
+                                                      std::string_view source_name) {
+  KDL::Tree tree;
+  if (!kdl_parser::treeFromString(xml, tree)) {
+    throw std::invalid_argument(std::string(source_name) +
+                                ": kdl_parser could not read the URDF (its reasons are on stderr)");
+  }
+  return KdlChainKinematics(
+      std::make_unique<Impl>(ExtractChain(tree, base_link, tip_link, std::string(source_name))));
+}
+
+KdlChainKinematics::KdlChainKinematics(KdlChainKinematics&&) noexcept = default;
+KdlChainKinematics& KdlChainKinematics::operator=(KdlChainKinematics&&) noexcept = default;
+KdlChainKinematics::~KdlChainKinematics() = default;
+
+int KdlChainKinematics::num_joints() const { return static_cast<int>(impl_->joint_names.size()); }
+
+const std::vector<std::string>& KdlChainKinematics::joint_names() const { return impl_->joint_names; }
+
+const std::string& KdlChainKinematics::base_link() const { return impl_->base_link; }
+
+const std::string& KdlChainKinematics::tip_link() const { return impl_->tip_link; }
+
+void KdlChainKinematics::ForwardKinematics(const Eigen::VectorXd& q_chain, Eigen::Matrix3d* R,
+                                           Eigen::Vector3d* p) {
+  impl_->SetQ(q_chain, "ForwardKinematics");
+  impl_->Fk(R, p);
+}
+
+void KdlChainKinematics::Jacobian(const Eigen::VectorXd& q_chain,
+                                  Eigen::Matrix<double, 6, Eigen::Dynamic>* J) {
+  impl_->SetQ(q_chain, "Jacobian");
+  impl_->Jac(J);
+}
+
+void KdlChainKinematics::FkAndJacobian(const Eigen::VectorXd& q_chain, Eigen::Matrix3d* R,
+                                       Eigen::Vector3d* p, Eigen::Matrix<double, 6, Eigen::Dynamic>* J) {
+  impl_->SetQ(q_chain, "FkAndJacobian");
+  impl_->Fk(R, p);
+  impl_->Jac(J);
+}
+
+}  // namespace marionette

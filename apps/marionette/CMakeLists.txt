@@ -1,0 +1,20 @@
+# The `marionette` command-line tool: wiring only.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(marionette
+  main.cc
+  cli_args.cc
+  robot_description.cc
+  command_model.cc
+  command_missions.cc
+  command_bench.cc
+)
+marionette_target_defaults(marionette)
+target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render
+                      marionette::missions nlohmann_json::nlohmann_json)
+if(MARIONETTE_WITH_KDL)
+  target_link_libraries(marionette PRIVATE marionette::kdl)
+  target_compile_definitions(marionette PRIVATE MARIONETTE_WITH_KDL=1)
+endif()
+target_compile_definitions(marionette PRIVATE MARIONETTE_DEFAULT_DATA_DIR="${MARIONETTE_DATA_DIR}")
+install(TARGETS marionette RUNTIME DESTINATION bin)

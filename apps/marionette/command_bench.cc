@@ -1,0 +1,170 @@
+// `marionette bench kinematics`: timings of the kinematics/IK/physics/render stack, with KDL
+// as the side-by-side baseline, printed as JSON.
+
+#include <iostream>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_timer.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "data_dir.h"
+#include "marionette/core/control/differential_ik.h"
+#include "marionette/core/control/joint_velocity_bounds.h"
+#include "marionette/missions/simulated_robot.h"
+#include "marionette/render/offscreen_renderer.h"
+#if MARIONETTE_WITH_KDL
+#include "marionette/kdl/kdl_chain_kinematics.h"
+#endif
+
+namespace marionette::cli {
+namespace {
+
+using nlohmann::json;
+
+json TimingJson(const Timing& t) { return {{"median_us", t.median_us}, {"p99_us", t.p99_us}, {"calls", t.calls}}; }
+
+json BenchKinematics(const std::filesystem::path& data_dir) {
+  SimulatedRobot robot(data_dir / "worlds/centauro_empty.xml", data_dir / "robots/centauro_like/robot.yaml");
+  const KinematicModel& model = robot.model();
+  const LinkFrame left = robot.SiteFrame(robot.config().end_effectors.at("left").site);
+  const LinkFrame right = robot.SiteFrame(robot.config().end_effectors.at("right").site);
+  const int left_flange = model.LinkIndex("arm1_8");
+  const int right_flange = model.LinkIndex("arm2_8");
+  KinematicData data(model);
+  Eigen::VectorXd q = model.NeutralConfiguration();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int i = 0; i < q.size(); ++i) q[i] += u(rng);
+  q = q.cwiseMax(model.LowerLimits()).cwiseMin(model.UpperLimits());
+  Eigen::MatrixXd J_left(6, model.num_q()), J_right(6, model.num_q());
+  volatile double sink = 0.0;
+
+  json out;
+  out["model"] = {{"num_q", model.num_q()}, {"num_links", model.num_links()}};
+  // Ours: full-tree FK + both arms' flange Jacobians (the chains KDL computes below).
+  const Timing ours = TimeCalls([&] {
+    ForwardKinematics(model, q, &data);
+    PointJacobian(model, data, left_flange, Eigen::Vector3d::Zero(), J_left);
+    PointJacobian(model, data, right_flange, Eigen::Vector3d::Zero(), J_right);
+    sink = sink + J_left(0, 5) + J_right(1, 5);
+  }, 400, 200);
+  out["fk_and_both_arm_jacobians"] = TimingJson(ours);
+
+#if MARIONETTE_WITH_KDL
+  // KDL on the same chains: pelvis → arm1_8 and pelvis → arm2_8 (torso yaw + 7 arm joints).
+  KdlChainKinematics kdl_left(model, "pelvis", "arm1_8"), kdl_right(model, "pelvis", "arm2_8");
+  auto chain_q = [&](const KdlChainKinematics& chain) {
+    Eigen::VectorXd qc(chain.num_joints());
+    for (int i = 0; i < chain.num_joints(); ++i) qc[i] = q[model.QIndex(chain.joint_names()[i])];
+    return qc;
+  };
+  const Eigen::VectorXd ql = chain_q(kdl_left), qr = chain_q(kdl_right);
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Jl(6, kdl_left.num_joints()), Jr(6, kdl_right.num_joints());
+  const Timing kdl = TimeCalls([&] {
+    kdl_left.FkAndJacobian(ql, &R, &p, &Jl);
+    kdl_right.FkAndJacobian(qr, &R, &p, &Jr);
+    sink = sink + Jl(0, 1) + Jr(0, 1);
+  }, 400, 200);
+  out["kdl_fk_and_both_arm_jacobians"] = TimingJson(kdl);
+  out["kdl_chains"] = {{"left", {kdl_left.base_link(), kdl_left.tip_link(), kdl_left.num_joints()}},
+                       {"right", {kdl_right.base_link(), kdl_right.tip_link(), kdl_right.num_joints()}}};
+  out["ratio_ours_over_kdl"] = ours.median_us / kdl.median_us;
+  out["speedup_vs_kdl"] = kdl.median_us / ours.median_us;
+#endif
+
+  // One whole-body IK step: both end-effector tasks (6 rows each), posture, bounds.
+  WholeBodyController& wb = robot.controller();
+  DifferentialIk ik(model, wb.params().ik, 4);
+  Eigen::VectorXd lower(model.num_q()), upper(model.num_q()), qdot(model.num_q());
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(model.num_q());
+  const Eigen::VectorXd posture = Eigen::VectorXd::Constant(model.num_q(), 0.05);
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(model.num_q());
+  const Timing ik_step = TimeCalls([&] {
+    ForwardKinematics(model, q, &data);
+    ComputeJointVelocityBounds(wb.params().bounds, model.LowerLimits(), model.UpperLimits(),
+                               wb.params().velocity_limit, wb.params().acceleration_limit, q, previous, lower, upper);
+    ik.ClearTasks();
+    CartesianTask task;
+    task.priority = 1;
+    task.link = left.link;
+    task.p_LP = left.X_LP.translation;
+    task.velocity << 0.1, 0.05, -0.02, 0.1, 0.0, 0.0;
+    ik.AddTask(task);
+    task.link = right.link;
+    task.p_LP = right.X_LP.translation;
+    task.velocity << -0.1, 0.05, 0.03, 0.0, 0.2, 0.0;
+    ik.AddTask(task);
+    ik.SetPosture(posture, weights);
+    ik.Solve(data, lower, upper, qdot);
+    sink = sink + qdot[3];
+  }, 200, 20);
+  out["ik_step"] = TimingJson(ik_step);
+  out["ik_step"]["tasks"] = "FK + bounds + 2 x 6-D end-effector tasks + posture, all " +
+                            std::to_string(model.num_q()) + " joints";
+
+  // Physics + control, headless, no camera: the whole-body controller holding both hands still.
+  robot.SetJointPositions(robot.config().Posture("home"));
+  const double sim_seconds = 3.0;
+  const int steps = static_cast<int>(sim_seconds / robot.dt());
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) {
+    robot.BeginCycle();
+    CartesianTask hold;
+    hold.priority = 1;
+    hold.link = right.link;
+    hold.p_LP = right.X_LP.translation;
+    hold.velocity << 0.02 * std::sin(k * 1e-3), 0, 0, 0, 0, 0;
+    robot.controller().ik().AddTask(hold);
+    robot.EndCycle();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out["physics_and_control"] = {{"sim_time_s", sim_seconds}, {"wall_time_s", wall},
+                                {"real_time_factor", sim_seconds / wall},
+                                {"us_per_cycle", wall / steps * 1e6}};
+
+  // RGB-D rendering of the head camera.
+  try {
+    OffscreenRenderer renderer(robot.sim().model());
+    RgbdFrame frame;
+    for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
+      const Timing render = TimeCalls([&] { renderer.RenderCamera(robot.sim().data(), "head_camera", w, h, true, &frame); }, 20, 3);
+      out["render_rgbd_" + std::to_string(w) + "x" + std::to_string(h)] = {{"median_ms", render.median_us / 1000},
+                                                                           {"p99_ms", render.p99_us / 1000}};
+    }
+  } catch (const std::exception& e) {
+    out["render_error"] = e.what();
+  }
+  out["targets"] = {{"fk_jacobians_speedup_vs_kdl_min", 2.0}, {"ik_step_median_us_max", 50.0},
+                    {"physics_real_time_factor_min", 5.0}, {"render_640x480_ms_max", 15.0}};
+  (void)sink;
+  return out;
+}
+
+}  // namespace
+
+int RunBenchCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {"--data"}, {});
+  if (args.help || args.positional.empty()) {
+    std::cout << R"(usage: marionette bench kinematics [--data DIR]
+
+Prints JSON timings measured in this process, on one core:
+  fk_and_both_arm_jacobians      our FK of the whole CENTAURO-like tree + both arms' Jacobians
+  kdl_fk_and_both_arm_jacobians  KDL on the same chains (pelvis -> arm1_8, pelvis -> arm2_8)
+  ratio_ours_over_kdl            < 0.5 means at least 2x faster than KDL
+  ik_step                        one whole-body IK step (FK, bounds, two 6-D tasks, posture)
+  physics_and_control            real-time factor of 1 kHz physics + control, no camera
+  render_rgbd_WxH                head-camera colour + depth rendering
+)";
+    return args.help ? 0 : 2;
+  }
+  if (args.positional[0] != "kinematics")
+    throw std::invalid_argument("bench: unknown benchmark '" + args.positional[0] + "', expected kinematics");
+  std::cout << BenchKinematics(ResolveDataDir(args.Get("--data"))).dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,65 @@
+// `marionette missions` and `marionette run MISSION`.
+
+#include <cstdlib>
+#include <iostream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "data_dir.h"
+#include "marionette/missions/mission.h"
+
+namespace marionette::cli {
+
+int RunMissionsCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {}, {"--json"});
+  if (args.help) {
+    std::cout << "usage: marionette missions [--json]\n\nLists the simulated missions `marionette run` plays.\n";
+    return 0;
+  }
+  if (args.Has("--json")) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& m : AllMissions()) list.push_back({{"name", m->name()}, {"description", m->description()}});
+    std::cout << list.dump(2) << "\n";
+    return 0;
+  }
+  for (const auto& m : AllMissions()) std::cout << m->name() << "\t" << m->description() << "\n";
+  return 0;
+}
+
+int RunRunCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {"--out", "--seed", "--data"}, {"--video"});
+  if (args.help || args.positional.empty()) {
+    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--data DIR]
+
+Plays MISSION headless (faster than real time) and writes into DIR:
+  summary.json     success (decided from the simulator state), timings, safety metrics and
+                   mission metrics
+  timeseries.csv   time series sampled every 10 ms
+  *.png            plots
+  report.html      everything on one page
+  video.mp4        with --video: the scene camera at 30 fps (needs ffmpeg)
+Options:
+  --seed S    randomises the scene (targets, placements) within the experiment's area (default 1)
+  --data DIR  robots/worlds directory (default: $MARIONETTE_DATA_DIR or the source tree's data/)
+Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
+)";
+    return args.help ? 0 : 2;
+  }
+  if (args.positional.size() != 1) throw std::invalid_argument("run: expected one MISSION name");
+  Mission& mission = FindMission(args.positional[0]);
+  if (!args.Has("--out")) throw std::invalid_argument("run: --out DIR is required");
+  MissionOptions options;
+  options.out_dir = args.Get("--out");
+  options.data_dir = ResolveDataDir(args.Get("--data"));
+  const long seed = args.GetInt("--seed", 1);
+  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.video = args.Has("--video");
+  const nlohmann::json summary = mission.Run(options);
+  std::cout << summary.dump(2) << "\n";
+  std::cerr << mission.name() << ": " << (summary.value("success", false) ? "SUCCESS" : "FAILURE") << "; report: "
+            << (options.out_dir / "report.html").string() << "\n";
+  return summary.value("success", false) ? 0 : 3;
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,15 @@
+#pragma once
+// Subcommands of the `marionette` binary. Each takes the arguments after its name, prints
+// its output, and returns the process exit code; errors are thrown and reported by main().
+
+#include <string>
+#include <vector>
+
+namespace marionette::cli {
+
+int RunModelCommand(const std::vector<std::string>& argv);
+int RunMissionsCommand(const std::vector<std::string>& argv);
+int RunRunCommand(const std::vector<std::string>& argv);
+int RunBenchCommand(const std::vector<std::string>& argv);
+
+}  // namespace marionette::cli

@@ -1,0 +1,50 @@
+// marionette: command-line entry point (wiring only).
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: marionette COMMAND [ARGS...]
+
+Intuitive human-robot interfaces for highly-redundant robots, in simulation and on hardware.
+
+Commands:
+  missions                       list the simulated missions
+  run MISSION --out DIR [--seed S] [--video]
+                                 play a mission headless; writes DIR/summary.json, CSV, plots,
+                                 report.html (and video.mp4 with --video)
+  model info FILE                joints, links and root of a URDF or MJCF robot (JSON)
+  model kin FILE --link NAME [--q v1,v2,...]
+                                 pose and 6xN Jacobian of a link (JSON)
+  bench kinematics               kinematics/IK/physics/render timings vs KDL (JSON)
+
+Run `marionette COMMAND --help` for the options of each command.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kHelp;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "model") return marionette::cli::RunModelCommand(args);
+    if (command == "missions") return marionette::cli::RunMissionsCommand(args);
+    if (command == "run") return marionette::cli::RunRunCommand(args);
+    if (command == "bench") return marionette::cli::RunBenchCommand(args);
+    std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "marionette " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

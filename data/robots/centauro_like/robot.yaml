@@ -1,0 +1,48 @@
+# Controller-side description of the CENTAURO-like robot (see README "Use your own robot").
+# Kinematics, masses and position limits come from centauro_like.xml; this file adds what a
+# controller needs: which joints are position-controlled (RobotIo order), their velocity and
+# acceleration limits (velocities from the CENTAURO URDF), and joint impedance gains.
+name: centauro_like
+root_body: base_link
+
+base:
+  joints: [base_x, base_y, base_yaw]   # planar base, commanded as a twist
+  max_velocity: [0.6, 0.6, 0.8]        # m/s, m/s, rad/s
+  max_acceleration: [1.0, 1.0, 1.5]    # m/s², m/s², rad/s²
+
+gripper: {joint: dagana_jaw, closed: 0.0, open: 1.0}   # joint values, rad
+
+joints:
+  - {name: pelvis_z,  velocity: 0.15, acceleration: 0.8, kp: 40000, kd: 4000}   # squat
+  - {name: torso_yaw, velocity: 1.0,  acceleration: 4.0, kp: 2000,  kd: 120}
+  - {name: j_arm1_1,  velocity: 1.5,  acceleration: 6.0, kp: 1200,  kd: 60}
+  - {name: j_arm1_2,  velocity: 1.5,  acceleration: 6.0, kp: 1200,  kd: 60}
+  - {name: j_arm1_3,  velocity: 1.8,  acceleration: 8.0, kp: 800,   kd: 40}
+  - {name: j_arm1_4,  velocity: 1.8,  acceleration: 8.0, kp: 800,   kd: 40}
+  - {name: j_arm1_5,  velocity: 2.5,  acceleration: 10,  kp: 300,   kd: 12}
+  - {name: j_arm1_6,  velocity: 2.5,  acceleration: 10,  kp: 300,   kd: 12}
+  - {name: j_arm1_7,  velocity: 3.0,  acceleration: 12,  kp: 150,   kd: 6}
+  - {name: j_arm2_1,  velocity: 1.5,  acceleration: 6.0, kp: 1200,  kd: 60}
+  - {name: j_arm2_2,  velocity: 1.5,  acceleration: 6.0, kp: 1200,  kd: 60}
+  - {name: j_arm2_3,  velocity: 1.8,  acceleration: 8.0, kp: 800,   kd: 40}
+  - {name: j_arm2_4,  velocity: 1.8,  acceleration: 8.0, kp: 800,   kd: 40}
+  - {name: j_arm2_5,  velocity: 2.5,  acceleration: 10,  kp: 300,   kd: 12}
+  - {name: j_arm2_6,  velocity: 2.5,  acceleration: 10,  kp: 300,   kd: 12}
+  - {name: j_arm2_7,  velocity: 3.0,  acceleration: 12,  kp: 150,   kd: 6}
+  - {name: head_pitch, velocity: 1.5, acceleration: 6.0, kp: 120,   kd: 6, ik: false}
+
+postures:
+  # pelvis_z, torso_yaw, left arm 1..7, right arm 1..7, head_pitch (CENTAURO SRDF "home")
+  home: [0.0, 0.0,
+         0.520149, 0.320865, 0.274669, -2.23604, 0.0500815, -0.781461, -0.0567608,
+         0.520149, -0.320865, -0.274669, -2.23604, -0.0500815, -0.781461, 0.0567608,
+         0.0]
+
+end_effectors:
+  left: {site: left_ee}
+  right: {site: right_tip}
+
+ik:
+  damping: 0.05
+  singular_threshold: 0.08
+  position_margin: 0.02

@@ -1,0 +1,42 @@
+#pragma once
+// Mission: a simulated experiment played headless, judged from the simulator state.
+//
+// Run() plays the whole mission and writes its outputs into options.out_dir (summary.json,
+// CSV time series, PNG plots, report.html, and video.mp4 when options.video). The returned
+// summary always holds "mission", "success", "sim_time_s", "wall_time_s",
+// "max_joint_limit_violation_rad", "max_joint_velocity_ratio" and "nan_commands".
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace marionette {
+
+struct MissionOptions {
+  std::filesystem::path out_dir;
+  std::filesystem::path data_dir;  // robots/, worlds/
+  std::uint64_t seed = 1;
+  bool video = false;
+  int video_width = 960;
+  int video_height = 540;
+  double video_fps = 30.0;
+};
+
+class Mission {
+ public:
+  virtual ~Mission() = default;
+  virtual std::string name() const = 0;
+  virtual std::string description() const = 0;
+  virtual nlohmann::json Run(const MissionOptions& options) = 0;
+};
+
+// All missions, in listing order.
+const std::vector<std::unique_ptr<Mission>>& AllMissions();
+// The mission called `name`; throws std::invalid_argument listing the valid names.
+Mission& FindMission(const std::string& name);
+
+}  // namespace marionette

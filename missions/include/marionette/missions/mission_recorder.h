@@ -1,0 +1,60 @@
+#pragma once
+// MissionRecorder: what every mission measures and writes, so each mission only adds its own
+// metrics, columns and plots.
+//
+// After every control cycle, AfterCycle() updates the safety metrics (joint-limit violation,
+// velocity ratio, non-finite commands reported by RobotIo), appends a row to the time series
+// every `log_period_s`, and grabs a frame from the scene camera when recording video.
+// Finish() writes summary.json, timeseries.csv, the plots, and report.html.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "marionette/missions/mission.h"
+#include "marionette/missions/simulated_robot.h"
+#include "marionette/report/plot.h"
+#include "marionette/report/time_series_log.h"
+
+namespace marionette {
+
+class SceneVideo;
+
+class MissionRecorder {
+ public:
+  // Standard columns: t, base_x, base_y, base_yaw, then q_<joint> for the RobotIo joints,
+  // then `extra_columns`.
+  MissionRecorder(SimulatedRobot* robot, const MissionOptions& options, std::vector<std::string> extra_columns,
+                  double log_period_s = 0.01);
+  ~MissionRecorder();
+
+  // `extra` holds one value per extra column (only read when a row is due).
+  void AfterCycle(const std::vector<double>& extra);
+  bool RowDue() const;
+
+  TimeSeriesLog& log() { return log_; }
+  // Summary with the common fields filled in.
+  nlohmann::json CommonSummary(const std::string& mission, bool success) const;
+  // Writes everything; `plots` are drawn from timeseries.csv (one PNG each, file name from
+  // the key). Returns the summary as written.
+  nlohmann::json Finish(nlohmann::json summary, const std::vector<std::pair<std::string, PlotSpec>>& plots);
+
+ private:
+  SimulatedRobot* robot_;
+  MissionOptions options_;
+  double log_period_s_;
+  double next_log_time_ = 0.0;
+  double next_frame_time_ = 0.0;
+  TimeSeriesLog log_;
+  std::vector<double> row_;
+  double max_violation_ = 0.0;
+  double max_velocity_ratio_ = 0.0;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::unique_ptr<SceneVideo> video_;
+};
+
+}  // namespace marionette

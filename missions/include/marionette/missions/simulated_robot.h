@@ -1,0 +1,73 @@
+#pragma once
+// SimulatedRobot: a robot in a MuJoCo world wired to Marionette's controller stack —
+// Simulation, RobotConfig, kinematics of the robot subtree, MujocoRobotIo and a
+// WholeBodyController — stepped at the world's timestep (1 kHz control, one physics step per
+// control cycle).
+//
+// Cycle: BeginCycle() reads the robot and updates kinematics; the mission adds IK tasks
+// (controller().ik()) and sets gripper fields of command(); EndCycle() solves, writes the
+// command and steps physics.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "marionette/config/robot_config.h"
+#include "marionette/core/control/whole_body_controller.h"
+#include "marionette/mujoco/mujoco_kinematics.h"
+#include "marionette/mujoco/mujoco_robot_io.h"
+#include "marionette/mujoco/simulation.h"
+
+namespace marionette {
+
+// A point frame P fixed on a model link L (from an MJCF site).
+struct LinkFrame {
+  int link = -1;
+  RigidTransform X_LP;
+};
+
+class SimulatedRobot {
+ public:
+  SimulatedRobot(const std::filesystem::path& world, const std::filesystem::path& robot_config);
+
+  Simulation& sim() { return sim_; }
+  const RobotConfig& config() const { return config_; }
+  const KinematicModel& model() const { return kinematics_.model; }
+  const MujocoKinematics& kinematics() const { return kinematics_; }
+  MujocoRobotIo& io() { return *io_; }
+  WholeBodyController& controller() { return *controller_; }
+  const RobotState& state() const { return state_; }
+  RobotCommand& command() { return command_; }
+  double dt() const { return sim_.timestep(); }
+
+  // Frame of an MJCF site on the robot; throws naming the site if absent or not on the robot.
+  LinkFrame SiteFrame(const std::string& site) const;
+  // Pose of a frame at the controller's current configuration.
+  RigidTransform FramePoseNow(const LinkFrame& frame) const;
+
+  // Places the robot in a joint configuration (RobotIo joint order) and resets the controller.
+  void SetJointPositions(const Eigen::VectorXd& q);
+
+  void BeginCycle();
+  IkResult EndCycle();
+  // Physics steps with the robot holding its last command (no controller update).
+  void StepHolding();
+
+  // Worst joint-limit violation (rad or m, 0 if none) and |q̇|/limit at the current state, over
+  // the position-controlled joints and the base.
+  double JointLimitViolation() const;
+  double JointVelocityRatio() const;
+
+ private:
+  Simulation sim_;
+  RobotConfig config_;
+  MujocoKinematics kinematics_;
+  std::unique_ptr<MujocoRobotIo> io_;
+  std::unique_ptr<WholeBodyController> controller_;
+  RobotState state_;
+  RobotCommand command_;
+  std::vector<int> limit_qpos_, limit_dof_, limit_joint_;
+  std::vector<double> velocity_limit_;
+};
+
+}  // namespace marionette

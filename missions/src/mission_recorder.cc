@@ -1,0 +1,135 @@
+#include "marionette/missions/mission_recorder.h"
+
+#include <fstream>
+#include <iostream>
+
+#include "marionette/render/offscreen_renderer.h"
+#include "marionette/report/html_report.h"
+#include "marionette/report/video_writer.h"
+
+namespace marionette {
+
+// The scene camera rendered into an MP4.
+class SceneVideo {
+ public:
+  SceneVideo(Simulation* sim, const MissionOptions& options)
+      : sim_(sim),
+        renderer_(sim->model(), OffscreenRendererOptions{}),
+        writer_(options.out_dir / "video.mp4", options.video_width, options.video_height, options.video_fps),
+        width_(options.video_width),
+        height_(options.video_height) {
+    renderer_.SetShadows(true);
+  }
+  void AddFrame() {
+    renderer_.RenderCamera(sim_->data(), "scene_camera", width_, height_, false, &frame_);
+    writer_.AddFrame(frame_.rgb.data());
+  }
+  VideoCloseResult Close() { return writer_.Close(); }
+
+ private:
+  Simulation* sim_;
+  OffscreenRenderer renderer_;
+  VideoWriter writer_;
+  RgbdFrame frame_;
+  int width_, height_;
+};
+
+namespace {
+
+std::vector<std::string> StandardColumns(const SimulatedRobot& robot, std::vector<std::string> extra) {
+  std::vector<std::string> columns = {"t", "base_x", "base_y", "base_yaw"};
+  for (const JointConfig& j : robot.config().joints) columns.push_back("q_" + j.name);
+  columns.insert(columns.end(), extra.begin(), extra.end());
+  return columns;
+}
+
+}  // namespace
+
+MissionRecorder::MissionRecorder(SimulatedRobot* robot, const MissionOptions& options,
+                                 std::vector<std::string> extra_columns, double log_period_s)
+    : robot_(robot),
+      options_(options),
+      log_period_s_(log_period_s),
+      log_(StandardColumns(*robot, std::move(extra_columns))),
+      wall_start_(std::chrono::steady_clock::now()) {
+  std::filesystem::create_directories(options.out_dir);
+  row_.resize(log_.num_columns());
+  log_.Reserve(20000);
+  if (options.video) video_ = std::make_unique<SceneVideo>(&robot->sim(), options);
+}
+
+MissionRecorder::~MissionRecorder() = default;
+
+bool MissionRecorder::RowDue() const { return robot_->sim().time() + 1e-9 >= next_log_time_; }
+
+void MissionRecorder::AfterCycle(const std::vector<double>& extra) {
+  max_violation_ = std::max(max_violation_, robot_->JointLimitViolation());
+  max_velocity_ratio_ = std::max(max_velocity_ratio_, robot_->JointVelocityRatio());
+  const double t = robot_->sim().time();
+  if (RowDue()) {
+    next_log_time_ += log_period_s_;
+    const RobotState& s = robot_->state();
+    std::size_t k = 0;
+    row_[k++] = t;
+    for (int i = 0; i < 3; ++i) row_[k++] = s.base_pose[i];
+    for (Eigen::Index i = 0; i < s.q.size(); ++i) row_[k++] = s.q[i];
+    for (double v : extra) {
+      if (k < row_.size()) row_[k++] = v;
+    }
+    while (k < row_.size()) row_[k++] = 0.0;
+    log_.Append(row_);
+  }
+  if (video_ && t + 1e-9 >= next_frame_time_) {
+    next_frame_time_ += 1.0 / options_.video_fps;
+    video_->AddFrame();
+  }
+}
+
+nlohmann::json MissionRecorder::CommonSummary(const std::string& mission, bool success) const {
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const RobotIoStatistics& io = robot_->io().statistics();
+  return {{"mission", mission},
+          {"success", success},
+          {"seed", options_.seed},
+          {"sim_time_s", robot_->sim().time()},
+          {"wall_time_s", wall},
+          {"real_time_factor", wall > 0 ? robot_->sim().time() / wall : 0.0},
+          {"max_joint_limit_violation_rad", max_violation_},
+          {"max_joint_velocity_ratio", max_velocity_ratio_},
+          {"nan_commands", io.rejected_non_finite},
+          {"clamped_commands", io.clamped},
+          {"mujoco_warnings", robot_->sim().WarningSummary()}};
+}
+
+nlohmann::json MissionRecorder::Finish(nlohmann::json summary,
+                                       const std::vector<std::pair<std::string, PlotSpec>>& plots) {
+  const std::filesystem::path& dir = options_.out_dir;
+  if (video_) {
+    const VideoCloseResult closed = video_->Close();
+    summary["video"] = closed.ok ? "video.mp4" : "failed: " + closed.message;
+    video_.reset();
+  }
+  const std::filesystem::path csv = dir / "timeseries.csv";
+  log_.WriteCsv(csv);
+  ReportContent report;
+  report.title = summary.value("mission", std::string("mission"));
+  report.description = summary.value("description", std::string());
+  report.data_files.push_back("timeseries.csv");
+  for (const auto& [file, spec] : plots) {
+    try {
+      WritePlotPng(csv, spec, dir / file);
+      report.figures.push_back({file, spec.title});
+    } catch (const std::exception& e) {
+      std::cerr << "warning: plot " << file << " not written: " << e.what() << "\n";
+      summary["plot_errors"].push_back(file + ": " + e.what());
+    }
+  }
+  report.data_files.push_back("summary.json");
+  std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+  report.summary_json = summary.dump();
+  if (std::filesystem::exists(dir / "video.mp4") && summary.contains("video")) report.video = "video.mp4";
+  WriteHtmlReport(dir, report);
+  return summary;
+}
+
+}  // namespace marionette

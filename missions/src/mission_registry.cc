@@ -1,0 +1,26 @@
+#include <stdexcept>
+
+#include "marionette/missions/mission.h"
+#include "reach_demo.h"
+
+namespace marionette {
+
+const std::vector<std::unique_ptr<Mission>>& AllMissions() {
+  static const std::vector<std::unique_ptr<Mission>> missions = [] {
+    std::vector<std::unique_ptr<Mission>> all;
+    all.push_back(MakeReachDemoMission());
+    return all;
+  }();
+  return missions;
+}
+
+Mission& FindMission(const std::string& name) {
+  std::string names;
+  for (const auto& mission : AllMissions()) {
+    if (mission->name() == name) return *mission;
+    names += (names.empty() ? "" : ", ") + mission->name();
+  }
+  throw std::invalid_argument("unknown mission '" + name + "'; missions are: " + names);
+}
+
+}  // namespace marionette

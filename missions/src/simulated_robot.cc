@@ -1,0 +1,145 @@
+#include "marionette/missions/simulated_robot.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace marionette {
+
+SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::filesystem::path& robot_config)
+    : sim_(Simulation::LoadFile(world)), config_(LoadRobotConfig(robot_config)) {
+  kinematics_ = KinematicModelFromMujoco(sim_.model(), config_.root_body);
+  const KinematicModel& model = kinematics_.model;
+  const mjModel* m = sim_.model();
+
+  // Low-level joint controllers of the simulated robot.
+  MujocoRobotIoParams io_params;
+  for (const JointConfig& j : config_.joints) {
+    if (model.FindJoint(j.name) < 0)
+      throw std::invalid_argument(config_.source.string() + ": joints: '" + j.name + "' is not a joint of body '" +
+                                  config_.root_body + "' in " + world.string());
+    io_params.joints.push_back(j.name);
+    io_params.gains.push_back({j.kp, j.kd});
+  }
+  io_params.base_joints = config_.base_joints;
+  io_params.gripper_joint = config_.gripper_joint;
+  io_params.gripper_closed = config_.gripper_closed;
+  io_params.gripper_open = config_.gripper_open;
+  io_ = std::make_unique<MujocoRobotIo>(&sim_, io_params);
+
+  // Whole-body controller over the full model (base joints included).
+  WholeBodyParams wb;
+  wb.dt = sim_.timestep();
+  const int n = model.num_q();
+  wb.velocity_limit = Eigen::VectorXd::Constant(n, 1.0);
+  wb.acceleration_limit = Eigen::VectorXd::Constant(n, 10.0);
+  wb.driven.assign(n, 0);
+  for (const JointConfig& j : config_.joints) {
+    const int qi = model.QIndex(j.name);
+    wb.io_joint_q.push_back(qi);
+    wb.velocity_limit[qi] = std::min(j.velocity, model.joint(model.movable_joints()[qi]).limits.velocity);
+    wb.acceleration_limit[qi] = j.acceleration;
+    wb.driven[qi] = j.ik ? 1 : 0;
+  }
+  if (!config_.base_joints[0].empty()) {
+    for (int k = 0; k < 3; ++k) {
+      const int qi = model.QIndex(config_.base_joints[k]);
+      wb.base_q[k] = qi;
+      wb.velocity_limit[qi] = config_.base_velocity[k];
+      wb.acceleration_limit[qi] = config_.base_acceleration[k];
+      wb.driven[qi] = 1;
+    }
+  }
+  wb.bounds.position_margin = config_.position_margin;
+  wb.ik.damping = config_.ik_damping;
+  wb.ik.singular_threshold = config_.ik_singular_threshold;
+  controller_ = std::make_unique<WholeBodyController>(kinematics_.model, wb);
+
+  // Joints whose limits the run-time metrics watch.
+  for (const JointConfig& j : config_.joints) {
+    const int id = sim_.JointId(j.name);
+    limit_joint_.push_back(id);
+    limit_qpos_.push_back(m->jnt_qposadr[id]);
+    limit_dof_.push_back(m->jnt_dofadr[id]);
+    velocity_limit_.push_back(wb.velocity_limit[model.QIndex(j.name)]);
+  }
+  if (!config_.base_joints[0].empty()) {
+    for (int k = 0; k < 3; ++k) {
+      const int id = sim_.JointId(config_.base_joints[k]);
+      limit_joint_.push_back(id);
+      limit_qpos_.push_back(m->jnt_qposadr[id]);
+      limit_dof_.push_back(m->jnt_dofadr[id]);
+      velocity_limit_.push_back(config_.base_velocity[k]);
+    }
+  }
+  io_->Read(&state_);
+  command_ = io_->HoldCommand(state_);
+  controller_->Reset(state_);
+}
+
+LinkFrame SimulatedRobot::SiteFrame(const std::string& site) const {
+  const mjModel* m = sim_.model();
+  const int id = sim_.SiteId(site);
+  const char* body = mj_id2name(m, mjOBJ_BODY, m->site_bodyid[id]);
+  const int link = body ? kinematics_.model.FindLink(body) : -1;
+  if (link < 0)
+    throw std::invalid_argument(sim_.source().string() + ": site '" + site + "' is not on the robot '" +
+                                config_.root_body + "'");
+  LinkFrame frame;
+  frame.link = link;
+  frame.X_LP.translation = Eigen::Vector3d(m->site_pos[3 * id], m->site_pos[3 * id + 1], m->site_pos[3 * id + 2]);
+  const mjtNum* q = m->site_quat + 4 * id;
+  frame.X_LP.rotation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return frame;
+}
+
+RigidTransform SimulatedRobot::FramePoseNow(const LinkFrame& frame) const {
+  return FramePose(controller_->data(), frame.link, frame.X_LP);
+}
+
+void SimulatedRobot::SetJointPositions(const Eigen::VectorXd& q) {
+  io_->SetJointPositions(q);
+  io_->Read(&state_);
+  command_ = io_->HoldCommand(state_);
+  controller_->Reset(state_);
+}
+
+void SimulatedRobot::BeginCycle() {
+  io_->Read(&state_);
+  controller_->Update(state_);
+}
+
+IkResult SimulatedRobot::EndCycle() {
+  const IkResult result = controller_->Solve(&command_);
+  io_->Write(command_);
+  io_->ApplyControls();
+  sim_.Step();
+  return result;
+}
+
+void SimulatedRobot::StepHolding() {
+  io_->ApplyControls();
+  sim_.Step();
+}
+
+double SimulatedRobot::JointLimitViolation() const {
+  const mjModel* m = sim_.model();
+  const mjData* d = sim_.data();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < limit_joint_.size(); ++i) {
+    const int j = limit_joint_[i];
+    if (!m->jnt_limited[j]) continue;
+    const double q = d->qpos[limit_qpos_[i]];
+    worst = std::max({worst, q - m->jnt_range[2 * j + 1], m->jnt_range[2 * j] - q});
+  }
+  return worst;
+}
+
+double SimulatedRobot::JointVelocityRatio() const {
+  const mjData* d = sim_.data();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < limit_dof_.size(); ++i)
+    worst = std::max(worst, std::abs(d->qvel[limit_dof_[i]]) / velocity_limit_[i]);
+  return worst;
+}
+
+}  // namespace marionette
