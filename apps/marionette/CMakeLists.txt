@@ -18,3 +18,10 @@ if(MARIONETTE_WITH_KDL)
 endif()
 target_compile_definitions(marionette PRIVATE MARIONETTE_DEFAULT_DATA_DIR="${MARIONETTE_DATA_DIR}")
 install(TARGETS marionette RUNTIME DESTINATION bin)
+
+if(MARIONETTE_BUILD_TESTS)
+  # Runs the real binary: the command-line contract (JSON shapes, exit codes, error lines).
+  marionette_add_test(NAME cli_test SOURCES test/cli_test.cc LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
+  add_dependencies(cli_test marionette)
+endif()

@@ -83,9 +83,11 @@ json BenchKinematics(const std::filesystem::path& data_dir) {
   Eigen::VectorXd previous = Eigen::VectorXd::Zero(model.num_q());
   const Eigen::VectorXd posture = Eigen::VectorXd::Constant(model.num_q(), 0.05);
   const Eigen::VectorXd weights = Eigen::VectorXd::Ones(model.num_q());
+  const Eigen::VectorXd q_lower = model.LowerLimits(), q_upper = model.UpperLimits();
+  long saturated = 0;
   const Timing ik_step = TimeCalls([&] {
     ForwardKinematics(model, q, &data);
-    ComputeJointVelocityBounds(wb.params().bounds, model.LowerLimits(), model.UpperLimits(),
+    ComputeJointVelocityBounds(wb.params().bounds, q_lower, q_upper,
                                wb.params().velocity_limit, wb.params().acceleration_limit, q, previous, lower, upper);
     ik.ClearTasks();
     CartesianTask task;
@@ -99,10 +101,12 @@ json BenchKinematics(const std::filesystem::path& data_dir) {
     task.velocity << -0.1, 0.05, 0.03, 0.0, 0.2, 0.0;
     ik.AddTask(task);
     ik.SetPosture(posture, weights);
-    ik.Solve(data, lower, upper, qdot);
+    saturated += ik.Solve(data, lower, upper, qdot).saturated_joints;
+    previous = qdot;  // steady state: the acceleration bound is relative to the last solution
     sink = sink + qdot[3];
   }, 200, 20);
   out["ik_step"] = TimingJson(ik_step);
+  out["ik_step"]["mean_saturated_joints"] = static_cast<double>(saturated) / (ik_step.calls + 5 * 20);
   out["ik_step"]["tasks"] = "FK + bounds + 2 x 6-D end-effector tasks + posture, all " +
                             std::to_string(model.num_q()) + " joints";
 

@@ -4,7 +4,7 @@
 <mujoco model="reach_demo">
   <compiler autolimits="true" angle="radian"/>
   <!-- 1 kHz.  Semi-implicit Euler: with the PD torques computed outside, "implicit" gives no extra
-       stability margin (external damping stays explicit), and it costs ~2.3x per step here; the
+       stability margin (external damping stays explicit), and it costs 2-4x per step here; the
        internal velocity servos / joint damping are far inside Euler's limit (kv*dt/M < 0.3).
        Switching to integrator="implicit" is a drop-in change.  Elliptic friction cones +
        impratio for grasps that do not creep. -->

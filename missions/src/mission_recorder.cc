@@ -63,8 +63,17 @@ MissionRecorder::~MissionRecorder() = default;
 bool MissionRecorder::RowDue() const { return robot_->sim().time() + 1e-9 >= next_log_time_; }
 
 void MissionRecorder::AfterCycle(const std::vector<double>& extra) {
-  max_violation_ = std::max(max_violation_, robot_->JointLimitViolation());
-  max_velocity_ratio_ = std::max(max_velocity_ratio_, robot_->JointVelocityRatio());
+  std::string joint;
+  const double violation = robot_->JointLimitViolation(&joint);
+  if (violation > max_violation_) {
+    max_violation_ = violation;
+    max_violation_joint_ = joint;
+  }
+  const double ratio = robot_->JointVelocityRatio(&joint);
+  if (ratio > max_velocity_ratio_) {
+    max_velocity_ratio_ = ratio;
+    max_velocity_joint_ = joint;
+  }
   const double t = robot_->sim().time();
   if (RowDue()) {
     next_log_time_ += log_period_s_;
@@ -95,7 +104,9 @@ nlohmann::json MissionRecorder::CommonSummary(const std::string& mission, bool s
           {"wall_time_s", wall},
           {"real_time_factor", wall > 0 ? robot_->sim().time() / wall : 0.0},
           {"max_joint_limit_violation_rad", max_violation_},
+          {"max_joint_limit_violation_joint", max_violation_joint_},
           {"max_joint_velocity_ratio", max_velocity_ratio_},
+          {"max_joint_velocity_joint", max_velocity_joint_},
           {"nan_commands", io.rejected_non_finite},
           {"clamped_commands", io.clamped},
           {"mujoco_warnings", robot_->sim().WarningSummary()}};

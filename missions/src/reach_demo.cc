@@ -9,11 +9,14 @@
 //   2             base yaw facing the table
 //   posture       arms/torso/squat back to the "home" posture in the remaining null space
 // The base moves as part of the IK solution. Success: each target was touched — the simulated
-// tip site came within 1 cm of the target site — read from MuJoCo, not from the controller.
+// tip site came within 1 cm of the target site — read from MuJoCo, not from the controller —
+// and no robot part other than the gripper ever touched the table.
 
 #include "reach_demo.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "marionette/missions/mission_recorder.h"
@@ -76,6 +79,33 @@ Eigen::Vector3d SitePosition(const Simulation& sim, int site) {
   return Eigen::Map<const Eigen::Vector3d>(sim.data()->site_xpos + 3 * site);
 }
 
+// Counts contacts between the table and robot geoms other than the gripper's (touching the
+// table top with the tip is the task; any other robot contact with the table is a collision).
+class TableContactMonitor {
+ public:
+  explicit TableContactMonitor(Simulation& sim)
+      : sim_(sim), table_(sim.BodyId("table")), robot_root_(sim.BodyId("base_link")),
+        gripper_{sim.BodyId("dagana_base"), sim.BodyId("dagana_top_jaw")} {}
+  int Collisions() const {
+    const mjModel* m = sim_.model();
+    const mjData* d = sim_.data();
+    int count = 0;
+    for (int i = 0; i < d->ncon; ++i) {
+      const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
+      const int other = b1 == table_ ? b2 : (b2 == table_ ? b1 : -1);
+      if (other < 0 || m->body_rootid[other] != robot_root_) continue;
+      if (other == gripper_[0] || other == gripper_[1]) continue;
+      ++count;
+    }
+    return count;
+  }
+
+ private:
+  Simulation& sim_;
+  int table_, robot_root_;
+  std::array<int, 2> gripper_;
+};
+
 Eigen::Vector3d LimitNorm(const Eigen::Vector3d& v, double max_norm) {
   const double n = v.norm();
   return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
@@ -132,6 +162,8 @@ class ReachDemo final : public Mission {
     for (int qi : io_q) posture_weights[qi] = 1.0;
     std::vector<double> extra(11, 0.0);
     Eigen::Vector3d previous_tip = SitePosition(sim, tip_site);
+    const TableContactMonitor contacts(sim);
+    long collision_cycles = 0;
 
     while (current < waypoints.size() && sim.time() < kMaxSimTime) {
       robot.BeginCycle();
@@ -188,6 +220,7 @@ class ReachDemo final : public Mission {
       if (ik.status != IkStatus::kOk) ++saturated_cycles;
 
       // Judge from the simulator.
+      if (contacts.Collisions() > 0) ++collision_cycles;
       const Eigen::Vector3d p_tip = SitePosition(sim, tip_site);
       if (goal.touch) {
         const double d = (p_tip - SitePosition(sim, target_sites[goal.target])).norm();
@@ -210,13 +243,16 @@ class ReachDemo final : public Mission {
       if (recorder.RowDue()) {
         const double tip_speed = (p_tip - previous_tip).norm() / robot.dt();
         extra = {p_tip.x(), p_tip.y(), p_tip.z(), goal.p.x(), goal.p.y(), goal.p.z(), error.norm(), tip_speed,
-                 edge_distance, static_cast<double>(current), ik.status == IkStatus::kOk ? 0.0 : 1.0};
+                 edge_distance, static_cast<double>(current), static_cast<double>(ik.saturated_joints)};
+        if (std::getenv("MARIONETTE_DEBUG_IK") && ik.saturated_joints)
+          std::fprintf(stderr, "t=%.3f saturated=%d first=%s\n", sim.time(), ik.saturated_joints,
+                       model.joint(model.movable_joints()[ik.first_saturated_q]).name.c_str());
       }
       previous_tip = p_tip;
       recorder.AfterCycle(extra);
     }
 
-    bool success = current == waypoints.size();
+    bool success = current == waypoints.size() && collision_cycles == 0;
     nlohmann::json targets = nlohmann::json::array();
     for (int i = 0; i < kTargets; ++i) {
       const bool touched = best_distance[i] <= kTouchTolerance;
@@ -234,6 +270,9 @@ class ReachDemo final : public Mission {
     summary["min_base_edge_distance_m"] = min_edge_distance;
     summary["base_standoff_m"] = kBaseStandoff;
     summary["ik_saturated_cycles"] = saturated_cycles;
+    summary["robot_table_collision_cycles"] = collision_cycles;
+    summary["waypoints_reached"] = current;
+    summary["waypoints"] = waypoints.size();
     summary["table"] = {{"x", scene.table_position.x()}, {"y", scene.table_position.y()}, {"yaw", scene.table_yaw}};
 
     PlotSpec tip_plot;

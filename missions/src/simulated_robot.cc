@@ -50,6 +50,9 @@ SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::fi
     }
   }
   wb.bounds.position_margin = config_.position_margin;
+  // Metrics below judge against the full limits; the IK plans with headroom for tracking.
+  const Eigen::VectorXd full_velocity_limit = wb.velocity_limit;
+  wb.velocity_limit *= config_.velocity_fraction;
   wb.ik.damping = config_.ik_damping;
   wb.ik.singular_threshold = config_.ik_singular_threshold;
   controller_ = std::make_unique<WholeBodyController>(kinematics_.model, wb);
@@ -60,7 +63,7 @@ SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::fi
     limit_joint_.push_back(id);
     limit_qpos_.push_back(m->jnt_qposadr[id]);
     limit_dof_.push_back(m->jnt_dofadr[id]);
-    velocity_limit_.push_back(wb.velocity_limit[model.QIndex(j.name)]);
+    velocity_limit_.push_back(full_velocity_limit[model.QIndex(j.name)]);
   }
   if (!config_.base_joints[0].empty()) {
     for (int k = 0; k < 3; ++k) {
@@ -121,7 +124,7 @@ void SimulatedRobot::StepHolding() {
   sim_.Step();
 }
 
-double SimulatedRobot::JointLimitViolation() const {
+double SimulatedRobot::JointLimitViolation(std::string* worst_joint) const {
   const mjModel* m = sim_.model();
   const mjData* d = sim_.data();
   double worst = 0.0;
@@ -129,16 +132,26 @@ double SimulatedRobot::JointLimitViolation() const {
     const int j = limit_joint_[i];
     if (!m->jnt_limited[j]) continue;
     const double q = d->qpos[limit_qpos_[i]];
-    worst = std::max({worst, q - m->jnt_range[2 * j + 1], m->jnt_range[2 * j] - q});
+    const double violation = std::max(q - m->jnt_range[2 * j + 1], m->jnt_range[2 * j] - q);
+    if (violation > worst) {
+      worst = violation;
+      if (worst_joint) *worst_joint = mj_id2name(m, mjOBJ_JOINT, j);
+    }
   }
   return worst;
 }
 
-double SimulatedRobot::JointVelocityRatio() const {
+double SimulatedRobot::JointVelocityRatio(std::string* worst_joint) const {
+  const mjModel* m = sim_.model();
   const mjData* d = sim_.data();
   double worst = 0.0;
-  for (std::size_t i = 0; i < limit_dof_.size(); ++i)
-    worst = std::max(worst, std::abs(d->qvel[limit_dof_[i]]) / velocity_limit_[i]);
+  for (std::size_t i = 0; i < limit_dof_.size(); ++i) {
+    const double ratio = std::abs(d->qvel[limit_dof_[i]]) / velocity_limit_[i];
+    if (ratio > worst) {
+      worst = ratio;
+      if (worst_joint) *worst_joint = mj_id2name(m, mjOBJ_JOINT, limit_joint_[i]);
+    }
+  }
   return worst;
 }
 

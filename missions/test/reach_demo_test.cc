@@ -23,7 +23,8 @@ TEST_P(ReachDemoTest, TouchesAllFourPointsWithinLimits) {
   EXPECT_EQ(summary["targets_touched"].get<int>(), 4);
   for (const auto& target : summary["targets"]) EXPECT_LE(target["min_distance_m"].get<double>(), 0.01);
   EXPECT_LE(summary["max_joint_limit_violation_rad"].get<double>(), 0.0);
-  EXPECT_LE(summary["max_joint_velocity_ratio"].get<double>(), 1.05);
+  EXPECT_LE(summary["max_joint_velocity_ratio"].get<double>(), 1.0);
+  EXPECT_EQ(summary["robot_table_collision_cycles"].get<int>(), 0);
   EXPECT_EQ(summary["nan_commands"].get<int>(), 0);
   EXPECT_GE(summary["min_base_edge_distance_m"].get<double>(), 0.55);
   for (const char* file : {"summary.json", "timeseries.csv", "report.html"})

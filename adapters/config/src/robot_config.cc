@@ -122,6 +122,10 @@ class Reader {
       if (ik["damping"]) c.ik_damping = Number(ik["damping"], "ik.damping", true);
       if (ik["singular_threshold"]) c.ik_singular_threshold = Number(ik["singular_threshold"], "ik.singular_threshold", true);
       if (ik["position_margin"]) c.position_margin = Number(ik["position_margin"], "ik.position_margin", false);
+      if (ik["velocity_fraction"]) {
+        c.velocity_fraction = Number(ik["velocity_fraction"], "ik.velocity_fraction", true);
+        if (c.velocity_fraction > 1.0) Fail(ik["velocity_fraction"], "ik.velocity_fraction", "expected a value in (0, 1]");
+      }
     }
     return c;
   }

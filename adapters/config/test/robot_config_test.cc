@@ -52,7 +52,7 @@ TEST(RobotConfig, ErrorsNameFileLineAndField) {
   std::string bad = kGood;
   bad.replace(bad.find("velocity: 2.0"), 13, "velocity: -1");
   const std::string e1 = ErrorOf(bad);
-  EXPECT_NE(e1.find("marionette_bad.yaml:5: joints[0].velocity: is -1, expected a number > 0"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("marionette_bad.yaml:6: joints[0].velocity: is -1, expected a number > 0"), std::string::npos) << e1;
   bad = kGood;
   bad.replace(bad.find("home: [0.1, -0.2]"), 17, "home: [0.1]");
   EXPECT_NE(ErrorOf(bad).find("postures.home: expected a list of 2 numbers"), std::string::npos) << ErrorOf(bad);

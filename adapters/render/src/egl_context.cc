@@ -1,14 +1,14 @@
 #include "egl_context.h"
 
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+
 #include <cstdio>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
-
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#include <GL/gl.h>
 
 namespace marionette::internal {
 namespace {
@@ -55,15 +55,18 @@ std::vector<std::pair<std::string, EGLDisplay>> CandidateDisplays(std::string* e
     EGLDeviceEXT device = nullptr;
     EGLint num_devices = 0;
     if (query_devices != nullptr && query_devices(1, &device, &num_devices) && num_devices > 0) {
-      EGLDisplay device_display =
-          get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+      EGLDisplay device_display = get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
       if (device_display != EGL_NO_DISPLAY) displays.emplace_back("device", device_display);
     }
   } else {
     *errors += "  eglGetPlatformDisplayEXT is not available\n";
   }
   EGLDisplay default_display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-  if (default_display != EGL_NO_DISPLAY) displays.emplace_back("default", default_display);
+  if (default_display != EGL_NO_DISPLAY) {
+    displays.emplace_back("default", default_display);
+  } else {
+    *errors += "  default: " + EglErrorText("eglGetDisplay(EGL_DEFAULT_DISPLAY)") + "\n";
+  }
   return displays;
 }
 
@@ -79,15 +82,28 @@ EglContext::EglContext() {
       continue;
     }
     AcquireDisplay(display);
-    const EGLint config_attributes[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                        EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE,
-                                        8, EGL_COLOR_BUFFER_TYPE, EGL_RGB_BUFFER,
-                                        EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                        EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attributes[] = {EGL_RED_SIZE,
+                                        8,
+                                        EGL_GREEN_SIZE,
+                                        8,
+                                        EGL_BLUE_SIZE,
+                                        8,
+                                        EGL_ALPHA_SIZE,
+                                        8,
+                                        EGL_DEPTH_SIZE,
+                                        24,
+                                        EGL_STENCIL_SIZE,
+                                        8,
+                                        EGL_COLOR_BUFFER_TYPE,
+                                        EGL_RGB_BUFFER,
+                                        EGL_SURFACE_TYPE,
+                                        EGL_PBUFFER_BIT,
+                                        EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT,
+                                        EGL_NONE};
     EGLConfig config = nullptr;
     EGLint num_configs = 0;
-    if (!eglChooseConfig(display, config_attributes, &config, 1, &num_configs) ||
-        num_configs < 1) {
+    if (!eglChooseConfig(display, config_attributes, &config, 1, &num_configs) || num_configs < 1) {
       errors += "  " + name + ": " + EglErrorText("eglChooseConfig (RGBA8, depth 24, stencil 8)") +
                 ", " + std::to_string(num_configs) + " configs\n";
       ReleaseDisplay(display);

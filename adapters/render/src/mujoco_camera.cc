@@ -1,10 +1,11 @@
 #include "marionette/render/mujoco_camera.h"
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
-
-#include <mujoco/mujoco.h>
 
 namespace marionette {
 
@@ -21,7 +22,7 @@ CameraIntrinsics IntrinsicsOf(const mjModel* model, int camera_id, int width, in
   }
   const double fovy_deg =
       camera_id == kFreeCameraId ? model->vis.global.fovy : model->cam_fovy[camera_id];
-  const double f = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  const double f = 0.5 * height / std::tan(0.5 * fovy_deg * std::numbers::pi / 180.0);
   CameraIntrinsics intrinsics;
   intrinsics.width = width;
   intrinsics.height = height;
@@ -41,8 +42,8 @@ Eigen::Isometry3d OpticalPoseOf(const mjModel* model, const mjData* data, int ca
                                 " out of range; expected 0 .. " + std::to_string(model->ncam - 1));
   }
   // MuJoCo camera frame: x right, y up, looking along -z. Optical: flip y and z.
-  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WM(
-      data->cam_xmat + 9 * camera_id);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_WM(data->cam_xmat +
+                                                                            9 * camera_id);
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   X_WC.linear() = R_WM * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
   X_WC.translation() = Eigen::Map<const Eigen::Vector3d>(data->cam_xpos + 3 * camera_id);

@@ -1,11 +1,11 @@
 #include "marionette/render/offscreen_renderer.h"
 
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
-
-#include <mujoco/mujoco.h>
 
 #include "egl_context.h"
 #include "marionette/render/mujoco_camera.h"
@@ -99,7 +99,11 @@ struct OffscreenRenderer::Impl {
   }
 
   ~Impl() {
-    egl.MakeCurrent();
+    try {
+      egl.MakeCurrent();
+    } catch (const std::runtime_error&) {
+      // Freeing needs the context current; without it the GL objects go with the context.
+    }
     mjr_freeContext(&context);
     mjv_freeScene(&scene);
   }
@@ -121,8 +125,7 @@ struct OffscreenRenderer::Impl {
     egl.MakeCurrent();
 
     // Abstract scene from the model state, then the overlays on top.
-    mjv_updateScene(model, const_cast<mjData*>(data), &option, nullptr, camera, mjCAT_ALL,
-                    &scene);
+    mjv_updateScene(model, const_cast<mjData*>(data), &option, nullptr, camera, mjCAT_ALL, &scene);
     if (with_overlays) {
       for (const OverlayArrow& arrow : arrows) AppendArrowGeom(arrow, &scene);
       if (overlay_callback) overlay_callback(&scene);
@@ -163,7 +166,8 @@ struct OffscreenRenderer::Impl {
       const double k = 1.0 - near / far;
       out->depth_m.resize(static_cast<std::size_t>(width) * height);
       for (int v = 0; v < height; ++v) {
-        const float* src = depth_bottom_up.data() + static_cast<std::size_t>(width) * (height - 1 - v);
+        const float* src =
+            depth_bottom_up.data() + static_cast<std::size_t>(width) * (height - 1 - v);
         float* dst = out->depth_m.data() + static_cast<std::size_t>(width) * v;
         for (int u = 0; u < width; ++u) {
           const double z = src[u];
@@ -174,35 +178,41 @@ struct OffscreenRenderer::Impl {
       out->depth_m.clear();
     }
 
-    // Camera: the pose MuJoCo rendered from (mean of the two stereo eyes), in optical axes.
-    mjtNum head[3], forward[3], up[3];
-    mjv_cameraInModel(head, forward, up, &scene);
-    const Eigen::Vector3d z_axis = Eigen::Vector3d(forward[0], forward[1], forward[2]).normalized();
-    const Eigen::Vector3d x_axis = z_axis.cross(Eigen::Vector3d(up[0], up[1], up[2])).normalized();
-    out->X_WC = Eigen::Isometry3d::Identity();
-    out->X_WC.linear().col(0) = x_axis;
-    out->X_WC.linear().col(1) = z_axis.cross(x_axis);
-    out->X_WC.linear().col(2) = z_axis;
-    out->X_WC.translation() = Eigen::Vector3d(head[0], head[1], head[2]);
+    // Camera pose in optical axes: a model camera's from mjData (double precision); the free
+    // camera's from the scene (mean of the two stereo eyes, as MuJoCo renders mono).
+    if (camera_id != kFreeCameraId) {
+      out->X_WC = OpticalPoseOf(model, data, camera_id);
+    } else {
+      mjtNum head[3], forward[3], up[3];
+      mjv_cameraInModel(head, forward, up, &scene);
+      const Eigen::Vector3d z_axis =
+          Eigen::Vector3d(forward[0], forward[1], forward[2]).normalized();
+      const Eigen::Vector3d x_axis =
+          z_axis.cross(Eigen::Vector3d(up[0], up[1], up[2])).normalized();
+      out->X_WC = Eigen::Isometry3d::Identity();
+      out->X_WC.linear().col(0) = x_axis;
+      out->X_WC.linear().col(1) = z_axis.cross(x_axis);
+      out->X_WC.linear().col(2) = z_axis;
+      out->X_WC.translation() = Eigen::Vector3d(head[0], head[1], head[2]);
+    }
     out->intrinsics = IntrinsicsOf(model, camera_id, width, height);
     out->stamp_s = data->time;
   }
 };
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, const OffscreenRendererOptions& options) {
+OffscreenRenderer::OffscreenRenderer(const mjModel* model,
+                                     const OffscreenRendererOptions& options) {
   if (model == nullptr) throw std::invalid_argument("OffscreenRenderer: model is null");
   if (options.buffer_width < 0 || options.buffer_height < 0 || options.buffer_width > 16384 ||
       options.buffer_height > 16384) {
-    throw std::invalid_argument("OffscreenRenderer: buffer size " +
-                                std::to_string(options.buffer_width) + "x" +
-                                std::to_string(options.buffer_height) +
-                                " out of range; expected 0 (model's) .. 16384");
+    throw std::invalid_argument(
+        "OffscreenRenderer: buffer size " + std::to_string(options.buffer_width) + "x" +
+        std::to_string(options.buffer_height) + " out of range; expected 0 (model's) .. 16384");
   }
   if (options.max_geoms < model->ngeom) {
     throw std::invalid_argument("OffscreenRenderer: max_geoms " +
-                                std::to_string(options.max_geoms) +
-                                " is less than the model's " + std::to_string(model->ngeom) +
-                                " geoms");
+                                std::to_string(options.max_geoms) + " is less than the model's " +
+                                std::to_string(model->ngeom) + " geoms");
   }
   impl_ = std::make_unique<Impl>(model, options);
 }

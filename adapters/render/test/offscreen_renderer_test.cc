@@ -3,17 +3,18 @@
 
 #include "marionette/render/offscreen_renderer.h"
 
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 
 #include "marionette/render/mujoco_camera.h"
 
@@ -130,35 +131,51 @@ bool IsGreen(int r, int g, int b) { return g > r + 80 && g > b + 80; }
 bool IsBlue(int r, int g, int b) { return b > r + 80 && b > g + 80; }
 bool IsMagenta(int r, int g, int b) { return r > g + 80 && b > g + 80; }
 
+// One model, state and renderer for the suite (making a GL context takes ~0.2 s); each test
+// starts without overlays and fails on any MuJoCo warning.
 class OffscreenRendererTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    mujoco_warnings.clear();
-    mju_user_warning = RecordWarning;
-    model_ = LoadModelFromString(kSceneXml);
-    ASSERT_TRUE(model_);
-    data_.reset(mj_makeData(model_.get()));
-    mj_forward(model_.get(), data_.get());
+  static void SetUpTestSuite() {
+    model_ = LoadModelFromString(kSceneXml).release();
+    if (model_ == nullptr) return;
+    data_ = mj_makeData(model_);
+    mj_forward(model_, data_);
     try {
-      renderer_ = std::make_unique<OffscreenRenderer>(model_.get());
+      renderer_ = new OffscreenRenderer(model_);
     } catch (const std::runtime_error& e) {
-      GTEST_SKIP() << "no headless OpenGL here: " << e.what();
+      skip_reason_ = e.what();
     }
   }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+    if (data_ != nullptr) mj_deleteData(data_);
+    if (model_ != nullptr) mj_deleteModel(model_);
+    data_ = nullptr;
+    model_ = nullptr;
+  }
+  void SetUp() override {
+    ASSERT_NE(model_, nullptr);
+    if (renderer_ == nullptr) GTEST_SKIP() << "no headless OpenGL here: " << skip_reason_;
+    renderer_->ClearOverlays();
+    mujoco_warnings.clear();
+    mju_user_warning = RecordWarning;
+  }
   void TearDown() override {
-    renderer_.reset();
     mju_user_warning = nullptr;
-    for (const std::string& warning : mujoco_warnings) ADD_FAILURE() << "MuJoCo warning: " << warning;
+    for (const std::string& warning : mujoco_warnings)
+      ADD_FAILURE() << "MuJoCo warning: " << warning;
   }
 
-  ModelPtr model_;
-  DataPtr data_;
-  std::unique_ptr<OffscreenRenderer> renderer_;
+  static inline mjModel* model_ = nullptr;
+  static inline mjData* data_ = nullptr;
+  static inline OffscreenRenderer* renderer_ = nullptr;
+  static inline std::string skip_reason_;
 };
 
 TEST_F(OffscreenRendererTest, DepthAtImageCentreIsDistanceToFloor) {
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), "down", 640, 480, true, &frame);
+  renderer_->RenderCamera(data_, "down", 640, 480, true, &frame);
   ASSERT_EQ(frame.depth_m.size(), 640u * 480u);
   EXPECT_NEAR(frame.Depth(320, 240), 1.0, 1e-3);
   EXPECT_NEAR(frame.Depth(319, 239), 1.0, 1e-3);
@@ -167,7 +184,7 @@ TEST_F(OffscreenRendererTest, DepthAtImageCentreIsDistanceToFloor) {
 TEST_F(OffscreenRendererTest, DepthIsAlongOpticalAxisNotAlongRay) {
   // At the image edge the ray to the floor is ~1.2 m long, its z component still 1 m.
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), "down", 640, 480, true, &frame);
+  renderer_->RenderCamera(data_, "down", 640, 480, true, &frame);
   EXPECT_NEAR(frame.Depth(5, 240), 1.0, 1e-3);
   EXPECT_NEAR(frame.Depth(630, 470), 1.0, 1e-3);
 }
@@ -175,15 +192,16 @@ TEST_F(OffscreenRendererTest, DepthIsAlongOpticalAxisNotAlongRay) {
 TEST_F(OffscreenRendererTest, DepthOfBoxTopMatchesGeometry) {
   // The red box's top face is 0.1 m above the floor, seen 0.9 m away.
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), "down", 640, 480, true, &frame);
+  renderer_->RenderCamera(data_, "down", 640, 480, true, &frame);
   const Eigen::Vector2d uv = ProjectToPixel(frame.intrinsics, Eigen::Vector3d(-0.3, 0.0, 0.9));
-  EXPECT_NEAR(frame.Depth(static_cast<int>(std::round(uv.x())), static_cast<int>(std::round(uv.y()))),
-              0.9, 1e-3);
+  EXPECT_NEAR(
+      frame.Depth(static_cast<int>(std::round(uv.x())), static_cast<int>(std::round(uv.y()))), 0.9,
+      1e-3);
 }
 
 TEST_F(OffscreenRendererTest, DepthIsZeroWhereNothingIsHit) {
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), "sky", 320, 240, true, &frame);
+  renderer_->RenderCamera(data_, "sky", 320, 240, true, &frame);
   for (float d : frame.depth_m) ASSERT_EQ(d, 0.0f);
 }
 
@@ -237,7 +255,7 @@ TEST_F(OffscreenRendererTest, MultisampledDepthIsSampledBelowPixelCentre) {
 
 TEST_F(OffscreenRendererTest, ImageIsRightSideUp) {
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), "down", 640, 480, false, &frame);
+  renderer_->RenderCamera(data_, "down", 640, 480, false, &frame);
   EXPECT_TRUE(frame.depth_m.empty());
   int red_count = 0, green_count = 0;
   const Eigen::Vector2d red = Centroid(frame, IsRed, &red_count);
@@ -257,7 +275,7 @@ TEST_F(OffscreenRendererTest, IntrinsicsAndPoseProjectPointWhereItsColourAppears
       SCOPED_TRACE(std::string(camera) + " " + std::to_string(width) + "x" +
                    std::to_string(height));
       RgbdFrame frame;
-      renderer_->RenderCamera(data_.get(), camera, width, height, true, &frame);
+      renderer_->RenderCamera(data_, camera, width, height, true, &frame);
       const Eigen::Vector3d p_W(0.2, 0.15, 0.3);  // blue ball centre
       const Eigen::Vector3d p_C = frame.X_WC.inverse() * p_W;
       const Eigen::Vector2d expected = ProjectToPixel(frame.intrinsics, p_C);
@@ -277,31 +295,31 @@ TEST_F(OffscreenRendererTest, IntrinsicsAndPoseProjectPointWhereItsColourAppears
 TEST_F(OffscreenRendererTest, PoseMatchesModelCameraPose) {
   const int id = renderer_->CameraId("tilted");
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), id, 64, 48, false, &frame);
-  const Eigen::Isometry3d X_WC = OpticalPoseOf(model_.get(), data_.get(), id);
-  EXPECT_TRUE(frame.X_WC.isApprox(X_WC, 1e-6)) << frame.X_WC.matrix() << "\n" << X_WC.matrix();
+  renderer_->RenderCamera(data_, id, 64, 48, false, &frame);
+  const Eigen::Isometry3d X_WC = OpticalPoseOf(model_, data_, id);
+  EXPECT_TRUE(frame.X_WC.isApprox(X_WC, 1e-12)) << frame.X_WC.matrix() << "\n" << X_WC.matrix();
   // Optical z looks towards the origin from (1, -1, 1).
   EXPECT_TRUE(X_WC.linear().col(2).isApprox(Eigen::Vector3d(-1, 1, -1).normalized(), 1e-6));
   EXPECT_DOUBLE_EQ(frame.stamp_s, data_->time);
 }
 
 TEST_F(OffscreenRendererTest, IntrinsicsFollowVerticalFieldOfView) {
-  const CameraIntrinsics intrinsics = IntrinsicsOf(model_.get(), renderer_->CameraId("down"), 640, 480);
-  EXPECT_NEAR(intrinsics.fy, 240.0 / std::tan(M_PI / 6.0), 1e-9);
+  const CameraIntrinsics intrinsics = IntrinsicsOf(model_, renderer_->CameraId("down"), 640, 480);
+  EXPECT_NEAR(intrinsics.fy, 240.0 / std::tan(std::numbers::pi / 6.0), 1e-9);
   EXPECT_DOUBLE_EQ(intrinsics.fx, intrinsics.fy);
   EXPECT_DOUBLE_EQ(intrinsics.cx, 319.5);
   EXPECT_DOUBLE_EQ(intrinsics.cy, 239.5);
   const Eigen::Vector3d p_C = BackProjectPixel(intrinsics, 100.0, 50.0, 2.0);
   EXPECT_TRUE(ProjectToPixel(intrinsics, p_C).isApprox(Eigen::Vector2d(100.0, 50.0)));
-  EXPECT_THROW(IntrinsicsOf(model_.get(), 3, 640, 480), std::invalid_argument);
+  EXPECT_THROW(IntrinsicsOf(model_, 3, 640, 480), std::invalid_argument);
 }
 
 TEST_F(OffscreenRendererTest, RendersBufferSizedImages) {
   RgbdFrame frame;
-  renderer_->RenderCamera(data_.get(), "down", 640, 480, true, &frame);
+  renderer_->RenderCamera(data_, "down", 640, 480, true, &frame);
   EXPECT_EQ(frame.width(), 640);
   EXPECT_EQ(frame.rgb.size(), 640u * 480u * 3u);
-  renderer_->RenderCamera(data_.get(), "down", 1280, 720, true, &frame);
+  renderer_->RenderCamera(data_, "down", 1280, 720, true, &frame);
   EXPECT_EQ(frame.height(), 720);
   EXPECT_EQ(frame.depth_m.size(), 1280u * 720u);
   EXPECT_NEAR(frame.Depth(640, 360), 1.0, 1e-3);
@@ -310,7 +328,7 @@ TEST_F(OffscreenRendererTest, RendersBufferSizedImages) {
 TEST_F(OffscreenRendererTest, RejectsImageLargerThanBuffer) {
   RgbdFrame frame;
   try {
-    renderer_->RenderCamera(data_.get(), "down", 1920, 1080, false, &frame);
+    renderer_->RenderCamera(data_, "down", 1920, 1080, false, &frame);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_TRUE(Contains(e.what(), "1920x1080"));
@@ -345,7 +363,7 @@ TEST_F(OffscreenRendererTest, OptionsEnlargeTheModelsDefaultBuffer) {
 TEST_F(OffscreenRendererTest, UnknownCameraErrorListsCameras) {
   RgbdFrame frame;
   try {
-    renderer_->RenderCamera(data_.get(), "nope", 64, 48, false, &frame);
+    renderer_->RenderCamera(data_, "nope", 64, 48, false, &frame);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_TRUE(Contains(e.what(), "'nope'"));
@@ -357,7 +375,7 @@ TEST_F(OffscreenRendererTest, FreeViewDrawsOverlayArrowsCameraImagesDoNot) {
   const FreeViewpoint view{Eigen::Vector3d(0, 0, 0.2), 2.0, 90.0, -30.0};
   RgbdFrame frame;
   int count = 0;
-  renderer_->RenderFreeView(data_.get(), view, 640, 480, false, &frame);
+  renderer_->RenderFreeView(data_, view, 640, 480, false, &frame);
   Centroid(frame, IsMagenta, &count);
   EXPECT_EQ(count, 0);
 
@@ -372,7 +390,7 @@ TEST_F(OffscreenRendererTest, FreeViewDrawsOverlayArrowsCameraImagesDoNot) {
     ++callback_calls;
     EXPECT_GT(scene->ngeom, 0);
   });
-  renderer_->RenderFreeView(data_.get(), view, 640, 480, true, &frame);
+  renderer_->RenderFreeView(data_, view, 640, 480, true, &frame);
   const Eigen::Vector2d arrow_centre = Centroid(frame, IsMagenta, &count);
   EXPECT_GT(count, 200);
   EXPECT_EQ(callback_calls, 1);
@@ -394,13 +412,13 @@ TEST_F(OffscreenRendererTest, FreeViewDrawsOverlayArrowsCameraImagesDoNot) {
   EXPECT_NEAR(bottom_row, ProjectToPixel(frame.intrinsics, X_CW * arrow.from_W).y(), 3.0);
   EXPECT_NEAR(arrow_centre.x(), ProjectToPixel(frame.intrinsics, X_CW * arrow.to_W).x(), 2.0);
 
-  renderer_->RenderCamera(data_.get(), "down", 640, 480, false, &frame);
+  renderer_->RenderCamera(data_, "down", 640, 480, false, &frame);
   Centroid(frame, IsMagenta, &count);
   EXPECT_EQ(count, 0);
   EXPECT_EQ(callback_calls, 1);
 
   renderer_->ClearOverlays();
-  renderer_->RenderFreeView(data_.get(), view, 640, 480, false, &frame);
+  renderer_->RenderFreeView(data_, view, 640, 480, false, &frame);
   Centroid(frame, IsMagenta, &count);
   EXPECT_EQ(count, 0);
 }
@@ -410,19 +428,21 @@ TEST_F(OffscreenRendererTest, ReportsFrameTime) {
   for (int multisamples : {4, 0}) {
     OffscreenRendererOptions options;
     options.multisamples = multisamples;
-    OffscreenRenderer renderer(model_.get(), options);
+    OffscreenRenderer renderer(model_, options);
     for (const auto& [width, height] : {std::pair{640, 480}, {1280, 720}}) {
       for (bool pretty : {false, true}) {
         renderer.SetShadows(pretty);
         renderer.SetReflections(pretty);
-        renderer.RenderCamera(data_.get(), "tilted", width, height, true, &frame);  // warm up
-        constexpr int kFrames = 20;
+        renderer.RenderCamera(data_, "tilted", width, height, true, &frame);  // warm up
+        constexpr int kFrames = 10;
         const auto start = std::chrono::steady_clock::now();
         for (int i = 0; i < kFrames; ++i) {
-          renderer.RenderCamera(data_.get(), "tilted", width, height, true, &frame);
+          renderer.RenderCamera(data_, "tilted", width, height, true, &frame);
         }
-        const double ms = std::chrono::duration<double, std::milli>(
-                              std::chrono::steady_clock::now() - start).count() / kFrames;
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count() /
+            kFrames;
         std::printf("[ timing ] %4dx%-4d RGB+depth, %d samples, shadows+reflections %s: %5.1f ms\n",
                     width, height, multisamples, pretty ? "on " : "off", ms);
       }

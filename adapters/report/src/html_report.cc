@@ -19,23 +19,25 @@ using Json = nlohmann::ordered_json;  // keeps the summary's key order
 constexpr char kStyle[] = R"(
 :root { --ink: #1d2330; --muted: #5b6475; --line: #dde1e8; --accent: #2b6cb0; }
 * { box-sizing: border-box; }
-body { margin: 0; font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans",
-       sans-serif; color: var(--ink); background: #f5f6f8; }
+body { margin: 0; font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto,
+       "DejaVu Sans", sans-serif; color: var(--ink); background: #f5f6f8; }
 main { max-width: 1040px; margin: 0 auto; padding: 28px 24px 48px; }
 h1 { font-size: 26px; margin: 0 0 4px; }
-h2 { font-size: 18px; margin: 32px 0 10px; padding-bottom: 4px; border-bottom: 1px solid var(--line); }
+h2 { font-size: 18px; margin: 32px 0 10px; padding-bottom: 4px;
+     border-bottom: 1px solid var(--line); }
 p.description { color: var(--muted); margin: 4px 0 0; white-space: pre-wrap; }
-section.card { background: #fff; border: 1px solid var(--line); border-radius: 8px; padding: 16px 20px;
-               margin-top: 16px; }
+section.card { background: #fff; border: 1px solid var(--line); border-radius: 8px;
+               padding: 16px 20px; margin-top: 16px; }
 table { border-collapse: collapse; width: 100%; font-variant-numeric: tabular-nums; }
-th, td { text-align: left; padding: 6px 10px; border-bottom: 1px solid var(--line); vertical-align: top; }
-th { width: 34%; font-weight: 600; color: var(--muted); font-family: ui-monospace, "DejaVu Sans Mono", monospace;
-     font-size: 13px; }
-td { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 13px; word-break: break-word; }
+th, td { text-align: left; padding: 6px 10px; border-bottom: 1px solid var(--line);
+         vertical-align: top; font-family: ui-monospace, "DejaVu Sans Mono", monospace;
+         font-size: 13px; }
+th { width: 34%; font-weight: 600; color: var(--muted); }
+td { word-break: break-word; }
 tr:last-child th, tr:last-child td { border-bottom: none; }
 figure { margin: 0 0 20px; }
-figure img { display: block; max-width: 100%; height: auto; border: 1px solid var(--line); border-radius: 4px;
-             background: #fff; }
+figure img { display: block; max-width: 100%; height: auto; border: 1px solid var(--line);
+             border-radius: 4px; background: #fff; }
 figcaption { color: var(--muted); font-size: 13px; margin-top: 6px; }
 video { display: block; max-width: 100%; border-radius: 4px; background: #000; }
 ul.files { margin: 0; padding-left: 20px; }
@@ -132,12 +134,23 @@ std::string EscapeHtml(const std::string& text) {
   escaped.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&#39;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&#39;";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -212,9 +225,8 @@ std::filesystem::path WriteHtmlReport(const std::filesystem::path& dir,
       if (error) {
         html << "<li class=\"missing\">missing: " << EscapeHtml(file.string()) << "</li>\n";
       } else {
-        html << "<li><a href=\"" << Href(dir, file) << "\">"
-             << EscapeHtml(file.filename().string()) << "</a> <span class=\"size\">"
-             << HumanSize(size) << "</span></li>\n";
+        html << "<li><a href=\"" << Href(dir, file) << "\">" << EscapeHtml(file.filename().string())
+             << "</a> <span class=\"size\">" << HumanSize(size) << "</span></li>\n";
       }
     }
     html << "</ul>\n</section>\n";

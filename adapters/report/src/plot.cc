@@ -14,9 +14,9 @@
 namespace marionette {
 namespace {
 
-constexpr std::array<const char*, 10> kSeriesPalette = {
-    "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-    "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+constexpr std::array<const char*, 10> kSeriesPalette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                                        "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                                                        "#bcbd22", "#17becf"};
 constexpr std::array<const char*, 6> kIntervalPalette = {"#e6ab02", "#1b9e77", "#7570b3",
                                                          "#e7298a", "#66a61e", "#d95f02"};
 
@@ -75,9 +75,8 @@ struct CsvColumns {
     std::size_t begin = 0;
     while (true) {
       const std::size_t comma = header.find(',', begin);
-      columns.names.push_back(header.substr(begin, comma == std::string::npos
-                                                       ? std::string::npos
-                                                       : comma - begin));
+      columns.names.push_back(
+          header.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
       if (comma == std::string::npos) break;
       begin = comma + 1;
     }
@@ -137,9 +136,9 @@ std::string PanelScript(const CsvColumns& columns, const PlotSpec& spec, bool sh
   for (const ShadedInterval& interval : spec.intervals) {
     if (!std::isfinite(interval.begin) || !std::isfinite(interval.end) ||
         interval.end < interval.begin) {
-      throw std::invalid_argument("plot '" + spec.title + "': interval '" + interval.label +
-                                  "' [" + FormatNumber(interval.begin) + ", " +
-                                  FormatNumber(interval.end) + "] must be finite with end >= begin");
+      throw std::invalid_argument("plot '" + spec.title + "': interval '" + interval.label + "' [" +
+                                  FormatNumber(interval.begin) + ", " + FormatNumber(interval.end) +
+                                  "] must be finite with end >= begin");
     }
     std::string colour;
     if (!interval.colour.empty()) {
@@ -185,8 +184,8 @@ std::string PanelScript(const CsvColumns& columns, const PlotSpec& spec, bool sh
 std::string Preamble(const std::filesystem::path& png, int width, int height,
                      std::size_t legend_width) {
   std::string script;
-  script += "set terminal pngcairo size " + std::to_string(width) + "," +
-            std::to_string(height) + " noenhanced font 'Sans,11' linewidth 1\n";
+  script += "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+            " noenhanced font 'Sans,11' linewidth 1\n";
   script += "set output " + GnuplotString(png.string()) + "\n";
   script += "set datafile separator ','\n";
   script += "set grid xtics ytics lc rgb '#d0d0d0' lw 1 dt solid\n";
@@ -212,9 +211,8 @@ void RunGnuplot(const std::string& script, const std::filesystem::path& png) {
   std::error_code error;
   const auto size = std::filesystem::file_size(png, error);
   if (result.exit_code != 0 || error || size == 0) {
-    throw std::runtime_error("plot: gnuplot failed (exit code " +
-                             std::to_string(result.exit_code) + ") drawing " + png.string() +
-                             ":\n" + result.output);
+    throw std::runtime_error("plot: gnuplot failed (exit code " + std::to_string(result.exit_code) +
+                             ") drawing " + png.string() + ":\n" + result.output);
   }
 }
 
@@ -240,7 +238,8 @@ void WriteMultiPlotPng(const std::filesystem::path& csv, const std::vector<PlotS
                        const std::filesystem::path& png, int width, int panel_height,
                        const std::string& figure_title) {
   if (panels.empty()) throw std::invalid_argument("plot: no panels for " + png.string());
-  const int height = panel_height * static_cast<int>(panels.size()) + (figure_title.empty() ? 0 : 30);
+  const int height =
+      panel_height * static_cast<int>(panels.size()) + (figure_title.empty() ? 0 : 30);
   CheckSize(width, height);
   const CsvColumns columns = CsvColumns::Read(csv);
   std::size_t legend_width = 0;

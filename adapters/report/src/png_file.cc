@@ -32,8 +32,7 @@ void CheckImage(const std::filesystem::path& path, int width, int height, int ch
       channels > 4 || data == nullptr) {
     throw std::invalid_argument("WritePng " + path.string() + ": bad image " +
                                 std::to_string(width) + "x" + std::to_string(height) + "x" +
-                                std::to_string(channels) +
-                                (data == nullptr ? " (no data)" : "") +
+                                std::to_string(channels) + (data == nullptr ? " (no data)" : "") +
                                 "; expected 1..65535 pixels a side, 1..4 channels");
   }
   if (path.has_parent_path()) {
@@ -62,8 +61,8 @@ void AppendBigEndian32(std::vector<std::uint8_t>* out, std::uint32_t value) {
   for (int shift = 24; shift >= 0; shift -= 8) out->push_back((value >> shift) & 0xFF);
 }
 
-void AppendChunk(std::vector<std::uint8_t>* png, const char type[4],
-                 const std::uint8_t* data, std::size_t size) {
+void AppendChunk(std::vector<std::uint8_t>* png, const char type[4], const std::uint8_t* data,
+                 std::size_t size) {
   AppendBigEndian32(png, static_cast<std::uint32_t>(size));
   const std::size_t type_start = png->size();
   png->insert(png->end(), type, type + 4);
@@ -93,7 +92,8 @@ void Write16BitGreyPng(const std::filesystem::path& path, int width, int height,
   int compressed_size = 0;
   unsigned char* compressed =
       stbi_zlib_compress(filtered.data(), static_cast<int>(filtered.size()), &compressed_size, 8);
-  if (compressed == nullptr) throw std::runtime_error("WriteDepthPng " + path.string() + ": zlib failed");
+  if (compressed == nullptr)
+    throw std::runtime_error("WriteDepthPng " + path.string() + ": zlib failed");
 
   std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   std::vector<std::uint8_t> header;
@@ -145,9 +145,8 @@ void WritePng(const std::filesystem::path& path, int width, int height, int chan
   }
 }
 
-void WriteDepthPng(const std::filesystem::path& path, int width, int height,
-                   const float* depth_m, DepthPngEncoding encoding, float min_depth_m,
-                   float max_depth_m) {
+void WriteDepthPng(const std::filesystem::path& path, int width, int height, const float* depth_m,
+                   DepthPngEncoding encoding, float min_depth_m, float max_depth_m) {
   CheckImage(path, width, height, 1, depth_m);
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
   if (encoding == DepthPngEncoding::kMillimetres16) {

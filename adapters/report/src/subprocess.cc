@@ -1,17 +1,17 @@
 #include "subprocess.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 extern char** environ;
 
@@ -79,11 +79,24 @@ PipedProcess::PipedProcess(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_adddup2(&actions, output_fd_, STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, output_fd_, STDERR_FILENO);
   std::vector<char*> child_argv;
-  for (const std::string& argument : argv) child_argv.push_back(const_cast<char*>(argument.c_str()));
+  for (const std::string& argument : argv)
+    child_argv.push_back(const_cast<char*>(argument.c_str()));
   child_argv.push_back(nullptr);
+  // The child starts with no signals blocked and SIGPIPE at its default, whatever this
+  // thread has set.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t no_signals, pipe_signal;
+  sigemptyset(&no_signals);
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  posix_spawnattr_setsigmask(&attributes, &no_signals);
+  posix_spawnattr_setsigdefault(&attributes, &pipe_signal);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
   const int spawn_error =
-      ::posix_spawn(&pid, program.c_str(), &actions, nullptr, child_argv.data(), environ);
+      ::posix_spawn(&pid, program.c_str(), &actions, &attributes, child_argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   ::close(stdin_pipe[0]);
   if (spawn_error != 0) {
@@ -147,14 +160,15 @@ ProcessResult PipedProcess::Finish() {
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status)
+  result.exit_code = WIFEXITED(status)     ? WEXITSTATUS(status)
                      : WIFSIGNALED(status) ? 128 + WTERMSIG(status)
                                            : -1;
   // Read back everything the child wrote.
   ::lseek(output_fd_, 0, SEEK_SET);
   char buffer[4096];
   ssize_t count;
-  while ((count = ::read(output_fd_, buffer, sizeof(buffer))) > 0 || (count < 0 && errno == EINTR)) {
+  while ((count = ::read(output_fd_, buffer, sizeof(buffer))) > 0 ||
+         (count < 0 && errno == EINTR)) {
     if (count > 0) result.output.append(buffer, static_cast<std::size_t>(count));
   }
   ::close(output_fd_);

@@ -24,8 +24,8 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = line.find(',', begin);
-    fields.push_back(line.substr(begin, comma == std::string::npos ? std::string::npos
-                                                                   : comma - begin));
+    fields.push_back(
+        line.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
@@ -58,8 +58,8 @@ TimeSeriesLog::TimeSeriesLog(std::vector<std::string> column_names, std::size_t 
 void TimeSeriesLog::Append(std::span<const double> row) {
   if (row.size() != column_names_.size()) {
     throw std::invalid_argument("TimeSeriesLog::Append: row has " + std::to_string(row.size()) +
-                                " values, expected " + std::to_string(column_names_.size()) +
-                                " (" + JoinQuoted(column_names_) + ")");
+                                " values, expected " + std::to_string(column_names_.size()) + " (" +
+                                JoinQuoted(column_names_) + ")");
   }
   values_.insert(values_.end(), row.begin(), row.end());
 }
@@ -157,9 +157,9 @@ TimeSeriesLog TimeSeriesLog::ReadCsv(const std::filesystem::path& path) {
       char* end = nullptr;
       row[c] = std::strtod(fields[c].c_str(), &end);
       if (fields[c].empty() || *end != '\0') {
-        throw std::runtime_error(path.string() + ":" + std::to_string(line_number) +
-                                 ": column " + Quoted(log.column_names()[c]) + ": " +
-                                 Quoted(fields[c]) + " is not a number");
+        throw std::runtime_error(path.string() + ":" + std::to_string(line_number) + ": column " +
+                                 Quoted(log.column_names()[c]) + ": " + Quoted(fields[c]) +
+                                 " is not a number");
       }
     }
     log.Append(row);

@@ -40,15 +40,19 @@ VideoWriter::VideoWriter(const std::filesystem::path& mp4, int width, int height
   }
   char rate[32];
   std::snprintf(rate, sizeof(rate), "%.6g", frames_per_second);
-  std::vector<std::string> argv = {"ffmpeg", "-y", "-loglevel", "error",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24",
-                                   "-s", std::to_string(width) + "x" + std::to_string(height),
-                                   "-r", rate, "-i", "-"};
+  std::vector<std::string> argv = {
+      "ffmpeg",    "-y",
+      "-loglevel", "error",
+      "-f",        "rawvideo",
+      "-pix_fmt",  "rgb24",
+      "-s",        std::to_string(width) + "x" + std::to_string(height),
+      "-r",        rate,
+      "-i",        "-"};
   if (width % 2 != 0 || height % 2 != 0) {
     argv.insert(argv.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
   }
-  argv.insert(argv.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
-                           std::to_string(crf), "-movflags", "+faststart", mp4.string()});
+  argv.insert(argv.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", std::to_string(crf),
+                           "-movflags", "+faststart", mp4.string()});
   process_ = std::make_unique<Process>(argv);
 }
 

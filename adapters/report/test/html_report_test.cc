@@ -2,13 +2,13 @@
 
 #include "marionette/report/html_report.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace marionette {
 namespace {

@@ -3,6 +3,8 @@
 
 #include "marionette/report/plot.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -11,8 +13,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "marionette/report/time_series_log.h"
 
@@ -67,23 +67,25 @@ class PlotTest : public ::testing::Test {
     spec_.y_label = "angle [rad]";
     spec_.x_column = "t_s";
     spec_.series = {{"q_ref_1", "reference q_ref_1", true, "black"}, {"q_1", "", false, ""}};
-    spec_.intervals = {{0.2, 0.6, "approach", ""}, {0.9, 1.4, "insert_peg", "#d62728"},
+    spec_.intervals = {{0.2, 0.6, "approach", ""},
+                       {0.9, 1.4, "insert_peg", "#d62728"},
                        {1.6, 1.8, "approach", ""}};
   }
 
-  // Runs `draw`; skips the test when gnuplot is missing.
+  // Runs `draw`; returns false, with the reason in skip_reason_, when gnuplot is missing.
   template <typename Draw>
-  void DrawOrSkip(Draw draw) {
+  bool Drawn(Draw draw) {
     try {
       draw();
     } catch (const std::runtime_error& e) {
-      if (std::string(e.what()).find("not on PATH") != std::string::npos) {
-        GTEST_SKIP() << e.what();
-      }
-      throw;
+      if (std::string(e.what()).find("not on PATH") == std::string::npos) throw;
+      skip_reason_ = e.what();
+      return false;
     }
+    return true;
   }
 
+  std::string skip_reason_;
   std::filesystem::path dir_;
   std::filesystem::path csv_;
   PlotSpec spec_;
@@ -91,7 +93,7 @@ class PlotTest : public ::testing::Test {
 
 TEST_F(PlotTest, WritesPngOfRequestedSize) {
   const auto png = dir_ / "plots" / "q_1.png";
-  DrawOrSkip([&] { WritePlotPng(csv_, spec_, png, 900, 500); });
+  if (!Drawn([&] { WritePlotPng(csv_, spec_, png, 900, 500); })) GTEST_SKIP() << skip_reason_;
   const PngInfo info = ReadPngInfo(png);
   EXPECT_TRUE(info.signature_ok);
   EXPECT_EQ(info.width, 900u);
@@ -109,7 +111,11 @@ TEST_F(PlotTest, StacksPanelsSharingX) {
   velocity.intervals = spec_.intervals;
   velocity.y_range = std::array<double, 2>{-1.5, 1.5};
   const auto png = dir_ / "panels.png";
-  DrawOrSkip([&] { WriteMultiPlotPng(csv_, {spec_, velocity, spec_}, png, 800, 250, "Mission 1"); });
+  if (!Drawn([&] {
+        WriteMultiPlotPng(csv_, {spec_, velocity, spec_}, png, 800, 250, "Mission 1");
+      })) {
+    GTEST_SKIP() << skip_reason_;
+  }
   const PngInfo info = ReadPngInfo(png);
   EXPECT_TRUE(info.signature_ok);
   EXPECT_EQ(info.width, 800u);
@@ -120,7 +126,7 @@ TEST_F(PlotTest, StacksPanelsSharingX) {
 TEST_F(PlotTest, HandlesQuotesInTextAndSpacesInPaths) {
   spec_.title = "it's \"quoted\" and 'single'";
   const auto png = dir_ / "with space" / "it's.png";
-  DrawOrSkip([&] { WritePlotPng(csv_, spec_, png); });
+  if (!Drawn([&] { WritePlotPng(csv_, spec_, png); })) GTEST_SKIP() << skip_reason_;
   EXPECT_TRUE(ReadPngInfo(png).signature_ok);
 }
 
@@ -150,16 +156,14 @@ TEST_F(PlotTest, RejectsBadColourAndInterval) {
 }
 
 TEST_F(PlotTest, ReportsGnuplotFailureWithItsMessage) {
-  DrawOrSkip([&] {
-    try {
-      WritePlotPng(csv_, spec_, "/proc/marionette/never.png");
-      FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error& e) {
-      if (std::string(e.what()).find("not on PATH") != std::string::npos) throw;
-      EXPECT_TRUE(Contains(e.what(), "gnuplot failed"));
-      EXPECT_TRUE(Contains(e.what(), "/proc/marionette/never.png"));
-    }
-  });
+  try {
+    WritePlotPng(csv_, spec_, "/proc/marionette/never.png");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).find("not on PATH") != std::string::npos) GTEST_SKIP() << e.what();
+    EXPECT_TRUE(Contains(e.what(), "gnuplot failed"));
+    EXPECT_TRUE(Contains(e.what(), "/proc/marionette/never.png"));
+  }
 }
 
 TEST_F(PlotTest, MissingCsvIsReported) {

@@ -2,14 +2,14 @@
 
 #include "marionette/report/png_file.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -31,7 +31,7 @@ std::filesystem::path FreshDirectory(const std::string& name) {
 
 TEST(WritePng, RoundTripsRgbWithRowZeroAtTop) {
   // 3 x 2 image: top row red green blue, bottom row white grey black.
-  const std::vector<std::uint8_t> rgb = {255, 0, 0, 0, 255, 0, 0, 0, 255,
+  const std::vector<std::uint8_t> rgb = {255, 0,   0,   0,   255, 0,   0, 0, 255,
                                          255, 255, 255, 128, 128, 128, 0, 0, 0};
   const auto png = FreshDirectory("rgb") / "image.png";
   WritePng(png, 3, 2, 3, rgb.data());
@@ -69,9 +69,9 @@ TEST(WriteDepthPng, ColourMapIsBlackWithoutDepthAndRedNear) {
   int width = 0, height = 0, channels = 0;
   stbi_uc* read = stbi_load(png.c_str(), &width, &height, &channels, 3);
   ASSERT_NE(read, nullptr);
-  EXPECT_EQ(read[0] + read[1] + read[2], 0);   // no depth: black
-  EXPECT_GT(read[3], read[5]);                 // nearest: red over blue
-  EXPECT_GT(read[11], read[9]);                // farthest: blue over red
+  EXPECT_EQ(read[0] + read[1] + read[2], 0);  // no depth: black
+  EXPECT_GT(read[3], read[5]);                // nearest: red over blue
+  EXPECT_GT(read[11], read[9]);               // farthest: blue over red
   stbi_image_free(read);
 }
 

@@ -3,6 +3,8 @@
 
 #include "marionette/report/video_writer.h"
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -11,8 +13,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace marionette {
 namespace {
@@ -27,7 +27,8 @@ std::filesystem::path FreshDirectory(const std::string& name) {
 std::string Probe(const std::filesystem::path& mp4) {
   const std::string command =
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=width,height,nb_read_frames -of csv=p=0 '" + mp4.string() + "' 2>&1";
+      "stream=width,height,nb_read_frames -of csv=p=0 '" +
+      mp4.string() + "' 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return "";
   std::string output;
@@ -114,8 +115,7 @@ TEST(VideoWriter, CloseReportsWhyFfmpegFailed) {
   }
   const VideoCloseResult result = video->Close();
   EXPECT_FALSE(result.ok);
-  EXPECT_NE(result.message.find("/proc/marionette/video.mp4"), std::string::npos)
-      << result.message;
+  EXPECT_NE(result.message.find("/proc/marionette/video.mp4"), std::string::npos) << result.message;
   EXPECT_NE(result.message.find("ffmpeg exit code"), std::string::npos) << result.message;
   EXPECT_EQ(video->Close().message, result.message);  // closing again repeats the result
 }

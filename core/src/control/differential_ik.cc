@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
+
 namespace marionette {
 
 DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIkParams& params,
@@ -31,6 +33,7 @@ DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIk
   row_one_sided_.resize(max_rows);
   row_active_.resize(max_rows);
   order_.resize(max_tasks);
+  llt_ = Eigen::LLT<LevelMatrix>(kMaxLevelRows);
 }
 
 bool DifferentialIk::AddTask(const CartesianTask& task) {
@@ -115,26 +118,51 @@ double DifferentialIk::SolveCascade(IkResult* result) {
     }
     AAt_.resize(m, m);
     AAt_.noalias() = A * A.transpose();
-    eigen_solver_.compute(AAt_);
-    const auto& U = eigen_solver_.eigenvectors();
-    const auto& s2 = eigen_solver_.eigenvalues();
-    // Damped least squares: Δq̇ = Aᵀ U diag(1 / (σ² + λ²(σ))) Uᵀ e, λ² ramps in below ε.
-    auto y = y_.head(m);
-    y.noalias() = U.transpose() * e;
-    for (int k = 0; k < m; ++k) {
-      const double sigma2 = std::max(s2[k], 0.0);
-      min_sigma = std::min(min_sigma, std::sqrt(sigma2));
-      const double lambda2 = sigma2 < eps2 ? lambda2_max * (1.0 - sigma2 / eps2) : 0.0;
-      const double denominator = sigma2 + lambda2;
-      y[k] = denominator > params_.rank_tolerance ? y[k] / denominator : 0.0;
+    // Fast path: Cholesky of A Aᵀ, accepted when the smallest eigenvalue (inverse iteration,
+    // an estimate from above) is clear of the damping region.
+    llt_.compute(AAt_);
+    double lambda_min = 0.0;
+    if (llt_.info() == Eigen::Success) {
+      v_.setConstant(m, 1.0 / std::sqrt(static_cast<double>(m)));
+      double rayleigh = 0.0;
+      for (int it = 0; it < 8; ++it) {
+        w_ = llt_.solve(v_);
+        rayleigh = v_.dot(w_);
+        v_ = w_ / w_.norm();
+      }
+      lambda_min = rayleigh > 0 ? 1.0 / rayleigh : 0.0;
     }
-    auto AtU = AtU_.leftCols(m);
-    AtU.noalias() = A.transpose() * U;
-    qdot_.noalias() += AtU * y;
-    // Exact projector onto what is left: P -= Aᵀ U_r Σ_r⁻² U_rᵀ A over the kept directions.
-    for (int k = 0; k < m; ++k) {
-      if (s2[k] > params_.rank_tolerance)
-        P_.noalias() -= (AtU.col(k) / s2[k]) * AtU.col(k).transpose();
+    if (llt_.info() == Eigen::Success && lambda_min > 4.0 * eps2 && std::isfinite(lambda_min)) {
+      min_sigma = std::min(min_sigma, std::sqrt(lambda_min));
+      // Δq̇ = Aᵀ (A Aᵀ)⁻¹ e ; P -= Aᵀ (A Aᵀ)⁻¹ A = Xᵀ X with X = L⁻¹ A.
+      w_ = llt_.solve(e);
+      qdot_.noalias() += A.transpose() * w_;
+      auto X = AtU_.leftCols(m).transpose();  // reuse storage: m x n
+      X = A;
+      llt_.matrixL().solveInPlace(X);
+      P_.noalias() -= X.transpose() * X;
+    } else {
+      eigen_solver_.compute(AAt_);
+      const auto& U = eigen_solver_.eigenvectors();
+      const auto& s2 = eigen_solver_.eigenvalues();
+      // Damped least squares: Δq̇ = Aᵀ U diag(1 / (σ² + λ²(σ))) Uᵀ e, λ² ramps in below ε.
+      auto y = y_.head(m);
+      y.noalias() = U.transpose() * e;
+      for (int k = 0; k < m; ++k) {
+        const double sigma2 = std::max(s2[k], 0.0);
+        min_sigma = std::min(min_sigma, std::sqrt(sigma2));
+        const double lambda2 = sigma2 < eps2 ? lambda2_max * (1.0 - sigma2 / eps2) : 0.0;
+        const double denominator = sigma2 + lambda2;
+        y[k] = denominator > params_.rank_tolerance ? y[k] / denominator : 0.0;
+      }
+      auto AtU = AtU_.leftCols(m);
+      AtU.noalias() = A.transpose() * U;
+      qdot_.noalias() += AtU * y;
+      // Exact projector onto what is left: P -= Aᵀ U_r Σ_r⁻² U_rᵀ A over the kept directions.
+      for (int k = 0; k < m; ++k) {
+        if (s2[k] > params_.rank_tolerance)
+          P_.noalias() -= (AtU.col(k) / s2[k]) * AtU.col(k).transpose();
+      }
     }
     e = xdot;
     e.noalias() -= J * qdot_;
@@ -177,7 +205,7 @@ double DifferentialIk::SolveWithSaturation(const Eigen::Ref<const Eigen::VectorX
     if (worst < 0) break;
     free_[worst] = 0;
     fixed_qdot_[worst] = std::clamp(qdot_[worst], lower[worst], upper[worst]);
-    ++result->saturated_joints;
+    if (result->saturated_joints++ == 0) result->first_saturated_q = worst;
   }
   return error;
 }

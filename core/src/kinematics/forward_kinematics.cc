@@ -42,7 +42,7 @@ void ForwardKinematics(const KinematicModel& model, const Eigen::Ref<const Eigen
         break;
       }
     }
-    if (!joint.X_JC.IsIdentity()) X_RC = X_RC * joint.X_JC;
+    if (joint.has_child_offset) X_RC = X_RC * joint.X_JC;
   }
 }
 

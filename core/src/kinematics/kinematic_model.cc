@@ -123,6 +123,7 @@ KinematicModel KinematicModelBuilder::Build() && {
   }
   // q indices in the order joints were added.
   for (std::size_t j = 0; j < joints_.size(); ++j) {
+    joints_[j].has_child_offset = !joints_[j].X_JC.IsIdentity();
     if (joints_[j].is_movable()) {
       joints_[j].q_index = static_cast<int>(model.movable_joints_.size());
       model.movable_joints_.push_back(static_cast<int>(j));

@@ -13,7 +13,7 @@ base:
 gripper: {joint: dagana_jaw, closed: 0.0, open: 1.0}   # joint values, rad
 
 joints:
-  - {name: pelvis_z,  velocity: 0.15, acceleration: 0.8, kp: 40000, kd: 4000}   # squat
+  - {name: pelvis_z,  velocity: 0.15, acceleration: 0.8, kp: 60000, kd: 6000}   # squat
   - {name: torso_yaw, velocity: 1.0,  acceleration: 4.0, kp: 2000,  kd: 120}
   - {name: j_arm1_1,  velocity: 1.5,  acceleration: 6.0, kp: 1200,  kd: 60}
   - {name: j_arm1_2,  velocity: 1.5,  acceleration: 6.0, kp: 1200,  kd: 60}
@@ -46,3 +46,4 @@ ik:
   damping: 0.05
   singular_threshold: 0.08
   position_margin: 0.02
+  velocity_fraction: 0.95   # plan within 95 % of the velocity limits

@@ -53,6 +53,7 @@ class MissionRecorder {
   std::vector<double> row_;
   double max_violation_ = 0.0;
   double max_velocity_ratio_ = 0.0;
+  std::string max_violation_joint_, max_velocity_joint_;
   std::chrono::steady_clock::time_point wall_start_;
   std::unique_ptr<SceneVideo> video_;
 };

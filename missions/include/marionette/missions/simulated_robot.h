@@ -55,8 +55,9 @@ class SimulatedRobot {
 
   // Worst joint-limit violation (rad or m, 0 if none) and |q̇|/limit at the current state, over
   // the position-controlled joints and the base.
-  double JointLimitViolation() const;
-  double JointVelocityRatio() const;
+  // `worst_joint` (optional) receives the name of the joint that sets the value.
+  double JointLimitViolation(std::string* worst_joint = nullptr) const;
+  double JointVelocityRatio(std::string* worst_joint = nullptr) const;
 
  private:
   Simulation sim_;

@@ -44,6 +44,8 @@ struct RobotConfig {
   double ik_damping = 0.05;
   double ik_singular_threshold = 0.08;
   double position_margin = 0.01;                   // kept from each joint limit, rad or m
+  double velocity_fraction = 0.95;                 // IK plans within this fraction of the
+                                                   // velocity limits (tracking headroom)
 
   const JointConfig* FindJoint(const std::string& name) const;
   // Throws naming the posture and the file.

@@ -12,12 +12,12 @@
 namespace marionette {
 
 struct CameraIntrinsics {
-  int width = 0;     // pixels
-  int height = 0;    // pixels
-  double fx = 0.0;   // focal length, pixels
-  double fy = 0.0;   // focal length, pixels
-  double cx = 0.0;   // principal point, pixels
-  double cy = 0.0;   // principal point, pixels
+  int width = 0;    // pixels
+  int height = 0;   // pixels
+  double fx = 0.0;  // focal length, pixels
+  double fy = 0.0;  // focal length, pixels
+  double cx = 0.0;  // principal point, pixels
+  double cy = 0.0;  // principal point, pixels
 };
 
 // Pixel (u, v) of p_C (optical frame, metres). Precondition: p_C.z() > 0; the result is not

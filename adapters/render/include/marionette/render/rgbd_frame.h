@@ -24,7 +24,7 @@ struct RgbdFrame {
                                   // geometry was hit before the far clipping plane
                                   // (width * height; empty when depth was not requested)
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  // optical frame C in world W
-  double stamp_s = 0.0;           // simulation time of the rendered mjData (mjData::time)
+  double stamp_s = 0.0;  // simulation time of the rendered mjData (mjData::time)
 
   int width() const { return intrinsics.width; }
   int height() const { return intrinsics.height; }

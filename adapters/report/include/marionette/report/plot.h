@@ -21,10 +21,10 @@
 namespace marionette {
 
 struct PlotSeries {
-  std::string column;  // CSV column plotted against PlotSpec::x_column
-  std::string label;   // legend entry; empty = the column name
+  std::string column;   // CSV column plotted against PlotSpec::x_column
+  std::string label;    // legend entry; empty = the column name
   bool dashed = false;  // dashed line, for reference signals
-  std::string colour;  // "#rrggbb" or a gnuplot colour name ("black"); empty = palette
+  std::string colour;   // "#rrggbb" or a gnuplot colour name ("black"); empty = palette
   double line_width = 2.0;
 };
 
@@ -51,9 +51,10 @@ void WritePlotPng(const std::filesystem::path& csv, const PlotSpec& spec,
                   const std::filesystem::path& png, int width = 900, int height = 500);
 
 // Draws `panels` stacked top to bottom, all from `csv` and sharing the x range of the data;
-// only the bottom panel shows its x label. panel_height is the height of each panel, pixels.
+// only the bottom panel shows its x label. The image is width x (panels * panel_height) pixels,
+// plus 30 rows for `figure_title` when it is not empty.
 void WriteMultiPlotPng(const std::filesystem::path& csv, const std::vector<PlotSpec>& panels,
-                       const std::filesystem::path& png, int width = 900,
-                       int panel_height = 300, const std::string& figure_title = "");
+                       const std::filesystem::path& png, int width = 900, int panel_height = 300,
+                       const std::string& figure_title = "");
 
 }  // namespace marionette

@@ -25,8 +25,8 @@ enum class DepthPngEncoding {
 };
 
 // `depth_m`: width * height depths in metres, 0 (or NaN, or negative) = no depth.
-void WriteDepthPng(const std::filesystem::path& path, int width, int height,
-                   const float* depth_m, DepthPngEncoding encoding = DepthPngEncoding::kColourMap,
+void WriteDepthPng(const std::filesystem::path& path, int width, int height, const float* depth_m,
+                   DepthPngEncoding encoding = DepthPngEncoding::kColourMap,
                    float min_depth_m = 0.0f, float max_depth_m = 0.0f);
 
 }  // namespace marionette

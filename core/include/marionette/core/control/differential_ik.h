@@ -14,10 +14,12 @@
 // joint most out of bounds is saturated at its bound — removed from the free set, its velocity
 // fixed — and the whole cascade is solved again with the remaining joints, so higher-priority
 // tasks are kept with what is left. At most num_q rounds; a final clamp makes the bounds exact.
-// Each level's pseudo-inverse uses the eigen-decomposition of A Aᵀ (A = J_k P): singular values
-// below `singular_threshold` get damping that grows to `damping` at σ = 0 (no blow-up near
-// singularities), while the null-space projector uses the exact row space so a lower level can
-// never disturb a higher one.
+// Each level's pseudo-inverse works on A Aᵀ (A = J_k P). Well-conditioned levels (smallest
+// eigenvalue, estimated by inverse iteration on a Cholesky factor, above the threshold) use
+// the exact pseudo-inverse through that factor; otherwise the eigen-decomposition is used and
+// singular values below `singular_threshold` get damping that grows to `damping` at σ = 0 (no
+// blow-up near singularities). The null-space projector always uses the exact row space so a
+// lower level can never disturb a higher one.
 //
 // Real-time: all memory is reserved at construction for `max_tasks` tasks; AddTask/Solve do not
 // allocate or throw (index and size errors are assertions).
@@ -64,6 +66,7 @@ enum class IkStatus {
 struct IkResult {
   IkStatus status = IkStatus::kOk;
   int saturated_joints = 0;
+  int first_saturated_q = -1;       // q index of the first joint saturated (diagnostics)
   double min_singular_value = 0.0;  // over all task levels, before damping
   double max_task_error = 0.0;      // max over levels of |J q̇ - ẋ| (weighted)
 };
@@ -115,8 +118,11 @@ class DifferentialIk {
   Eigen::MatrixXd J6_;           // 6 x num_q scratch for one task
   Eigen::MatrixXd scratch_rows_; // 3 x num_q
   Eigen::MatrixXd A_, AtU_;
+  using LevelVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLevelRows, 1>;
   LevelMatrix AAt_;
   Eigen::SelfAdjointEigenSolver<LevelMatrix> eigen_solver_;
+  Eigen::LLT<LevelMatrix> llt_;
+  LevelVector v_, w_;
   Eigen::VectorXd e_, y_, scratch_q_;
   Eigen::MatrixXd P_;
   Eigen::VectorXd qdot_, fixed_qdot_;

@@ -45,6 +45,7 @@ struct Joint {
   RigidTransform X_JC;                                  // child link frame in moved joint frame
   JointLimits limits;
   int q_index = -1;  // index into q, -1 for fixed joints
+  bool has_child_offset = false;  // X_JC is not the identity (set by Build)
 
   bool is_movable() const { return type != JointType::kFixed; }
 };

@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+using nlohmann::json;
+
+struct Output {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+Output RunCli(const std::string& args) {
+  const auto err_path = std::filesystem::temp_directory_path() / "marionette_cli_stderr.txt";
+  const std::string command = std::string(MARIONETTE_BINARY) + " " + args + " 2>" + err_path.string();
+  Output o;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) o.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(err_path);
+  o.err.assign(std::istreambuf_iterator<char>(in), {});
+  return o;
+}
+
+std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Branching tree, a link reached only through fixed joints, all joint kinds.
+constexpr const char* kUrdf = R"(<robot name="cli_bot">
+  <link name="base"/><link name="mount"/><link name="arm"/><link name="slider"/><link name="wheel"/><link name="cam"/>
+  <joint name="mount_fixed" type="fixed"><parent link="base"/><child link="mount"/><origin xyz="0 0 0.5" rpy="0 0 0.3"/></joint>
+  <joint name="shoulder" type="revolute"><parent link="mount"/><child link="arm"/>
+    <origin xyz="0.1 0 0"/><axis xyz="0 1 0"/><limit lower="-1" upper="1.5" velocity="2" effort="30"/></joint>
+  <joint name="rail" type="prismatic"><parent link="base"/><child link="slider"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="0.4" velocity="0.3" effort="200"/></joint>
+  <joint name="spin" type="continuous"><parent link="slider"/><child link="wheel"/><origin xyz="0 0.2 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="cam_fixed" type="fixed"><parent link="arm"/><child link="cam"/><origin xyz="0.3 0 0.05" rpy="0.2 0.1 0"/></joint>
+</robot>)";
+
+TEST(CliModelInfo, ListsMovableJointsInFileOrderWithLimits) {
+  const Output o = RunCli("model info " + WriteFile("cli_bot.urdf", kUrdf).string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json j = json::parse(o.out);
+  EXPECT_EQ(j["root"], "base");
+  ASSERT_EQ(j["joints"].size(), 3u);
+  EXPECT_EQ(j["joints"][0]["name"], "shoulder");
+  EXPECT_EQ(j["joints"][0]["type"], "revolute");
+  EXPECT_EQ(j["joints"][0]["limits"]["upper"], 1.5);
+  EXPECT_EQ(j["joints"][1]["limits"]["velocity"], 0.3);
+  EXPECT_EQ(j["joints"][2]["type"], "continuous");
+  EXPECT_TRUE(j["joints"][2]["limits"]["lower"].is_null());
+  EXPECT_EQ(j["links"].size(), 6u);
+}
+
+TEST(CliModelKin, PoseAndJacobianOfALinkBehindFixedJoints) {
+  const auto path = WriteFile("cli_bot.urdf", kUrdf);
+  const Output o = RunCli("model kin " + path.string() + " --link cam --q 0.4,0.1,2.0");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json j = json::parse(o.out);
+  ASSERT_EQ(j["jacobian"].size(), 6u);
+  ASSERT_EQ(j["jacobian"][0].size(), 3u);
+  EXPECT_EQ(j["joints"], json({"shoulder", "rail", "spin"}));
+  // Columns of joints off the chain (rail, spin) are zero; shoulder's angular column is its axis.
+  for (int r = 0; r < 6; ++r) {
+    EXPECT_EQ(j["jacobian"][r][1], 0.0);
+    EXPECT_EQ(j["jacobian"][r][2], 0.0);
+  }
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  EXPECT_NEAR(j["jacobian"][3][0].get<double>(), -s, 1e-12);
+  EXPECT_NEAR(j["jacobian"][4][0].get<double>(), c, 1e-12);
+  // Finite differences of the position through the CLI itself.
+  const Output o2 = RunCli("model kin " + path.string() + " --link cam --q 0.400001,0.1,2.0");
+  const json j2 = json::parse(o2.out);
+  for (int k = 0; k < 3; ++k) {
+    const double fd = (j2["position"][k].get<double>() - j["position"][k].get<double>()) / 1e-6;
+    EXPECT_NEAR(fd, j["jacobian"][k][0].get<double>(), 1e-5);
+  }
+  // A rotation matrix, row-major.
+  double det = 0;
+  const auto& R = j["rotation"];
+  det = R[0][0].get<double>() * (R[1][1].get<double>() * R[2][2].get<double>() - R[1][2].get<double>() * R[2][1].get<double>()) -
+        R[0][1].get<double>() * (R[1][0].get<double>() * R[2][2].get<double>() - R[1][2].get<double>() * R[2][0].get<double>()) +
+        R[0][2].get<double>() * (R[1][0].get<double>() * R[2][1].get<double>() - R[1][1].get<double>() * R[2][0].get<double>());
+  EXPECT_NEAR(det, 1.0, 1e-12);
+}
+
+TEST(CliModelKin, WrongNumberOfValuesIsAClearError) {
+  const Output o = RunCli("model kin " + WriteFile("cli_bot.urdf", kUrdf).string() + " --link cam --q 1,2");
+  EXPECT_NE(o.status, 0);
+  EXPECT_NE(o.err.find("expected 3 values"), std::string::npos) << o.err;
+  const Output bad_link = RunCli("model kin " + WriteFile("cli_bot.urdf", kUrdf).string() + " --link nope");
+  EXPECT_NE(bad_link.err.find("unknown link 'nope'"), std::string::npos) << bad_link.err;
+}
+
+TEST(CliErrors, MalformedFilesGiveOneLineErrorsNamingTheFile) {
+  const auto urdf = WriteFile("cli_broken.urdf", "<robot name='x'>\n<link name='a'>\n</robot>");
+  Output o = RunCli("model info " + urdf.string());
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find(urdf.string() + ":"), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  const auto mjcf = WriteFile("cli_broken.xml", "<mujoco><worldbody><body><geom type='nonsense'/></body></worldbody></mujoco>");
+  o = RunCli("model info " + mjcf.string());
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find(mjcf.string()), std::string::npos) << o.err;
+  o = RunCli("model info /nonexistent/robot.urdf");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("cannot open"), std::string::npos) << o.err;
+  o = RunCli("run no-such-mission --out /tmp/x");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("reach-demo"), std::string::npos) << o.err;
+}
+
+TEST(CliHelp, EverySubcommandHasHelp) {
+  for (const char* command : {"", "model", "missions", "run", "bench"}) {
+    const Output o = RunCli(std::string(command) + " --help");
+    EXPECT_EQ(o.status, 0) << command;
+    EXPECT_NE(o.out.find("usage"), std::string::npos) << command;
+  }
+  EXPECT_NE(RunCli("missions").out.find("reach-demo"), std::string::npos);
+}
+
+TEST(CliModelInfo, ReadsOurMjcfRobot) {
+  const Output o = RunCli(std::string("model info ") + MARIONETTE_TEST_DATA_DIR + "/worlds/centauro_empty.xml");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json j = json::parse(o.out);
+  EXPECT_EQ(j["root"], "world");
+  EXPECT_EQ(j["joints"][0]["name"], "base_x");
+  EXPECT_EQ(j["num_q"], 21);
+}
+
+}  // namespace

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Marionette needs (only those missing) and builds it.
+# Idempotent; runs as root without prompts (or through sudo). Usage: scripts/setup.sh [build-dir]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR="${1:-build}"
+
+PACKAGES=(
+  g++ cmake make pkg-config
+  libeigen3-dev                         # core: linear algebra
+  libmujoco-dev libqhull-dev            # simulation (qhull: needed by MuJoCo's CMake target)
+  libegl-dev libegl1-mesa libgl1-mesa-dri libopengl-dev   # headless EGL rendering
+  libtinyxml2-dev                       # URDF reading
+  libyaml-cpp-dev                       # configuration files
+  nlohmann-json3-dev                    # JSON output
+  libstb-dev                            # PNG writing
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev   # KDL cross-checks and baseline
+  libgtest-dev libgmock-dev             # tests
+  gnuplot-nox                           # plots in mission reports
+  ffmpeg                                # mission videos
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# System tools first: a pyenv/conda python3 earlier in PATH can confuse Debian's CMake configs.
+export PATH="/usr/bin:/bin:$PATH"
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${MARIONETTE_CMAKE_ARGS:-}
+cmake --build "$BUILD_DIR" -j"${MARIONETTE_JOBS:-2}"
