@@ -76,7 +76,9 @@ json BenchKinematics(const std::filesystem::path& data_dir) {
   out["speedup_vs_kdl"] = kdl.median_us / ours.median_us;
 #endif
 
-  // One whole-body IK step: both end-effector tasks (6 rows each), posture, bounds.
+  // One whole-body IK step: both end-effector tasks (6 rows each), posture, bounds; at the
+  // home posture (typical) and at the random configuration above (joints near their limits,
+  // so the SNS saturation rounds run).
   WholeBodyController& wb = robot.controller();
   DifferentialIk ik(model, wb.params().ik, 4);
   Eigen::VectorXd lower(model.num_q()), upper(model.num_q()), qdot(model.num_q());
@@ -84,31 +86,39 @@ json BenchKinematics(const std::filesystem::path& data_dir) {
   const Eigen::VectorXd posture = Eigen::VectorXd::Constant(model.num_q(), 0.05);
   const Eigen::VectorXd weights = Eigen::VectorXd::Ones(model.num_q());
   const Eigen::VectorXd q_lower = model.LowerLimits(), q_upper = model.UpperLimits();
-  long saturated = 0;
-  const Timing ik_step = TimeCalls([&] {
-    ForwardKinematics(model, q, &data);
-    ComputeJointVelocityBounds(wb.params().bounds, q_lower, q_upper,
-                               wb.params().velocity_limit, wb.params().acceleration_limit, q, previous, lower, upper);
-    ik.ClearTasks();
-    CartesianTask task;
-    task.priority = 1;
-    task.link = left.link;
-    task.p_LP = left.X_LP.translation;
-    task.velocity << 0.1, 0.05, -0.02, 0.1, 0.0, 0.0;
-    ik.AddTask(task);
-    task.link = right.link;
-    task.p_LP = right.X_LP.translation;
-    task.velocity << -0.1, 0.05, 0.03, 0.0, 0.2, 0.0;
-    ik.AddTask(task);
-    ik.SetPosture(posture, weights);
-    saturated += ik.Solve(data, lower, upper, qdot).saturated_joints;
-    previous = qdot;  // steady state: the acceleration bound is relative to the last solution
-    sink = sink + qdot[3];
-  }, 200, 20);
-  out["ik_step"] = TimingJson(ik_step);
-  out["ik_step"]["mean_saturated_joints"] = static_cast<double>(saturated) / (ik_step.calls + 5 * 20);
-  out["ik_step"]["tasks"] = "FK + bounds + 2 x 6-D end-effector tasks + posture, all " +
-                            std::to_string(model.num_q()) + " joints";
+  Eigen::VectorXd q_home = q;
+  for (std::size_t i = 0; i < wb.params().io_joint_q.size(); ++i)
+    q_home[wb.params().io_joint_q[i]] = robot.config().Posture("home")[static_cast<Eigen::Index>(i)];
+  for (const auto& [label, q_ik] : {std::pair<std::string, Eigen::VectorXd>{"ik_step", q_home},
+                                    std::pair<std::string, Eigen::VectorXd>{"ik_step_near_limits", q}}) {
+    long saturated = 0, solves = 0;
+    previous.setZero();
+    const Timing ik_step = TimeCalls([&] {
+      ForwardKinematics(model, q_ik, &data);
+      ComputeJointVelocityBounds(wb.params().bounds, q_lower, q_upper, wb.params().velocity_limit,
+                                 wb.params().acceleration_limit, q_ik, previous, lower, upper);
+      ik.ClearTasks();
+      CartesianTask task;
+      task.priority = 1;
+      task.link = left.link;
+      task.p_LP = left.X_LP.translation;
+      task.velocity << 0.1, 0.05, -0.02, 0.1, 0.0, 0.0;
+      ik.AddTask(task);
+      task.link = right.link;
+      task.p_LP = right.X_LP.translation;
+      task.velocity << -0.1, 0.05, 0.03, 0.0, 0.2, 0.0;
+      ik.AddTask(task);
+      ik.SetPosture(posture, weights);
+      saturated += ik.Solve(data, lower, upper, qdot).saturated_joints;
+      ++solves;
+      previous = qdot;  // steady state: the acceleration bound is relative to the last solution
+      sink = sink + qdot[3];
+    }, 200, 20);
+    out[label] = TimingJson(ik_step);
+    out[label]["mean_saturated_joints"] = static_cast<double>(saturated) / solves;
+    out[label]["tasks"] = "FK + bounds + 2 x 6-D end-effector tasks + posture, all " +
+                          std::to_string(model.num_q()) + " joints";
+  }
 
   // Physics + control, headless, no camera: the whole-body controller holding both hands still.
   robot.SetJointPositions(robot.config().Posture("home"));
@@ -132,7 +142,11 @@ json BenchKinematics(const std::filesystem::path& data_dir) {
 
   // RGB-D rendering of the head camera.
   try {
-    OffscreenRenderer renderer(robot.sim().model());
+    // Sensor settings: no anti-aliasing (exact per-pixel depth), no shadows/reflections/skybox.
+    OffscreenRendererOptions sensor;
+    sensor.multisamples = 0;
+    sensor.skybox = false;  // one pass: colour and depth together
+    OffscreenRenderer renderer(robot.sim().model(), sensor);
     RgbdFrame frame;
     for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
       const Timing render = TimeCalls([&] { renderer.RenderCamera(robot.sim().data(), "head_camera", w, h, true, &frame); }, 20, 3);

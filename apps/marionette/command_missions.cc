@@ -27,7 +27,7 @@ int RunMissionsCommand(const std::vector<std::string>& argv) {
 }
 
 int RunRunCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--seed", "--data"}, {"--video"});
+  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world"}, {"--video"});
   if (args.help || args.positional.empty()) {
     std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--data DIR]
 
@@ -41,6 +41,8 @@ Plays MISSION headless (faster than real time) and writes into DIR:
 Options:
   --seed S    randomises the scene (targets, placements) within the experiment's area (default 1)
   --data DIR  robots/worlds directory (default: $MARIONETTE_DATA_DIR or the source tree's data/)
+  --world F   use MJCF world F instead of the mission's own (it must hold the same named
+              bodies, sites and cameras)
 Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
 )";
     return args.help ? 0 : 2;
@@ -55,6 +57,7 @@ Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors
   if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
   options.seed = static_cast<std::uint64_t>(seed);
   options.video = args.Has("--video");
+  options.world = args.Get("--world");
   const nlohmann::json summary = mission.Run(options);
   std::cout << summary.dump(2) << "\n";
   std::cerr << mission.name() << ": " << (summary.value("success", false) ? "SUCCESS" : "FAILURE") << "; report: "

@@ -120,7 +120,8 @@ class ReachDemo final : public Mission {
   }
 
   nlohmann::json Run(const MissionOptions& options) override {
-    SimulatedRobot robot(options.data_dir / "worlds/reach_demo.xml", options.data_dir / "robots/centauro_like/robot.yaml");
+    SimulatedRobot robot(options.world.empty() ? options.data_dir / "worlds/reach_demo.xml" : options.world,
+                         options.data_dir / "robots/centauro_like/robot.yaml");
     Simulation& sim = robot.sim();
     const Scene scene = DrawScene(options.seed);
     PlaceScene(scene, &sim);

@@ -26,6 +26,8 @@ DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIk
   e_.resize(kMaxLevelRows);
   y_.resize(kMaxLevelRows);
   scratch_q_.resize(n);
+  scratch2_q_.resize(n);
+  X_.resize(kMaxLevelRows, n);
   P_.resize(n, n);
   qdot_.resize(n);
   fixed_qdot_.resize(n);
@@ -88,24 +90,44 @@ void DifferentialIk::BuildRows(const KinematicData& data) {
 double DifferentialIk::SolveCascade(IkResult* result) {
   const int n = model_.num_q();
   // Start from the saturated joints' fixed velocities; the free joints span the search space.
-  P_.setZero();
-  for (int i = 0; i < n; ++i) {
-    qdot_[i] = free_[i] ? 0.0 : fixed_qdot_[i];
-    P_(i, i) = free_[i] ? 1.0 : 0.0;
-  }
+  // The projector P onto what is left for lower levels starts diagonal (the free joints) and is
+  // only formed as a dense matrix when a level above another one needs it: after each level,
+  // P_new = P − Xᵀ X (rows of X span the level's row space), and the last level's X is applied
+  // to the posture vector directly.
+  for (int i = 0; i < n; ++i) qdot_[i] = free_[i] ? 0.0 : fixed_qdot_[i];
+  bool p_diagonal = true;
+  int x_rows = 0;  // rows of the last level's X (held in X_) not yet folded into P
   const double lambda2_max = params_.damping * params_.damping;
   const double eps2 = params_.singular_threshold * params_.singular_threshold;
   double max_error = 0.0;
   double min_sigma = std::numeric_limits<double>::infinity();
-  for (std::size_t level = 0; level + 1 < level_begin_.size(); ++level) {
+  const int num_levels = static_cast<int>(level_begin_.size()) - 1;
+  for (int level = 0; level < num_levels; ++level) {
     const int r0 = level_begin_[level];
     const int m = level_begin_[level + 1] - r0;
     if (m == 0) continue;
+    // Fold the previous level into P before using it.
+    if (x_rows > 0) {
+      if (p_diagonal) {
+        P_.setZero();
+        for (int i = 0; i < n; ++i) P_(i, i) = free_[i] ? 1.0 : 0.0;
+        p_diagonal = false;
+      }
+      P_.noalias() -= X_.topRows(x_rows).transpose() * X_.topRows(x_rows);
+      x_rows = 0;
+    }
     const auto J = J_all_.middleRows(r0, m);
     const auto xdot = xdot_all_.segment(r0, m);
     // This level sees only the null space of the levels above: A = J P.
     auto A = A_.topRows(m);
-    A.noalias() = J * P_;
+    if (p_diagonal) {
+      for (int i = 0; i < n; ++i) {
+        if (free_[i]) A.col(i) = J.col(i);
+        else A.col(i).setZero();
+      }
+    } else {
+      A.noalias() = J * P_;
+    }
     auto e = e_.head(m);
     e = xdot;
     e.noalias() -= J * qdot_;
@@ -134,13 +156,13 @@ double DifferentialIk::SolveCascade(IkResult* result) {
     }
     if (llt_.info() == Eigen::Success && lambda_min > 4.0 * eps2 && std::isfinite(lambda_min)) {
       min_sigma = std::min(min_sigma, std::sqrt(lambda_min));
-      // Δq̇ = Aᵀ (A Aᵀ)⁻¹ e ; P -= Aᵀ (A Aᵀ)⁻¹ A = Xᵀ X with X = L⁻¹ A.
+      // Δq̇ = Aᵀ (A Aᵀ)⁻¹ e ; A⁺A = Aᵀ (A Aᵀ)⁻¹ A = Xᵀ X with X = L⁻¹ A.
       w_ = llt_.solve(e);
       qdot_.noalias() += A.transpose() * w_;
-      auto X = AtU_.leftCols(m).transpose();  // reuse storage: m x n
+      auto X = X_.topRows(m);
       X = A;
       llt_.matrixL().solveInPlace(X);
-      P_.noalias() -= X.transpose() * X;
+      x_rows = m;
     } else {
       eigen_solver_.compute(AAt_);
       const auto& U = eigen_solver_.eigenvectors();
@@ -158,10 +180,9 @@ double DifferentialIk::SolveCascade(IkResult* result) {
       auto AtU = AtU_.leftCols(m);
       AtU.noalias() = A.transpose() * U;
       qdot_.noalias() += AtU * y;
-      // Exact projector onto what is left: P -= Aᵀ U_r Σ_r⁻² U_rᵀ A over the kept directions.
+      // Exact row space over the kept directions: X rows = (Aᵀ u_k)ᵀ / σ_k.
       for (int k = 0; k < m; ++k) {
-        if (s2[k] > params_.rank_tolerance)
-          P_.noalias() -= (AtU.col(k) / s2[k]) * AtU.col(k).transpose();
+        if (s2[k] > params_.rank_tolerance) X_.row(x_rows++) = AtU.col(k).transpose() / std::sqrt(s2[k]);
       }
     }
     e = xdot;
@@ -171,9 +192,21 @@ double DifferentialIk::SolveCascade(IkResult* result) {
     }
     max_error = std::max(max_error, e.norm());
   }
-  // Posture in the remaining null space.
+  // Posture in the remaining null space: Δq̇ = (P − XᵀX) W (q̇_posture − q̇).
   scratch_q_ = posture_weights_.cwiseProduct(posture_qdot_ - qdot_);
-  qdot_.noalias() += P_ * scratch_q_;
+  if (p_diagonal) {
+    for (int i = 0; i < n; ++i)
+      if (!free_[i]) scratch_q_[i] = 0.0;
+  } else {
+    scratch2_q_.noalias() = P_ * scratch_q_;
+    scratch_q_ = scratch2_q_;
+  }
+  if (x_rows > 0) {
+    auto Xv = y_.head(x_rows);
+    Xv.noalias() = X_.topRows(x_rows) * scratch_q_;
+    scratch_q_.noalias() -= X_.topRows(x_rows).transpose() * Xv;
+  }
+  qdot_ += scratch_q_;
   result->min_singular_value = std::isfinite(min_sigma) ? min_sigma : 0.0;
   return max_error;
 }

@@ -19,6 +19,7 @@ namespace marionette {
 struct MissionOptions {
   std::filesystem::path out_dir;
   std::filesystem::path data_dir;  // robots/, worlds/
+  std::filesystem::path world;     // overrides the mission's world file when not empty
   std::uint64_t seed = 1;
   bool video = false;
   int video_width = 960;

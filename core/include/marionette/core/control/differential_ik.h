@@ -123,7 +123,8 @@ class DifferentialIk {
   Eigen::SelfAdjointEigenSolver<LevelMatrix> eigen_solver_;
   Eigen::LLT<LevelMatrix> llt_;
   LevelVector v_, w_;
-  Eigen::VectorXd e_, y_, scratch_q_;
+  Eigen::VectorXd e_, y_, scratch_q_, scratch2_q_;
+  Eigen::MatrixXd X_;  // kMaxLevelRows x num_q: row space of the last solved level
   Eigen::MatrixXd P_;
   Eigen::VectorXd qdot_, fixed_qdot_;
   std::vector<char> free_;
