@@ -13,9 +13,14 @@ marionette_target_defaults(marionette_missions)
 target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
-  PRIVATE marionette::render)
+  PRIVATE marionette::render marionette::viewer)
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
+  # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
+  # CENTAURO URDF from the shared folder when present.
+  marionette_add_test(NAME worlds_test SOURCES test/worlds_test.cc
+                      LIBS marionette::missions marionette::urdf marionette::render
+                      LABELS integration)
 endif()

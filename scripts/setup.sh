@@ -10,6 +10,8 @@ PACKAGES=(
   libeigen3-dev                         # core: linear algebra
   libmujoco-dev libqhull-dev            # simulation (qhull: needed by MuJoCo's CMake target)
   libegl-dev libegl1-mesa libgl1-mesa-dri libopengl-dev   # headless EGL rendering
+  libglfw3-dev                          # viewer window (used only when a display exists)
+  xvfb xauth                            # virtual display for the viewer test
   libtinyxml2-dev                       # URDF reading
   libyaml-cpp-dev                       # configuration files
   nlohmann-json3-dev                    # JSON output

@@ -8,9 +8,10 @@ add_executable(marionette
   command_model.cc
   command_missions.cc
   command_bench.cc
+  command_view.cc
 )
 marionette_target_defaults(marionette)
-target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render
+target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
                       marionette::missions nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)

@@ -27,9 +27,9 @@ int RunMissionsCommand(const std::vector<std::string>& argv) {
 }
 
 int RunRunCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world"}, {"--video"});
+  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world"}, {"--video", "--viewer"});
   if (args.help || args.positional.empty()) {
-    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--data DIR]
+    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--world F] [--data DIR]
 
 Plays MISSION headless (faster than real time) and writes into DIR:
   summary.json     success (decided from the simulator state), timings, safety metrics and
@@ -39,6 +39,8 @@ Plays MISSION headless (faster than real time) and writes into DIR:
   report.html      everything on one page
   video.mp4        with --video: the scene camera at 30 fps (needs ffmpeg)
 Options:
+  --viewer    also show the simulation in a window, paced to real time (needs a display;
+              space pauses, drag to orbit, C toggles the scene camera)
   --seed S    randomises the scene (targets, placements) within the experiment's area (default 1)
   --data DIR  robots/worlds directory (default: $MARIONETTE_DATA_DIR or the source tree's data/)
   --world F   use MJCF world F instead of the mission's own (it must hold the same named
@@ -57,6 +59,7 @@ Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors
   if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
   options.seed = static_cast<std::uint64_t>(seed);
   options.video = args.Has("--video");
+  options.viewer = args.Has("--viewer");
   options.world = args.Get("--world");
   const nlohmann::json summary = mission.Run(options);
   std::cout << summary.dump(2) << "\n";

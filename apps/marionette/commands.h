@@ -11,5 +11,6 @@ int RunModelCommand(const std::vector<std::string>& argv);
 int RunMissionsCommand(const std::vector<std::string>& argv);
 int RunRunCommand(const std::vector<std::string>& argv);
 int RunBenchCommand(const std::vector<std::string>& argv);
+int RunViewCommand(const std::vector<std::string>& argv);
 
 }  // namespace marionette::cli

@@ -15,13 +15,14 @@ Intuitive human-robot interfaces for highly-redundant robots, in simulation and 
 
 Commands:
   missions                       list the simulated missions
-  run MISSION --out DIR [--seed S] [--video]
+  run MISSION --out DIR [--seed S] [--video] [--viewer]
                                  play a mission headless; writes DIR/summary.json, CSV, plots,
                                  report.html (and video.mp4 with --video)
   model info FILE                joints, links and root of a URDF or MJCF robot (JSON)
   model kin FILE --link NAME [--q v1,v2,...]
                                  pose and 6xN Jacobian of a link (JSON)
   bench kinematics               kinematics/IK/physics/render timings vs KDL (JSON)
+  view FILE.xml [--simulate]     look at a world or robot in a window (needs a display)
 
 Run `marionette COMMAND --help` for the options of each command.
 )";
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "missions") return marionette::cli::RunMissionsCommand(args);
     if (command == "run") return marionette::cli::RunRunCommand(args);
     if (command == "bench") return marionette::cli::RunBenchCommand(args);
+    if (command == "view") return marionette::cli::RunViewCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

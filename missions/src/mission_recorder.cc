@@ -6,6 +6,7 @@
 #include "marionette/render/offscreen_renderer.h"
 #include "marionette/report/html_report.h"
 #include "marionette/report/video_writer.h"
+#include "marionette/viewer/window_viewer.h"
 
 namespace marionette {
 
@@ -56,13 +57,18 @@ MissionRecorder::MissionRecorder(SimulatedRobot* robot, const MissionOptions& op
   row_.resize(log_.num_columns());
   log_.Reserve(20000);
   if (options.video) video_ = std::make_unique<SceneVideo>(&robot->sim(), options);
+  if (options.viewer) {
+    if (!WindowViewer::DisplayAvailable())
+      throw std::runtime_error("--viewer needs a display (DISPLAY is not set or cannot be opened)");
+    viewer_ = std::make_unique<WindowViewer>(robot->sim().model(), "marionette: " + options.out_dir.string());
+  }
 }
 
 MissionRecorder::~MissionRecorder() = default;
 
 bool MissionRecorder::RowDue() const { return robot_->sim().time() + 1e-9 >= next_log_time_; }
 
-void MissionRecorder::AfterCycle(const std::vector<double>& extra) {
+bool MissionRecorder::AfterCycle(const std::vector<double>& extra) {
   std::string joint;
   const double violation = robot_->JointLimitViolation(&joint);
   if (violation > max_violation_) {
@@ -92,6 +98,7 @@ void MissionRecorder::AfterCycle(const std::vector<double>& extra) {
     next_frame_time_ += 1.0 / options_.video_fps;
     video_->AddFrame();
   }
+  return !viewer_ || viewer_->Sync(robot_->sim().data(), t);
 }
 
 nlohmann::json MissionRecorder::CommonSummary(const std::string& mission, bool success) const {

@@ -250,7 +250,7 @@ class ReachDemo final : public Mission {
                        model.joint(model.movable_joints()[ik.first_saturated_q]).name.c_str());
       }
       previous_tip = p_tip;
-      recorder.AfterCycle(extra);
+      if (!recorder.AfterCycle(extra)) break;  // viewer closed
     }
 
     bool success = current == waypoints.size() && collision_cycles == 0;

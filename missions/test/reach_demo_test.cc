@@ -33,6 +33,38 @@ TEST_P(ReachDemoTest, TouchesAllFourPointsWithinLimits) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ReachDemoTest, ::testing::Values(1, 7, 12345));
 
+TEST(ReachDemo, IsDeterministicForAFixedSeed) {
+  MissionOptions options;
+  options.data_dir = MARIONETTE_TEST_DATA_DIR;
+  options.seed = 3;
+  std::vector<nlohmann::json> runs;
+  for (int k = 0; k < 2; ++k) {
+    options.out_dir = std::filesystem::temp_directory_path() / ("marionette_reach_demo_det_" + std::to_string(k));
+    runs.push_back(FindMission("reach-demo").Run(options));
+  }
+  EXPECT_EQ(runs[0]["sim_time_s"], runs[1]["sim_time_s"]);
+  EXPECT_EQ(runs[0]["targets"], runs[1]["targets"]);
+  EXPECT_EQ(runs[0]["table"], runs[1]["table"]);
+  std::ifstream a(std::filesystem::temp_directory_path() / "marionette_reach_demo_det_0/timeseries.csv");
+  std::ifstream b(std::filesystem::temp_directory_path() / "marionette_reach_demo_det_1/timeseries.csv");
+  const std::string csv_a((std::istreambuf_iterator<char>(a)), {}), csv_b((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_FALSE(csv_a.empty());
+  EXPECT_TRUE(csv_a == csv_b) << "time series differ between two runs with the same seed";
+}
+
+TEST(ReachDemo, DifferentSeedsMoveTheTable) {
+  MissionOptions options;
+  options.data_dir = MARIONETTE_TEST_DATA_DIR;
+  options.out_dir = std::filesystem::temp_directory_path() / "marionette_reach_demo_seed_a";
+  options.seed = 100;
+  const nlohmann::json a = FindMission("reach-demo").Run(options);
+  options.seed = 101;
+  options.out_dir = std::filesystem::temp_directory_path() / "marionette_reach_demo_seed_b";
+  const nlohmann::json b = FindMission("reach-demo").Run(options);
+  EXPECT_NE(a["table"], b["table"]);
+  EXPECT_TRUE(a["success"].get<bool>() && b["success"].get<bool>()) << a.dump() << b.dump();
+}
+
 TEST(Missions, UnknownMissionListsValidNames) {
   try {
     FindMission("no-such-mission");

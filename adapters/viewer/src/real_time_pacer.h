@@ -5,7 +5,7 @@
 // counted from an anchor (t_wall,0, t_sim,0) set at the first step, after Restart(), when the
 // factor changes, when simulation time goes backwards (a reset), and when the simulation has
 // fallen more than max_lag_s behind (it then continues at the factor from where it is, instead
-// of racing to catch up). factor 0 = no pacing (every step is due at once).
+// of racing to catch up; SetMaxLag). factor 0 = no pacing (every step is due at once).
 // Pure computation on the times it is given (no clock reads, no sleeps); not thread-safe.
 
 #include <chrono>
@@ -25,6 +25,10 @@ class RealTimePacer {
   }
   double factor() const { return factor_; }
 
+  // How far behind the simulation may fall and still catch up; more than the longest pause
+  // between steps (e.g. a slow frame) so that such pauses are made up for.
+  void SetMaxLag(double max_lag_s) { max_lag_s_ = max_lag_s; }
+
   // Forgets the anchor, e.g. after a pause: the next step is due at once.
   void Restart() { anchored_ = false; }
 
@@ -35,11 +39,8 @@ class RealTimePacer {
       Anchor(sim_time_s, now);
       return now;
     }
-    const auto due = wall_anchor_ + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(
-                                            (sim_time_s - sim_anchor_s_) / factor_));
-    if (due < now - std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(max_lag_s_))) {
+    const auto due = wall_anchor_ + Seconds((sim_time_s - sim_anchor_s_) / factor_);
+    if (due < now - Seconds(max_lag_s_)) {
       Anchor(sim_time_s, now);
       return now;
     }
@@ -47,6 +48,10 @@ class RealTimePacer {
   }
 
  private:
+  static Clock::duration Seconds(double seconds) {
+    return std::chrono::round<Clock::duration>(std::chrono::duration<double>(seconds));
+  }
+
   void Anchor(double sim_time_s, Clock::time_point now) {
     anchored_ = true;
     sim_anchor_s_ = sim_time_s;

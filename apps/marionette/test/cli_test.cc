@@ -118,13 +118,18 @@ TEST(CliErrors, MalformedFilesGiveOneLineErrorsNamingTheFile) {
   o = RunCli("model info /nonexistent/robot.urdf");
   EXPECT_EQ(o.status, 1);
   EXPECT_NE(o.err.find("cannot open"), std::string::npos) << o.err;
+  const auto world = WriteFile("cli_broken_world.xml", "<mujoco>\n<worldbody>\n<body name='x'>\n</worldbody></mujoco>");
+  o = RunCli("run reach-demo --out /tmp/marionette_cli_out --world " + world.string());
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find(world.string()), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
   o = RunCli("run no-such-mission --out /tmp/x");
   EXPECT_EQ(o.status, 1);
   EXPECT_NE(o.err.find("reach-demo"), std::string::npos) << o.err;
 }
 
 TEST(CliHelp, EverySubcommandHasHelp) {
-  for (const char* command : {"", "model", "missions", "run", "bench"}) {
+  for (const char* command : {"", "model", "missions", "run", "bench", "view"}) {
     const Output o = RunCli(std::string(command) + " --help");
     EXPECT_EQ(o.status, 0) << command;
     EXPECT_NE(o.out.find("usage"), std::string::npos) << command;

@@ -22,9 +22,10 @@ joints:
 
 postures:
   # shoulder_yaw, shoulder_pitch, elbow, wrist_1, wrist_2, wrist_3.
-  # Elbow up, gripper tip 0.45 m in front of arm_base (+x, towards the user) and 0.15 m above
-  # the table top, tool axis pointing straight down (shoulder_pitch + elbow + wrist_2 = pi).
-  home: [0.0, 0.3695, 1.7955, 0.0, 0.9766, 0.0]
+  # Elbow up, gripper tip 0.40 m in front of arm_base (+x, towards the user) and 0.20 m above
+  # the table top, tool axis pointing straight down (shoulder_pitch + elbow + wrist_2 = pi);
+  # in view of the workspace camera, 0.25 m from the user's hands.
+  home: [0.0, 0.200227, 1.867457, 0.0, 1.073909, 0.0]
   # q = 0: stretched straight up (reach 1.02 m from the shoulder to the gripper tip).
   stretched: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 

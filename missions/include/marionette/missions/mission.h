@@ -22,6 +22,7 @@ struct MissionOptions {
   std::filesystem::path world;     // overrides the mission's world file when not empty
   std::uint64_t seed = 1;
   bool video = false;
+  bool viewer = false;             // show a window (needs a display), paced to real time
   int video_width = 960;
   int video_height = 540;
   double video_fps = 30.0;

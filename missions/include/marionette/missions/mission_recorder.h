@@ -23,6 +23,7 @@
 namespace marionette {
 
 class SceneVideo;
+class WindowViewer;
 
 class MissionRecorder {
  public:
@@ -32,8 +33,9 @@ class MissionRecorder {
                   double log_period_s = 0.01);
   ~MissionRecorder();
 
-  // `extra` holds one value per extra column (only read when a row is due).
-  void AfterCycle(const std::vector<double>& extra);
+  // `extra` holds one value per extra column (only read when a row is due). Returns false
+  // when the user closed the viewer window (the mission should stop).
+  bool AfterCycle(const std::vector<double>& extra);
   bool RowDue() const;
 
   TimeSeriesLog& log() { return log_; }
@@ -56,6 +58,7 @@ class MissionRecorder {
   std::string max_violation_joint_, max_velocity_joint_;
   std::chrono::steady_clock::time_point wall_start_;
   std::unique_ptr<SceneVideo> video_;
+  std::unique_ptr<WindowViewer> viewer_;
 };
 
 }  // namespace marionette

@@ -1,11 +1,13 @@
 #pragma once
 // An interactive window that shows a running MuJoCo simulation, for use when a display exists
-// (X11 or Wayland through GLFW). The simulation loop calls Sync after each step; the viewer
-//   - renders at most 60 frames per second of wall time (Sync returns at once in between),
+// (X11 through GLFW; Wayland sessions through XWayland). The simulation loop calls Sync after each step; the viewer
+//   - renders at most 60 frames per second of wall time, and spends at most about half the
+//     wall time drawing when frames are slow (software GL); Sync returns at once in between,
 //   - paces the loop to real time: Sync sleeps until wall time has caught up with
 //       t_wall = t_wall,0 + (t_sim - t_sim,0) / real_time_factor,
-//     and when the simulation falls more than 0.1 s behind it restarts the count from the
-//     current step instead of racing to catch up (real_time_factor 0 = no pacing),
+//     and when the simulation falls behind by more than max(0.1 s, twice the last frame's
+//     drawing time) it restarts the count from the current step instead of racing to catch
+//     up (real_time_factor 0 = no pacing),
 //   - handles input like MuJoCo's `simulate`: left drag rotates, right drag moves, scroll
 //     zooms (shift: horizontal variants), space pauses (Sync then blocks, still drawing and
 //     handling input; right arrow advances one Sync while paused), 'C' switches between the
@@ -20,8 +22,10 @@
 // Threads: GLFW requires construction, Sync and destruction on the main thread. The viewer
 // reads, never owns, the mjModel, which must outlive it; `data` must not be stepped by another
 // thread during Sync (MuJoCo uses the mjData stack as scratch while building the scene). Every
-// Sync makes the window's GL context current and releases it before returning, so the viewer
-// can share the thread with an OffscreenRenderer.
+// Sync makes the window's GL context current and releases it before returning. The context is
+// made with EGL, as OffscreenRenderer's, so both can share a thread; where EGL cannot make a
+// window the viewer falls back to GLX, and then an OffscreenRenderer must not be used on the
+// same thread (libglvnd refuses to switch between GLX and EGL: X error BadAccess).
 //
 // Not real-time safe: Sync sleeps, renders and may block indefinitely while paused.
 // Throws std::runtime_error from the constructor when there is no display or GLFW cannot
@@ -81,6 +85,11 @@ class WindowViewer {
   void SetStatusText(std::string text);
   void SetStatusVisible(bool visible);
 
+  // Shadows and reflections (on by default, as in MuJoCo's simulate) make a frame ~3x
+  // slower with software GL (llvmpipe, 1280x720: ~170 ms with both, ~60 ms with neither).
+  void SetShadows(bool enabled);
+  void SetReflections(bool enabled);
+
   // Pausing as with the space key (Sync blocks while paused until unpaused in the window).
   void SetPaused(bool paused);
   bool paused() const;
@@ -91,9 +100,12 @@ class WindowViewer {
 
   // Renders the last synced state again and returns the frame as it appears in the window:
   // RGB, 3 bytes per pixel, row 0 = top, size framebuffer width x height (written to the
-  // arguments). Empty before the first Sync or after Close. For tests and screenshots.
+  // arguments). Empty before the first Sync or after Close. The mjData given to the last Sync
+  // must still exist. For tests and screenshots.
   std::vector<unsigned char> CaptureFrame(int* width, int* height);
 
+  // "EGL", or "GLX" where EGL could not make the window (see above).
+  const std::string& gl_context_api() const;
   const mjModel* model() const;
 
  private:
