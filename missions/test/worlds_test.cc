@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "marionette/config/robot_config.h"
@@ -45,7 +45,7 @@ const fs::path kCentauroConfig = kDataDir / "robots/centauro_like/robot.yaml";
 const fs::path kAssistiveConfig = kDataDir / "robots/assistive_arm/robot.yaml";
 const fs::path kCentauroUrdf = fs::path(MARIONETTE_TEST_SHARED_DIR) / "robots/centauro/centauro_capsule.urdf";
 
-constexpr double kHeadCameraFovyDeg = 42.5;      // CENTAURO head D435 colour camera
+constexpr double kHeadCameraFovyDeg = 42.5;       // CENTAURO head D435 colour camera
 constexpr double kWorkspaceCameraFovyDeg = 42.5;  // assistive_table workspace camera
 
 // ---------------------------------------------------------------------------------------------
@@ -94,7 +94,8 @@ fs::path RobotConfigFor(const mjModel* model, const fs::path& world) {
       matches.push_back(config_path);
   }
   if (matches.size() != 1)
-    throw std::invalid_argument(world.string() + ": expected the root body of exactly one data/robots/*/robot.yaml, found " +
+    throw std::invalid_argument(world.string() +
+                                ": expected the root body of exactly one data/robots/*/robot.yaml, found " +
                                 std::to_string(matches.size()));
   return matches.front();
 }
@@ -133,8 +134,7 @@ class TemporaryFile {
 // Scenario set-up without a controller: puts the robot's position-controlled joints at `q`.
 void PlaceJoints(const RobotConfig& config, const Eigen::VectorXd& q, Simulation* sim) {
   for (std::size_t i = 0; i < config.joints.size(); ++i)
-    sim->data()->qpos[sim->model()->jnt_qposadr[sim->JointId(config.joints[i].name)]] =
-        q[static_cast<Eigen::Index>(i)];
+    sim->data()->qpos[sim->model()->jnt_qposadr[sim->JointId(config.joints[i].name)]] = q[static_cast<Eigen::Index>(i)];
   sim->Forward();
 }
 
@@ -191,7 +191,7 @@ TEST_P(WorldTest, RobotHoldsItsHomePostureForTwoSeconds) {
   const Eigen::VectorXd home = robot.config().Posture("home");
   robot.SetJointPositions(home);
 
-  // Every joint of the robot (position-controlled, base, gripper) starts where it is now.
+  // Every joint of the robot (position-controlled, base, gripper) and where it starts.
   const int root = sim.BodyId(robot.config().root_body);
   std::vector<int> joints;
   for (int b : SubtreeBodies(m, root))
@@ -223,7 +223,9 @@ TEST_P(WorldTest, RobotHoldsItsHomePostureForTwoSeconds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DataWorlds, WorldTest, ::testing::ValuesIn(WorldFiles()),
-                         [](const ::testing::TestParamInfo<std::string>& param_info) { return fs::path(param_info.param).stem().string(); });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return fs::path(param_info.param).stem().string();
+                         });
 
 // ---------------------------------------------------------------------------------------------
 // CENTAURO-like robot against the reference CENTAURO URDF.
@@ -404,7 +406,8 @@ TEST_F(AssistiveArmTest, HomePosturePointsTheGripperDownOverTheTableInFrontOfThe
   // In front of the arm: along arm_base's +x, at least 0.3 m out.
   const int base = sim.BodyId("arm_base");
   const Eigen::Vector3d p_base = Eigen::Map<const Eigen::Vector3d>(sim.data()->xpos + 3 * base);
-  const Eigen::Vector3d x_base(sim.data()->xmat[9 * base], sim.data()->xmat[9 * base + 3], sim.data()->xmat[9 * base + 6]);
+  const Eigen::Vector3d x_base(sim.data()->xmat[9 * base], sim.data()->xmat[9 * base + 3],
+                               sim.data()->xmat[9 * base + 6]);
   EXPECT_GT((p_tip - p_base).dot(x_base), 0.3);
   // Well inside the joint limits (the IK keeps `position_margin` from them).
   for (std::size_t i = 0; i < config.joints.size(); ++i) {
@@ -458,8 +461,8 @@ class CameraTest : public NoMujocoWarningsTest {
   std::string skip_reason_;
 };
 
-#define MAKE_RENDERER_OR_SKIP(renderer, model)                                        \
-  std::unique_ptr<OffscreenRenderer> renderer = MakeRenderer(model);                  \
+#define MAKE_RENDERER_OR_SKIP(renderer, model)                       \
+  std::unique_ptr<OffscreenRenderer> renderer = MakeRenderer(model); \
   if (!renderer) GTEST_SKIP() << "no headless OpenGL (EGL) here: " << skip_reason_
 
 // Checks the geometry of one RGB-D frame: sizes, intrinsics from the camera's fovy, and that
@@ -551,7 +554,8 @@ TEST_F(CameraTest, CentauroHeadCameraDepthMatchesRayCastsIntoTheScene) {
       // Ray through pixel (u, v): the direction of the point at unit depth.
       const Eigen::Vector3d direction_W = frame.X_WC.linear() * BackProjectPixel(frame.intrinsics, u, v, 1.0);
       int geom = -1;
-      const double t = mj_ray(sim.model(), sim.data(), p_WC.data(), direction_W.data(), visible_groups, 1, housing, &geom);
+      const double t =
+          mj_ray(sim.model(), sim.data(), p_WC.data(), direction_W.data(), visible_groups, 1, housing, &geom);
       const float depth = frame.Depth(u, v);
       // mj_ray's t is in units of `direction`, whose optical-axis component is 1: t is depth.
       if (geom >= 0 && t > 20.0) continue;  // far floor: depth resolution is coarse there
@@ -562,8 +566,8 @@ TEST_F(CameraTest, CentauroHeadCameraDepthMatchesRayCastsIntoTheScene) {
         // Silhouettes of round geoms differ by up to a pixel between the drawn (tessellated)
         // and the ray-cast (exact) shape; anything else is an error.
         if (mismatches.size() < 20)
-          mismatches.push_back("(" + std::to_string(u) + ", " + std::to_string(v) + "): depth " + std::to_string(depth) +
-                               ", ray " + std::to_string(expected) + " to " +
+          mismatches.push_back("(" + std::to_string(u) + ", " + std::to_string(v) + "): depth " +
+                               std::to_string(depth) + ", ray " + std::to_string(expected) + " to " +
                                (geom < 0 ? std::string("nothing") : mj_id2name(sim.model(), mjOBJ_GEOM, geom)));
         ++mismatch_count;
       }
@@ -582,8 +586,8 @@ TEST_F(CameraTest, CentauroHeadCameraShowsAKnownPointWhereItProjects) {
   // A marker 1.5 m ahead of the head, below and to the right of the optical axis.
   const Eigen::Vector3d p_W(1.8, -0.25, 1.0);
   constexpr double kRadius = 0.03;
-  Simulation sim = Simulation::LoadString(WorldCopyWith(kWorldsDir / "centauro_empty.xml", MarkerBall(p_W, kRadius), kWorldsDir),
-                                          kWorldsDir);
+  Simulation sim = Simulation::LoadString(
+      WorldCopyWith(kWorldsDir / "centauro_empty.xml", MarkerBall(p_W, kRadius), kWorldsDir), kWorldsDir);
   const RobotConfig config = LoadRobotConfig(kCentauroConfig);
   PlaceJoints(config, config.Posture("home"), &sim);
   MAKE_RENDERER_OR_SKIP(renderer, sim.model());
@@ -626,8 +630,8 @@ TEST_F(CameraTest, WorkspaceCameraShowsAKnownPointWhereItProjectsWithImageUpAway
   // A marker over the table, towards +x and +y (away from the user, who sits at -y).
   const Eigen::Vector3d p_W(0.2, 0.15, 0.80);
   constexpr double kRadius = 0.02;
-  Simulation sim = Simulation::LoadString(WorldCopyWith(kWorldsDir / "assistive_table.xml", MarkerBall(p_W, kRadius), kWorldsDir),
-                                          kWorldsDir);
+  Simulation sim = Simulation::LoadString(
+      WorldCopyWith(kWorldsDir / "assistive_table.xml", MarkerBall(p_W, kRadius), kWorldsDir), kWorldsDir);
   const RobotConfig config = LoadRobotConfig(kAssistiveConfig);
   PlaceJoints(config, config.Posture("home"), &sim);
   MAKE_RENDERER_OR_SKIP(renderer, sim.model());

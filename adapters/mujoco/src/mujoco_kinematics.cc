@@ -35,6 +35,14 @@ double EffortLimit(const mjModel* m, int j) {
   return std::numeric_limits<double>::infinity();
 }
 
+// Velocity limit from a custom numeric "vmax_<joint>" (MJCF has no velocity limits), or +inf.
+double VelocityLimit(const mjModel* m, const std::string& joint) {
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, ("vmax_" + joint).c_str());
+  if (id < 0 || m->numeric_size[id] < 1) return std::numeric_limits<double>::infinity();
+  const double v = m->numeric_data[m->numeric_adr[id]];
+  return std::isfinite(v) && v > 0 ? v : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 MujocoKinematics KinematicModelFromMujoco(const mjModel* m, std::string_view root_body) {
@@ -112,6 +120,7 @@ MujocoKinematics KinematicModelFromMujoco(const mjModel* m, std::string_view roo
         joint.limits.upper = m->jnt_range[2 * j + 1];
       }
       joint.limits.effort = EffortLimit(m, j);
+      joint.limits.velocity = VelocityLimit(m, joint.name);
       builder.AddJoint(std::move(joint), parent_link, link_name);
       q_joint.push_back(j);
       parent_link = link_name;

@@ -23,7 +23,12 @@ Simulation Simulation::LoadFile(const std::filesystem::path& mjcf_path) {
       if (c == '\n') c = ' ';
     throw std::invalid_argument(mjcf_path.string() + ": " + (message.empty() ? "MuJoCo failed to load" : message));
   }
-  return Simulation(model, mjcf_path);
+  Simulation sim(model, mjcf_path);
+  // A model can load with a warning in the error buffer: keep it, do not drop it.
+  sim.load_warning_ = error;
+  for (char& c : sim.load_warning_)
+    if (c == '\n') c = ' ';
+  return sim;
 }
 
 Simulation Simulation::LoadString(const std::string& mjcf, const std::filesystem::path& base_dir) {
@@ -60,7 +65,7 @@ int Simulation::GeomId(std::string_view name) const { return Id(mjOBJ_GEOM, name
 int Simulation::CameraId(std::string_view name) const { return Id(mjOBJ_CAMERA, name, "camera"); }
 
 int Simulation::WarningCount() const {
-  int total = 0;
+  int total = load_warning_.empty() ? 0 : 1;
   for (int i = 0; i < mjNWARNING; ++i) total += data_->warning[i].number;
   return total;
 }
@@ -69,7 +74,7 @@ std::string Simulation::WarningSummary() const {
   static const char* kNames[mjNWARNING] = {"inertia", "contact buffer full", "constraint buffer full",
                                            "visual buffer full", "bad qpos", "bad qvel", "bad qacc",
                                            "bad ctrl"};
-  std::string out;
+  std::string out = load_warning_.empty() ? "" : "load: " + load_warning_;
   for (int i = 0; i < mjNWARNING; ++i) {
     if (data_->warning[i].number == 0) continue;
     if (!out.empty()) out += "; ";

@@ -1,5 +1,6 @@
 #include "marionette/core/control/whole_body_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +32,8 @@ WholeBodyController::WholeBodyController(const KinematicModel& model, WholeBodyP
   qdot_previous_ = qdot_;
   lower_.resize(n);
   upper_.resize(n);
+  prescribed_qdot_ = Eigen::VectorXd::Zero(n);
+  prescribed_.assign(n, 0);
   q_min_ = model.LowerLimits();
   q_max_ = model.UpperLimits();
 }
@@ -54,14 +57,26 @@ void WholeBodyController::Update(const RobotState& state) {
   base_yaw_ = params_.base_q[2] >= 0 ? state.base_pose[2] : 0.0;
   ForwardKinematics(model_, q_, &data_);
   ik_.ClearTasks();
+  std::fill(prescribed_.begin(), prescribed_.end(), 0);
+}
+
+void WholeBodyController::PrescribeJointVelocity(int q_index, double qdot) {
+  if (q_index < 0 || q_index >= model_.num_q()) return;
+  prescribed_[q_index] = 1;
+  prescribed_qdot_[q_index] = std::isfinite(qdot) ? qdot : 0.0;
 }
 
 IkResult WholeBodyController::Solve(RobotCommand* command) {
   const int n = model_.num_q();
   ComputeJointVelocityBounds(params_.bounds, q_min_, q_max_, params_.velocity_limit, params_.acceleration_limit,
                              q_, qdot_previous_, lower_, upper_);
-  for (int i = 0; i < n; ++i)
-    if (!params_.driven[i]) lower_[i] = upper_[i] = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (prescribed_[i]) {
+      lower_[i] = upper_[i] = std::clamp(prescribed_qdot_[i], lower_[i], upper_[i]);
+    } else if (!params_.driven[i]) {
+      lower_[i] = upper_[i] = 0.0;
+    }
+  }
   const IkResult result = ik_.Solve(data_, lower_, upper_, qdot_);
   qdot_previous_ = qdot_;
   q_ref_ += qdot_ * params_.dt;

@@ -163,8 +163,8 @@
               </body>
               <!-- colour camera: looks along +x of head (forward, horizontal at head_pitch = 0), image up = +z.
                    MuJoCo camera frame: x right, y up, looks along -z.  The site has the same frame. -->
-              <camera name="head_camera" pos="0.04365 0.0325 0" xyaxes="0 -1 0 0 0 1" fovy="42.5"/>
-              <site name="head_camera_site" pos="0.04365 0.0325 0" xyaxes="0 -1 0 0 0 1" size="0.006"/>
+              <camera name="head_camera" pos="0.04465 0.0325 0" xyaxes="0 -1 0 0 0 1" fovy="42.5"/>
+              <site name="head_camera_site" pos="0.04465 0.0325 0" xyaxes="0 -1 0 0 0 1" size="0.006"/>
             </body>
           </body>
           <body name="arm1_1" pos="0.0457475 0.169137 0.116626" quat="0.9622501806 0.08418601854 -0.02255757678 -0.2578341714">

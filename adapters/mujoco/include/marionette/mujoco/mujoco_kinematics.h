@@ -10,8 +10,8 @@
 // MuJoCo's qpos for that joint. Free and ball joints are not supported: bodies below them
 // are skipped with a warning (objects, not robot parts).
 // Limits: position from jnt_range when limited; effort from an actuator driving the joint
-// (ctrlrange × gear, or forcerange); velocity is not in MJCF and is left unlimited —
-// apply a robot config (velocity limits) on top.
+// (ctrlrange × gear, or forcerange); velocity from a custom numeric `vmax_<joint>` if the
+// model has one (MJCF has no velocity limits), else unlimited.
 
 #include <string>
 #include <string_view>

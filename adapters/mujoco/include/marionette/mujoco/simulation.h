@@ -44,7 +44,8 @@ class Simulation {
   int GeomId(std::string_view name) const;
   int CameraId(std::string_view name) const;
 
-  // Number of MuJoCo warnings raised so far and a one-line description ("" if none).
+  // Number of MuJoCo warnings raised so far (a load-time warning counts as one) and a
+  // one-line description ("" if none).
   int WarningCount() const;
   std::string WarningSummary() const;
 
@@ -59,6 +60,7 @@ class Simulation {
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   std::filesystem::path source_;
+  std::string load_warning_;  // MuJoCo's message when the model loaded with a warning
 };
 
 }  // namespace marionette

@@ -43,6 +43,9 @@ class WholeBodyController {
   // Step 1: configuration and kinematics for this cycle; also clears the IK tasks.
   void Update(const RobotState& state);
   DifferentialIk& ik() { return ik_; }
+  // Step 2 (optional): prescribes this cycle's velocity of one joint (e.g. from a joint-space
+  // admittance); the IK treats it as given. It is clamped into the joint's bounds in Solve().
+  void PrescribeJointVelocity(int q_index, double qdot);
   const KinematicData& data() const { return data_; }
   const Eigen::VectorXd& q() const { return q_; }
   // Step 3: solves and writes the command (sized for RobotIo), keeping gripper fields as given.
@@ -59,6 +62,8 @@ class WholeBodyController {
   DifferentialIk ik_;
   KinematicData data_;
   Eigen::VectorXd q_, q_ref_, qdot_, qdot_previous_, lower_, upper_, q_min_, q_max_;
+  Eigen::VectorXd prescribed_qdot_;     // num_q, valid where prescribed_ is set
+  std::vector<char> prescribed_;
   double base_yaw_ = 0.0;
 };
 
