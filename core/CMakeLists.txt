@@ -6,6 +6,10 @@ add_library(marionette_core
   src/control/joint_velocity_bounds.cc
   src/control/differential_ik.cc
   src/control/whole_body_controller.cc
+  src/tpo/virtual_force.cc
+  src/tpo/joint_admittance.cc
+  src/tpo/pose_trajectory.cc
+  src/tpo/tpo_controller.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -17,4 +21,5 @@ target_compile_definitions(marionette_core PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME kinematics_test SOURCES test/kinematics_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
+  marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
 endif()
