@@ -10,6 +10,14 @@ add_library(marionette_core
   src/tpo/joint_admittance.cc
   src/tpo/pose_trajectory.cc
   src/tpo/tpo_controller.cc
+  src/bt/value.cc
+  src/bt/blackboard.cc
+  src/bt/script.cc
+  src/bt/tree_node.cc
+  src/bt/builtin_nodes.cc
+  src/bt/factory.cc
+  src/bt/tree.cc
+  src/bt/tree_builder.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -22,4 +30,8 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME kinematics_test SOURCES test/kinematics_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
+  # Behavior-tree engine: values, blackboard, scripting, every node type and condition.
+  marionette_add_test(NAME bt_test
+                      SOURCES test/bt/bt_value_test.cc test/bt/bt_script_test.cc test/bt/bt_nodes_test.cc
+                      LIBS marionette::core)
 endif()

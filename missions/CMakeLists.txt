@@ -7,12 +7,18 @@ add_library(marionette_missions
   src/simulated_robot.cc
   src/mission_recorder.cc
   src/reach_demo.cc
+  src/simulated_operator.cc
+  src/tpo_setup.cc
+  src/tpo_rig.cc
+  src/tpo_arms_workspace.cc
+  src/tpo_teaching.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
 target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
+         marionette::operator_input
   PRIVATE marionette::render marionette::viewer)
 
 if(MARIONETTE_BUILD_TESTS)

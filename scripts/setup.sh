@@ -12,7 +12,9 @@ PACKAGES=(
   libegl-dev libegl1-mesa libgl1-mesa-dri libopengl-dev   # headless EGL rendering
   libglfw3-dev                          # viewer window (used only when a display exists)
   xvfb xauth                            # virtual display for the viewer test
-  libtinyxml2-dev                       # URDF reading
+  libtinyxml2-dev                       # URDF reading, behavior-tree XML
+  cppzmq-dev libzmq3-dev                # Groot2 live monitoring of behavior trees (ZeroMQ)
+  clang libclang-rt-14-dev              # libFuzzer target of the behavior-tree parsers
   libyaml-cpp-dev                       # configuration files
   nlohmann-json3-dev                    # JSON output
   libstb-dev                            # PNG writing

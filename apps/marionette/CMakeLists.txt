@@ -12,7 +12,7 @@ add_executable(marionette
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions nlohmann_json::nlohmann_json)
+                      marionette::missions marionette::config nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)
   target_compile_definitions(marionette PRIVATE MARIONETTE_WITH_KDL=1)

@@ -1,6 +1,8 @@
 // `marionette bench kinematics`: timings of the kinematics/IK/physics/render stack, with KDL
 // as the side-by-side baseline, printed as JSON.
 
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <random>
 
@@ -12,7 +14,10 @@
 #include "data_dir.h"
 #include "marionette/core/control/differential_ik.h"
 #include "marionette/core/control/joint_velocity_bounds.h"
+#include "marionette/config/tpo_config.h"
+#include "marionette/core/tpo/tpo_controller.h"
 #include "marionette/missions/simulated_robot.h"
+#include "marionette/missions/tpo_setup.h"
 #include "marionette/render/offscreen_renderer.h"
 #if MARIONETTE_WITH_KDL
 #include "marionette/kdl/kdl_chain_kinematics.h"
@@ -162,12 +167,61 @@ json BenchKinematics(const std::filesystem::path& data_dir) {
   return out;
 }
 
+// TPO: latency from a wrist sample to the joint command written to RobotIo, in process, with
+// both inputs active on the two end-effectors of the CENTAURO-like robot.
+json BenchTpo(const std::filesystem::path& data_dir) {
+  SimulatedRobot robot(data_dir / "worlds/centauro_empty.xml", data_dir / "robots/centauro_like/robot.yaml");
+  robot.SetJointPositions(robot.config().Posture("home"));
+  TpoController tpo(robot.model(), ResolveTpoConfig(LoadTpoConfig(data_dir / "robots/centauro_like/tpo.yaml"), robot));
+  WholeBodyController& wb = robot.controller();
+  robot.BeginCycle();
+  for (InputSide side : {InputSide::kLeft, InputSide::kRight})
+    tpo.HandleEvent({0.0, side, OperatorEventType::kActivate}, wb.data());
+  const int cycles = 20000;
+  std::vector<double> latency_us, cycle_us;
+  latency_us.reserve(cycles);
+  cycle_us.reserve(cycles);
+  for (int k = 0; k < cycles; ++k) {
+    const double t = k * robot.dt();
+    const double phase = 2 * M_PI * 0.25 * t;
+    robot.BeginCycle();
+    const auto start = std::chrono::steady_clock::now();
+    // A new sample from each tracker (100 Hz in reality; every cycle here, the worst case).
+    for (InputSide side : {InputSide::kLeft, InputSide::kRight}) {
+      WristPoseSample sample;
+      sample.t = t;
+      sample.side = side;
+      sample.X_OI.translation = Eigen::Vector3d(0.15 * std::sin(phase), 0.1 * std::cos(phase), 0.1 * std::sin(2 * phase));
+      tpo.HandleSample(sample);
+    }
+    tpo.Step(t, wb.q(), &wb);
+    const IkResult ik = robot.controller().Solve(&robot.command());
+    robot.io().Write(robot.command());
+    const auto written = std::chrono::steady_clock::now();
+    tpo.AfterSolve(wb);
+    (void)ik;
+    latency_us.push_back(std::chrono::duration<double, std::micro>(written - start).count());
+    robot.StepHolding();
+    cycle_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  auto percentile = [](std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
+  };
+  return {{"sample_to_command_latency_us", {{"p50", percentile(latency_us, 0.5)}, {"p99", percentile(latency_us, 0.99)},
+                                            {"max", percentile(latency_us, 1.0)}}},
+          {"tpo_cycle_with_physics_us", {{"p50", percentile(cycle_us, 0.5)}, {"p99", percentile(cycle_us, 0.99)}}},
+          {"cycles", cycles},
+          {"setup", "CENTAURO-like, both inputs active on left_ee/right_ee (postural), one sample per input per cycle"},
+          {"thesis_latency_ms", {{"left", 29.30}, {"right", 28.48}, {"note", "camera sample to command over Wi-Fi"}}}};
+}
+
 }  // namespace
 
 int RunBenchCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--data"}, {});
   if (args.help || args.positional.empty()) {
-    std::cout << R"(usage: marionette bench kinematics [--data DIR]
+    std::cout << R"(usage: marionette bench kinematics|tpo [--data DIR]
 
 Prints JSON timings measured in this process, on one core:
   fk_and_both_arm_jacobians      our FK of the whole CENTAURO-like tree + both arms' Jacobians
@@ -176,12 +230,21 @@ Prints JSON timings measured in this process, on one core:
   ik_step                        one whole-body IK step (FK, bounds, two 6-D tasks, posture)
   physics_and_control            real-time factor of 1 kHz physics + control, no camera
   render_rgbd_WxH                head-camera colour + depth rendering
+tpo:
+  sample_to_command_latency_us   wrist sample in -> joint command written to RobotIo (TPO Suit
+                                 processing, control node, whole-body IK), p50/p99/max
+  tpo_cycle_with_physics_us      the same plus one physics step
 )";
     return args.help ? 0 : 2;
   }
-  if (args.positional[0] != "kinematics")
-    throw std::invalid_argument("bench: unknown benchmark '" + args.positional[0] + "', expected kinematics");
-  std::cout << BenchKinematics(ResolveDataDir(args.Get("--data"))).dump(2) << "\n";
+  const std::string& which = args.positional[0];
+  if (which == "kinematics") {
+    std::cout << BenchKinematics(ResolveDataDir(args.Get("--data"))).dump(2) << "\n";
+  } else if (which == "tpo") {
+    std::cout << BenchTpo(ResolveDataDir(args.Get("--data"))).dump(2) << "\n";
+  } else {
+    throw std::invalid_argument("bench: unknown benchmark '" + which + "', expected kinematics or tpo");
+  }
   return 0;
 }
 

@@ -27,9 +27,9 @@ int RunMissionsCommand(const std::vector<std::string>& argv) {
 }
 
 int RunRunCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world"}, {"--video", "--viewer"});
+  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world", "--operator"}, {"--video", "--viewer"});
   if (args.help || args.positional.empty()) {
-    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--world F] [--data DIR]
+    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator F.csv] [--world F] [--data DIR]
 
 Plays MISSION headless (faster than real time) and writes into DIR:
   summary.json     success (decided from the simulator state), timings, safety metrics and
@@ -43,6 +43,10 @@ Options:
               space pauses, drag to orbit, C toggles the scene camera)
   --seed S    randomises the scene (targets, placements) within the experiment's area (default 1)
   --data DIR  robots/worlds directory (default: $MARIONETTE_DATA_DIR or the source tree's data/)
+  --operator FILE.csv
+              TPO missions: drive the robot from a recorded operator (CSV header
+              t,source,x,y,z,qx,qy,qz,qw,event) instead of the simulated operator; bad rows
+              are rejected and counted in summary.json (rejected_input_samples)
   --world F   use MJCF world F instead of the mission's own (it must hold the same named
               bodies, sites and cameras)
 Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
@@ -61,6 +65,7 @@ Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors
   options.video = args.Has("--video");
   options.viewer = args.Has("--viewer");
   options.world = args.Get("--world");
+  options.operator_csv = args.Get("--operator");
   const nlohmann::json summary = mission.Run(options);
   std::cout << summary.dump(2) << "\n";
   std::cerr << mission.name() << ": " << (summary.value("success", false) ? "SUCCESS" : "FAILURE") << "; report: "

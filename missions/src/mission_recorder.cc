@@ -10,17 +10,26 @@
 
 namespace marionette {
 
+namespace {
+OffscreenRendererOptions VideoOptions() {
+  OffscreenRendererOptions options;
+  options.overlays_in_camera_images = true;  // force arrows belong in the video
+  return options;
+}
+}  // namespace
+
 // The scene camera rendered into an MP4.
 class SceneVideo {
  public:
   SceneVideo(Simulation* sim, const MissionOptions& options)
       : sim_(sim),
-        renderer_(sim->model(), OffscreenRendererOptions{}),
+        renderer_(sim->model(), VideoOptions()),
         writer_(options.out_dir / "video.mp4", options.video_width, options.video_height, options.video_fps),
         width_(options.video_width),
         height_(options.video_height) {
     renderer_.SetShadows(true);
   }
+  void SetArrows(std::vector<OverlayArrow> arrows) { renderer_.SetOverlayArrows(std::move(arrows)); }
   void AddFrame() {
     renderer_.RenderCamera(sim_->data(), "scene_camera", width_, height_, false, &frame_);
     writer_.AddFrame(frame_.rgb.data());
@@ -65,6 +74,20 @@ MissionRecorder::MissionRecorder(SimulatedRobot* robot, const MissionOptions& op
 }
 
 MissionRecorder::~MissionRecorder() = default;
+
+void MissionRecorder::SetArrows(const std::vector<SceneArrow>& arrows) {
+  std::vector<OverlayArrow> overlay;
+  overlay.reserve(arrows.size());
+  for (const SceneArrow& a : arrows) {
+    OverlayArrow o;
+    o.from_W = a.from_W;
+    o.to_W = a.to_W;
+    o.rgba = a.rgba;
+    overlay.push_back(o);
+  }
+  if (video_) video_->SetArrows(overlay);
+  if (viewer_) viewer_->SetOverlayArrows(std::move(overlay));
+}
 
 bool MissionRecorder::RowDue() const { return robot_->sim().time() + 1e-9 >= next_log_time_; }
 

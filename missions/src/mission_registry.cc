@@ -2,6 +2,7 @@
 
 #include "marionette/missions/mission.h"
 #include "reach_demo.h"
+#include "tpo_missions.h"
 
 namespace marionette {
 
@@ -9,6 +10,8 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
   static const std::vector<std::unique_ptr<Mission>> missions = [] {
     std::vector<std::unique_ptr<Mission>> all;
     all.push_back(MakeReachDemoMission());
+    all.push_back(MakeTpoArmsWorkspaceMission());
+    all.push_back(MakeTpoTeachingMission());
     return all;
   }();
   return missions;

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "marionette/config/robot_config.h"
+#include "marionette/config/tpo_config.h"
 
 namespace marionette {
 namespace {
@@ -60,6 +61,36 @@ TEST(RobotConfig, ErrorsNameFileLineAndField) {
   EXPECT_NE(ErrorOf("name: x\n").find("root_body: missing"), std::string::npos) << ErrorOf("name: x\n");
   EXPECT_NE(ErrorOf(std::string(kGood) + "ik: {damping: abc}\n").find("ik.damping: 'abc' is not a number"),
             std::string::npos);
+}
+
+TEST(TpoConfig, ReadsTheShippedCentauroSetUp) {
+  const TpoConfig c = LoadTpoConfig(std::filesystem::path(MARIONETTE_TEST_DATA_DIR) / "robots/centauro_like/tpo.yaml");
+  EXPECT_DOUBLE_EQ(c.k_cam, 1.8);
+  EXPECT_EQ(c.initial_control_point[1], "right_ee");
+  ASSERT_GE(c.control_points.size(), 9u);
+  EXPECT_FALSE(c.control_points[0].cartesian);
+  EXPECT_EQ(c.control_points[0].twin, "right_ee");
+  EXPECT_DOUBLE_EQ(c.admittance_joints.at("j_arm2_7").damping, 0.4);
+}
+
+TEST(TpoConfig, ErrorsNameTheControlPointField) {
+  const auto path = Write("marionette_tpo_bad.yaml", "base_link: b\ninitial_control_points: {left: a, right: a}\n"
+                                                     "control_points:\n  - {name: a, kind: sideways, link: x, joints: [j]}\n");
+  try {
+    LoadTpoConfig(path);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("marionette_tpo_bad.yaml:4: control_points[0].kind: 'sideways', expected postural or cartesian"),
+              std::string::npos) << e.what();
+  }
+  const auto twin = Write("marionette_tpo_twin.yaml", "base_link: b\ninitial_control_points: {left: a, right: a}\n"
+                                                     "control_points:\n  - {name: a, kind: postural, link: x, joints: [j], twin: zz}\n");
+  try {
+    LoadTpoConfig(twin);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("twin 'zz' is not a control point"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

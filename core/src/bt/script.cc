@@ -483,6 +483,7 @@ class Parser {
     return t;
   }
   [[noreturn]] void Fail(const std::string& message, std::size_t pos) const { throw ScriptSyntaxError(message, pos); }
+  static std::string Shown(const Token& t) { return t.type == Tok::kEnd ? "end of script" : "'" + std::string(t.text) + "'"; }
 
   static int LeftBindingPower(Tok t) {
     switch (t) {
@@ -513,8 +514,7 @@ class Parser {
         Advance();
         ExprPtr inner = ParseExpr(0);
         if (Peek().type != Tok::kRightParen)
-          Fail("Parse error at position " + std::to_string(Peek().pos) + ": expected ')' (got '" +
-                   std::string(Peek().text) + "')",
+          Fail("Parse error at position " + std::to_string(Peek().pos) + ": expected ')' (got " + Shown(Peek()) + ")",
                Peek().pos);
         Advance();
         return inner;
@@ -543,13 +543,14 @@ class Parser {
       case Tok::kError:
         Fail("Invalid token '" + std::string(tok.text) + "' at position " + std::to_string(tok.pos), tok.pos);
       default:
-        Fail("Expected operand at position " + std::to_string(tok.pos) + " (got '" + std::string(tok.text) + "')",
-             tok.pos);
+        Fail("Expected operand at position " + std::to_string(tok.pos) + " (got " + Shown(tok) + ")", tok.pos);
     }
   }
 
   ExprPtr ParseExpr(int min_bp) {
+    // Bounds recursion (parsing, evaluation, destruction) for any input.
     if (++depth_ > 200) Fail("Expression nested too deeply", Peek().pos);
+    if (++nodes_ > 20000) Fail("Script too long", Peek().pos);
     ExprPtr left = ParsePrefix();
     while (true) {
       const Tok t = Peek().type;
@@ -593,8 +594,8 @@ class Parser {
     node->condition = std::move(condition);
     node->then_expr = ParseExpr(0);
     if (Peek().type != Tok::kColon)
-      Fail("Parse error at position " + std::to_string(Peek().pos) + ": expected ':' in ternary expression (got '" +
-               std::string(Peek().text) + "')",
+      Fail("Parse error at position " + std::to_string(Peek().pos) + ": expected ':' in ternary expression (got " +
+               Shown(Peek()) + ")",
            Peek().pos);
     Advance();
     node->else_expr = ParseExpr(kTernaryBp);
@@ -638,6 +639,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::size_t current_ = 0;
   int depth_ = 0;
+  int nodes_ = 0;
 };
 
 }  // namespace

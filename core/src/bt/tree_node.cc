@@ -48,9 +48,17 @@ void TreeNode::ParseConditionScripts() {
   for (const std::string& s : config_.post_conditions) any = any || !s.empty();
   if (!any) return;
   conditions_ = std::make_unique<Conditions>();
+  auto parse = [](const char* attribute, const std::string& code) {
+    try {
+      return Script::Parse(code);
+    } catch (const ScriptSyntaxError& e) {
+      throw ScriptSyntaxError(std::string(attribute) + "=\"" + code + "\": " + e.what(), e.position());
+    }
+  };
   for (std::size_t i = 0; i < 4; ++i) {
-    if (!config_.pre_conditions[i].empty()) conditions_->pre[i] = Script::Parse(config_.pre_conditions[i]);
-    if (!config_.post_conditions[i].empty()) conditions_->post[i] = Script::Parse(config_.post_conditions[i]);
+    if (!config_.pre_conditions[i].empty()) conditions_->pre[i] = parse(kPreConditionNames[i], config_.pre_conditions[i]);
+    if (!config_.post_conditions[i].empty())
+      conditions_->post[i] = parse(kPostConditionNames[i], config_.post_conditions[i]);
   }
 }
 
@@ -165,6 +173,7 @@ void DecoratorNode::Halt() {
 }
 
 void DecoratorNode::ResetChild() {
+  if (children_.empty()) return;
   TreeNode* c = child();
   if (c->status() == NodeStatus::kRunning) c->HaltNode();
   c->ResetStatus();

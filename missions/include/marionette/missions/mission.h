@@ -20,6 +20,7 @@ struct MissionOptions {
   std::filesystem::path out_dir;
   std::filesystem::path data_dir;  // robots/, worlds/
   std::filesystem::path world;     // overrides the mission's world file when not empty
+  std::filesystem::path operator_csv;  // TPO missions: recorded operator instead of the simulated one
   std::uint64_t seed = 1;
   bool video = false;
   bool viewer = false;             // show a window (needs a display), paced to real time

@@ -7,6 +7,7 @@
 // every `log_period_s`, and grabs a frame from the scene camera when recording video.
 // Finish() writes summary.json, timeseries.csv, the plots, and report.html.
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -25,6 +26,13 @@ namespace marionette {
 class SceneVideo;
 class WindowViewer;
 
+// An arrow drawn into videos and the viewer (e.g. a TPO virtual force).
+struct SceneArrow {
+  Eigen::Vector3d from_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to_W = Eigen::Vector3d::Zero();
+  std::array<float, 4> rgba = {1.0f, 1.0f, 0.0f, 1.0f};
+};
+
 class MissionRecorder {
  public:
   // Standard columns: t, base_x, base_y, base_yaw, then q_<joint> for the RobotIo joints,
@@ -39,6 +47,8 @@ class MissionRecorder {
   bool RowDue() const;
 
   TimeSeriesLog& log() { return log_; }
+  // Arrows shown in the next video frames and the viewer (replaces the previous set).
+  void SetArrows(const std::vector<SceneArrow>& arrows);
   // Summary with the common fields filled in.
   nlohmann::json CommonSummary(const std::string& mission, bool success) const;
   // Writes everything; `plots` are drawn from timeseries.csv (one PNG each, file name from

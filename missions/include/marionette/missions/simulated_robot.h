@@ -31,11 +31,13 @@ class SimulatedRobot {
   SimulatedRobot(const std::filesystem::path& world, const std::filesystem::path& robot_config);
 
   Simulation& sim() { return sim_; }
+  const Simulation& sim() const { return sim_; }
   const RobotConfig& config() const { return config_; }
   const KinematicModel& model() const { return kinematics_.model; }
   const MujocoKinematics& kinematics() const { return kinematics_; }
   MujocoRobotIo& io() { return *io_; }
   WholeBodyController& controller() { return *controller_; }
+  const WholeBodyController& controller() const { return *controller_; }
   const RobotState& state() const { return state_; }
   RobotCommand& command() { return command_; }
   double dt() const { return sim_.timestep(); }

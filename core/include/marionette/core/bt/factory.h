@@ -85,6 +85,9 @@ class Factory {
   std::unique_ptr<TreeNode> Instantiate(const std::string& id, const std::string& name,
                                         const NodeConfig& config) const;
 
+  // A port name must start with a letter and hold none of  <>&"'/\:*?|. or whitespace.
+  static bool IsPortNameValid(const std::string& name);
+
  private:
   std::map<std::string, NodeManifest> manifests_;
   std::map<std::string, NodeBuilder> builders_;

@@ -67,6 +67,7 @@ class Tree {
   std::map<std::string, NodeManifest> manifests_;
   std::unique_ptr<std::mutex> mutex_;
   int next_observer_id_ = 1;
+  bool complete_ = false;  // set once the builder finished
 };
 
 }  // namespace marionette::bt

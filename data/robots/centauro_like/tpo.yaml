@@ -1,0 +1,52 @@
+# TelePhysicalOperation set-up of the CENTAURO-like robot (thesis ch. 4).
+# Forces: f = k_cam * s(r) in the robot base frame (operator standing behind the robot, facing
+# the same way: wrist forward = push the robot forward).
+suit:
+  k_cam: 1.8                     # N/m [T 4.3]
+  dead_zone_m: 0.02              # m, spherical zero-force zone around the reference
+  filter_time_constant_s: 0.05   # s, first-order smoothing of the wrist displacement
+  stale_timeout_s: 0.1           # s without a sample -> zero force
+  operator_to_robot_rpy: [0, 0, 0]
+stop_time_s: 0.2                 # stale input: its joints come to rest within this
+base_link: base_link
+initial_control_points: {left: left_ee, right: right_ee}
+
+# Joint mass-spring-damper admittance [T eq. 4.5]: steady speed = tau / D, time constant M / D.
+admittance:
+  default: {mass: 0.05, stiffness: 0.0, damping: 0.5}
+  joints:                        # wrist joints: lighter, so short levers still move them
+    j_arm1_5: {mass: 0.02, damping: 0.4}
+    j_arm1_6: {mass: 0.02, damping: 0.4}
+    j_arm1_7: {mass: 0.02, damping: 0.4}
+    j_arm2_5: {mass: 0.02, damping: 0.4}
+    j_arm2_6: {mass: 0.02, damping: 0.4}
+    j_arm2_7: {mass: 0.02, damping: 0.4}
+  equilibrium: home              # q_eq (robot.yaml posture); used where stiffness > 0
+
+control_points:
+  # Postural (joint space, tau = J^T f): end-effectors, forearms (after the elbow), elbows.
+  - {name: left_ee, kind: postural, site: left_ee, twin: right_ee,
+     joints: [j_arm1_1, j_arm1_2, j_arm1_3, j_arm1_4, j_arm1_5, j_arm1_6, j_arm1_7]}
+  - {name: right_ee, kind: postural, site: right_ee, twin: left_ee,
+     joints: [j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7]}
+  - {name: left_forearm, kind: postural, link: arm1_5, point: [0, 0, -0.08], twin: right_forearm,
+     joints: [j_arm1_1, j_arm1_2, j_arm1_3, j_arm1_4, j_arm1_5, j_arm1_6, j_arm1_7]}
+  - {name: right_forearm, kind: postural, link: arm2_5, point: [0, 0, -0.08], twin: left_forearm,
+     joints: [j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7]}
+  - {name: left_elbow, kind: postural, link: arm1_3, point: [0.045, 0.05515, -0.074], twin: right_elbow,
+     joints: [j_arm1_1, j_arm1_2, j_arm1_3, j_arm1_4, j_arm1_5, j_arm1_6, j_arm1_7]}
+  - {name: right_elbow, kind: postural, link: arm2_3, point: [0.045, -0.05515, -0.074], twin: left_elbow,
+     joints: [j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7]}
+  # Cartesian (task space, xdot = K f, through the whole-body IK).
+  - {name: locomotion, kind: cartesian, link: base_link, joints: [base_x, base_y, base_yaw],
+     linear_gain: [0.8, 0.8, 0], task_rows: [1, 1, 0, 0, 0, 1]}
+  - {name: locomotion_yaw, kind: cartesian, link: base_link, joints: [base_x, base_y, base_yaw],
+     yaw_gain: 1.5, task_rows: [1, 1, 0, 0, 0, 1]}
+  - {name: squat, kind: cartesian, link: pelvis, joints: [pelvis_z],
+     linear_gain: [0, 0, 0.3], task_rows: [0, 0, 1, 0, 0, 0]}
+  - {name: left_ee_cartesian, kind: cartesian, site: left_ee, twin: right_ee_cartesian,
+     joints: [torso_yaw, j_arm1_1, j_arm1_2, j_arm1_3, j_arm1_4, j_arm1_5, j_arm1_6, j_arm1_7],
+     linear_gain: [0.6, 0.6, 0.6], task_rows: [1, 1, 1, 1, 1, 1]}
+  - {name: right_ee_cartesian, kind: cartesian, site: right_ee, twin: left_ee_cartesian,
+     joints: [torso_yaw, j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7],
+     linear_gain: [0.6, 0.6, 0.6], task_rows: [1, 1, 1, 1, 1, 1]}

@@ -1,0 +1,102 @@
+<!-- Marionette world: TPO "locomotion and pick & place box" [T 4.3.5].  CENTAURO-like robot at the
+     origin facing +x.  2.5 m ahead a low passage the robot only passes squatted; behind it a box on
+     a table (bimanual grasp: left ball hand + right DAGANA gripper squeeze it from the sides), and
+     a place table 1.5 m to the left (+y) with a coloured target rectangle.
+     Heights (robot, base at the origin, home arms; computed from the model):
+       highest robot point  = top of the Velodyne puck (visual geom velodyne_puck):
+                              1.449 m at pelvis_z = 0, 1.249 at -0.20, 1.199 at -0.25, 1.149 at -0.30
+       highest COLLIDING point = top of head_box: 1.373 m at pelvis_z = 0, 1.123 at -0.25
+       arms in the home posture: highest point 1.207 m at pelvis_z = 0 (shoulder), 0.957 at -0.25
+       passage_bar_geom bottom: z 1.30  => 0.149 m below the robot top at nominal height (head_box
+                              0.073 m into the bar: it collides); passes with pelvis_z <= -0.15
+                              (visual top) / -0.08 (colliding top); at -0.20 the top clears by
+                              0.051 m, at -0.25 by 0.101 m.  Keep the arms at home (or lower)
+                              under the bar.
+     Movable elements (top-level bodies; code may set model.body_pos, world frame, metres):
+       passage     frame on the floor at the middle of the opening.  Default (2.5, 0, 0).  Two posts
+                   (0.1 x 0.1 m, inner faces at y = +-0.80) and a crossbar passage_bar_geom
+                   (x 0.1 m deep, spans y +-0.90, z 1.30..1.38).  Range: x 2.3..2.7, y -0.1..0.1.
+       box_table   frame at the centre of the table-top surface.  Default (4.35, 0, 0.80); top
+                   0.6 (x) x 0.8 (y) m, front edge at x = 4.05.  Range: x 4.25..4.5, y -0.1..0.1;
+                   keep z (0.80) unless you also move box.
+       box         free body (joint box_free), frame at the box centre.  geom box_geom:
+                   0.25 (x) x 0.40 (y) x 0.25 (z) m, 2.0 kg, friction 1.0, condim 4.  Default
+                   (4.20, 0, 0.925) = on box_table, 0.15 m behind its front edge.  Range: keep it on
+                   the table: x = box_table.x - 0.15 +- 0.03, y = box_table.y +- 0.05,
+                   z = box_table.z + 0.125 (+0.001 to drop in without penetration).
+                   Its +-y faces (y = box.y +- 0.20) are the grasp faces.
+       place_area  the place table; frame at the centre of the target rectangle ON the table top.
+                   Default (3.20, 1.55, 0.80); top 0.8 (x) x 0.6 (y) m (front edge, towards the
+                   robot path, at y = 1.25); place_area_marker = green visual rectangle 0.50 (x) x
+                   0.35 (y) m (the box, carried by a robot facing +y, lies 0.40 along x).
+                   Range: x 3.0..3.4, y 1.45..1.65 (1.45..1.65 m to the side of the box table).
+     Robot stations that were checked (see the report): pass the bar at pelvis_z = -0.25, stop at
+     base x = box.x - 0.65 (chassis front 0.21 m from the table edge), grasp with left_ee at
+     (box.x, box.y + 0.265, box.z) and the right jaw face on the -y face; to place: back off to
+     base x ~3.2, yaw to +pi/2, drive to base y = place_area.y - 0.65 (chassis front then 0.06 m
+     from the place table edge: do not go further). -->
+<mujoco model="tpo_locomotion_box">
+  <compiler autolimits="true" angle="radian"/>
+  <!-- 1 kHz.  Semi-implicit Euler: with the PD torques computed outside, "implicit" gives no extra
+       stability margin (external damping stays explicit), and it costs 2-4x per step here; the
+       internal velocity servos / joint damping are far inside Euler's limit (kv*dt/M < 0.3).
+       Switching to integrator="implicit" is a drop-in change.  Elliptic friction cones +
+       impratio for grasps that do not creep. -->
+  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10" gravity="0 0 -9.81"/>
+  <size njmax="3000" nconmax="800"/>
+  <visual>
+    <global offwidth="1280" offheight="720"/>
+    <quality shadowsize="2048"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+    <map znear="0.005"/>
+  </visual>
+  <asset>
+    <texture name="skybox" type="skybox" builtin="gradient" rgb1="0.55 0.65 0.8" rgb2="0.1 0.12 0.16" width="512" height="512"/>
+    <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.32 0.36 0.42" rgb2="0.22 0.25 0.3" width="512" height="512" mark="edge" markrgb="0.45 0.48 0.52"/>
+    <material name="floor_mat" texture="floor_tex" texrepeat="2 2" texuniform="true" reflectance="0.08"/>
+    <material name="wood" rgba="0.62 0.45 0.3 1" specular="0.2" shininess="0.3"/>
+    <material name="table_leg" rgba="0.3 0.3 0.32 1"/>
+    <material name="passage" rgba="0.85 0.75 0.2 1" specular="0.3" shininess="0.3"/>
+    <material name="passage_bar" rgba="0.9 0.2 0.15 1" specular="0.3" shininess="0.3"/>
+    <material name="cardboard" rgba="0.72 0.56 0.36 1" specular="0.1" shininess="0.1"/>
+    <material name="place_marker" rgba="0.1 0.8 0.3 0.8" emission="0.2"/>
+  </asset>
+  <include file="../robots/centauro_like/centauro_like.xml"/>
+  <worldbody>
+    <light name="sun" directional="true" pos="2.5 0 6" dir="0.3 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="true"/>
+    <light name="fill" directional="false" pos="0.5 -3.5 3.5" dir="0.4 0.6 -0.6" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false" attenuation="1 0 0"/>
+    <geom name="floor" type="plane" size="0 0 0.05" material="floor_mat" condim="3"/>
+    <!-- low passage: frame on the floor at the middle of the opening -->
+    <body name="passage" pos="2.5 0 0">
+      <geom name="passage_post_left" type="box" size="0.05 0.05 0.69" pos="0 0.85 0.69" material="passage"/>
+      <geom name="passage_post_right" type="box" size="0.05 0.05 0.69" pos="0 -0.85 0.69" material="passage"/>
+      <geom name="passage_bar_geom" type="box" size="0.05 0.90 0.04" pos="0 0 1.34" material="passage_bar"/>
+      <site name="passage_bar_bottom" pos="0 0 1.30" size="0.01" rgba="1 1 1 0.6" group="3"/>
+    </body>
+    <!-- pick table: frame at the centre of the table-top surface -->
+    <body name="box_table" pos="4.35 0 0.80">
+      <geom name="box_table_top" type="box" size="0.3 0.4 0.02" pos="0 0 -0.02" material="wood" friction="0.8 0.005 0.0001"/>
+      <geom name="box_table_leg_0" type="box" size="0.025 0.025 0.38" pos="0.25 0.35 -0.42" material="table_leg"/>
+      <geom name="box_table_leg_1" type="box" size="0.025 0.025 0.38" pos="0.25 -0.35 -0.42" material="table_leg"/>
+      <geom name="box_table_leg_2" type="box" size="0.025 0.025 0.38" pos="-0.25 0.35 -0.42" material="table_leg"/>
+      <geom name="box_table_leg_3" type="box" size="0.025 0.025 0.38" pos="-0.25 -0.35 -0.42" material="table_leg"/>
+    </body>
+    <!-- the box: free body, frame at its centre; grasped on its +-y faces -->
+    <body name="box" pos="4.20 0 0.926">
+      <freejoint name="box_free"/>
+      <geom name="box_geom" type="box" size="0.125 0.2 0.125" mass="2.0" material="cardboard" friction="1.0 0.02 0.0001" condim="4"/>
+      <site name="box_site" pos="0 0 0" size="0.01" rgba="1 1 1 0.6" group="3"/>
+    </body>
+    <!-- place table: frame at the centre of the target rectangle, on the table top -->
+    <body name="place_area" pos="3.20 1.55 0.80">
+      <geom name="place_table_top" type="box" size="0.4 0.3 0.02" pos="0 0 -0.02" material="wood" friction="0.8 0.005 0.0001"/>
+      <geom name="place_area_marker" type="box" size="0.25 0.175 0.0005" pos="0 0 0.0005" material="place_marker" contype="0" conaffinity="0" group="1" mass="0"/>
+      <geom name="place_table_leg_0" type="box" size="0.025 0.025 0.38" pos="0.35 0.25 -0.42" material="table_leg"/>
+      <geom name="place_table_leg_1" type="box" size="0.025 0.025 0.38" pos="0.35 -0.25 -0.42" material="table_leg"/>
+      <geom name="place_table_leg_2" type="box" size="0.025 0.025 0.38" pos="-0.35 0.25 -0.42" material="table_leg"/>
+      <geom name="place_table_leg_3" type="box" size="0.025 0.025 0.38" pos="-0.35 -0.25 -0.42" material="table_leg"/>
+      <site name="place_area_site" pos="0 0 0" size="0.01" rgba="1 1 1 0.6" group="3"/>
+    </body>
+    <camera name="scene_camera" pos="0.8 -4.2 3.2" xyaxes="0.93124 -0.3644 0 0.15925 0.40697 0.89945" fovy="50"/>
+  </worldbody>
+</mujoco>

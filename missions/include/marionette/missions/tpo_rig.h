@@ -1,0 +1,96 @@
+#pragma once
+// TpoRig: the plumbing every TelePhysicalOperation mission shares.
+//
+// A SimulatedRobot, the TPO Main Control Node (TpoController) configured from the robot's
+// tpo.yaml, an operator (the closed-loop SimulatedOperator, or a recorded CSV when the user
+// passes --operator), and the MissionRecorder with the TPO columns and force arrows. Cycle()
+// runs one 1 ms control cycle: operator input -> TPO -> whole-body IK -> RobotIo -> physics,
+// then the metrics. Missions script the operator through RunPhase().
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "marionette/core/tpo/tpo_controller.h"
+#include "marionette/missions/mission_recorder.h"
+#include "marionette/missions/simulated_operator.h"
+#include "marionette/missions/simulated_robot.h"
+
+namespace marionette {
+
+// One step of the operator's plan.
+struct OperatorPhase {
+  std::string name;
+  std::vector<OperatorEvent> start_events;            // issued at the start, in order
+  std::array<WristGoal, kNumInputs> goals;            // per input (kRest = hands still)
+  double tolerance = 0.02;                            // perceived error to call a goal reached
+  double hold_s = 0.4;                                // ... for this long
+  double timeout_s = 40.0;
+  std::vector<OperatorEvent> end_events;              // issued when reached
+  std::function<bool()> done;                         // optional extra/other completion test
+};
+
+class TpoRig {
+ public:
+  TpoRig(const MissionOptions& options, const std::filesystem::path& world, std::vector<std::string> extra_columns = {});
+  ~TpoRig();
+
+  SimulatedRobot& robot() { return *robot_; }
+  TpoController& tpo() { return *tpo_; }
+  MissionRecorder& recorder() { return *recorder_; }
+  // The simulated operator, or null when a CSV recording drives the mission.
+  SimulatedOperator* simulated_operator() { return operator_; }
+  bool scripted() const { return operator_ != nullptr; }
+
+  // Call once the scene is placed (initial posture set): builds the controller and recorder.
+  void Start();
+  // One control cycle. Returns false when the viewer was closed or the input ended
+  // (CSV exhausted and everything at rest).
+  bool Cycle(const std::vector<double>& extra = {});
+  // Runs the phase with the simulated operator until its goals are held, `done` is true, or
+  // timeout. Returns whether it completed. Without a simulated operator returns false at once.
+  bool RunPhase(const OperatorPhase& phase, const std::vector<double>* extra = nullptr);
+  // Plays the CSV recording to its end (plus `settle_s`), for --operator runs.
+  void RunRecording(double max_time_s, double settle_s = 1.0, const std::function<void()>& each_cycle = {});
+  // Cycles with hands at rest.
+  void Idle(double seconds);
+
+  // Mission-side summary fields added to the common ones (TPO metrics, phases).
+  void AddTpoSummary(nlohmann::json* summary) const;
+  // Standard TPO plots (forces with control-point intervals, torques, joints, EE velocities).
+  std::vector<std::pair<std::string, PlotSpec>> StandardPlots() const;
+  const std::vector<std::pair<std::string, double>>& phase_log() const { return phase_log_; }
+  int ControlPointIndex(const std::string& name) const;
+  const ControlPointParams& control_point(const std::string& name) const;
+  // World position of a control point's attachment point (simulator).
+  Eigen::Vector3d PointOf(const std::string& control_point) const;
+  // Writes what the operator did as an operator CSV (only for simulated operators).
+  void SaveOperatorRecording() const;
+
+ private:
+  void ObserveForOperator();
+  void UpdateArrows();
+  std::vector<double> TpoRow() const;
+
+  MissionOptions options_;
+  std::unique_ptr<SimulatedRobot> robot_;
+  std::unique_ptr<TpoController> tpo_;
+  std::unique_ptr<PoseSource> source_;
+  SimulatedOperator* operator_ = nullptr;
+  std::unique_ptr<MissionRecorder> recorder_;
+  std::vector<std::string> extra_columns_;
+  std::vector<WristPoseSample> samples_;
+  std::vector<OperatorEvent> events_;
+  std::vector<double> row_;
+  std::vector<std::pair<std::string, double>> phase_log_;  // phase name, start time
+  bool source_exhausted_ = false;
+  double max_stale_stop_time_s_ = 0.0;
+  std::array<double, kNumInputs> stale_start_{-1.0, -1.0};
+  Eigen::Vector3d last_left_ee_ = Eigen::Vector3d::Zero(), last_right_ee_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_left_ee_ = Eigen::Vector3d::Zero(), v_right_ee_ = Eigen::Vector3d::Zero();
+  int left_ee_site_ = -1, right_ee_site_ = -1;
+  long cycles_ = 0;
+};
+
+}  // namespace marionette

@@ -1,0 +1,11 @@
+#pragma once
+#include <memory>
+
+#include "marionette/missions/mission.h"
+
+namespace marionette {
+
+std::unique_ptr<Mission> MakeTpoArmsWorkspaceMission();
+std::unique_ptr<Mission> MakeTpoTeachingMission();
+
+}  // namespace marionette

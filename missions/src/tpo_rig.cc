@@ -1,0 +1,314 @@
+#include "marionette/missions/tpo_rig.h"
+
+#include <cmath>
+
+#include "marionette/config/tpo_config.h"
+#include "marionette/missions/tpo_setup.h"
+#include "marionette/operator_input/csv_pose_source.h"
+
+namespace marionette {
+namespace {
+
+constexpr double kArrowMetresPerNewton = 0.8;
+const std::array<float, 4> kYellow = {1.0f, 0.85f, 0.0f, 1.0f};      // teleoperation off
+const std::array<float, 4> kGreen = {0.1f, 0.85f, 0.2f, 1.0f};       // postural
+const std::array<float, 4> kLightBlue = {0.35f, 0.75f, 1.0f, 1.0f};  // Cartesian
+
+std::vector<std::string> TpoColumns(const SimulatedRobot& robot, const std::vector<std::string>& extra) {
+  std::vector<std::string> c = {"f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z",
+                                "left_active", "right_active", "left_cp", "right_cp", "mirror", "blocking",
+                                "replay", "left_ee_x", "left_ee_y", "left_ee_z", "right_ee_x", "right_ee_y",
+                                "right_ee_z", "left_ee_vx", "left_ee_vy", "left_ee_vz", "right_ee_vx", "right_ee_vy",
+                                "right_ee_vz"};
+  for (const char* side : {"left", "right"})
+    for (const JointConfig& j : robot.config().joints) c.push_back(std::string("tau_") + side + "_" + j.name);
+  c.insert(c.end(), extra.begin(), extra.end());
+  return c;
+}
+
+}  // namespace
+
+TpoRig::TpoRig(const MissionOptions& options, const std::filesystem::path& world, std::vector<std::string> extra_columns)
+    : options_(options), extra_columns_(std::move(extra_columns)) {
+  robot_ = std::make_unique<SimulatedRobot>(options.world.empty() ? world : options.world,
+                                            options.data_dir / "robots/centauro_like/robot.yaml");
+  if (options.operator_csv.empty()) {
+    auto simulated = std::make_unique<SimulatedOperator>(OperatorModelParams{}, options.seed * 7919 + 17);
+    operator_ = simulated.get();
+    source_ = std::move(simulated);
+  } else {
+    source_ = std::make_unique<CsvPoseSource>(options.operator_csv);
+  }
+  left_ee_site_ = robot_->sim().SiteId(robot_->config().end_effectors.at("left").site);
+  right_ee_site_ = robot_->sim().SiteId(robot_->config().end_effectors.at("right").site);
+  samples_.reserve(64);
+  events_.reserve(16);
+}
+
+TpoRig::~TpoRig() = default;
+
+void TpoRig::Start() {
+  const TpoConfig config = LoadTpoConfig(options_.data_dir / "robots/centauro_like/tpo.yaml");
+  tpo_ = std::make_unique<TpoController>(robot_->model(), ResolveTpoConfig(config, *robot_));
+  recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, TpoColumns(*robot_, extra_columns_));
+  last_left_ee_ = Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * left_ee_site_);
+  last_right_ee_ = Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * right_ee_site_);
+}
+
+int TpoRig::ControlPointIndex(const std::string& name) const { return tpo_->FindControlPoint(name); }
+
+const ControlPointParams& TpoRig::control_point(const std::string& name) const {
+  const int index = tpo_->FindControlPoint(name);
+  if (index < 0) throw std::invalid_argument("TPO mission: no control point '" + name + "' in tpo.yaml");
+  return tpo_->params().control_points[index];
+}
+
+Eigen::Vector3d TpoRig::PointOf(const std::string& name) const { return ControlPointPosition(control_point(name), *robot_); }
+
+void TpoRig::ObserveForOperator() {
+  if (!operator_) return;
+  const RobotState& s = robot_->state();
+  OperatorView view;
+  view.base_yaw = s.base_pose.z();
+  view.R_WB = Eigen::AngleAxisd(view.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (int side = 0; side < kNumInputs; ++side) {
+    const int cp = tpo_->inputs()[side].control_point;
+    view.point_W = ControlPointPosition(tpo_->params().control_points[cp], *robot_);
+    operator_->Observe(robot_->sim().time(), static_cast<InputSide>(side), view);
+  }
+}
+
+void TpoRig::UpdateArrows() {
+  std::vector<SceneArrow> arrows;
+  const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(robot_->state().base_pose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  auto add = [&](int cp_index, const Eigen::Vector3d& f_B, bool active) {
+    if (f_B.norm() < 1e-3) return;
+    const ControlPointParams& cp = tpo_->params().control_points[cp_index];
+    SceneArrow a;
+    a.from_W = ControlPointPosition(cp, *robot_);
+    a.to_W = a.from_W + kArrowMetresPerNewton * (R_WB * f_B);
+    a.rgba = !active ? kYellow : (cp.kind == ControlPointKind::kPostural ? kGreen : kLightBlue);
+    arrows.push_back(a);
+  };
+  for (const AppliedForce& f : tpo_->applied_forces()) add(f.control_point, f.f_shaped_B, true);
+  for (int side = 0; side < kNumInputs; ++side) {
+    const TpoInputStatus& input = tpo_->inputs()[side];
+    if (!input.active && !input.stale) add(input.control_point, input.force.f_B, false);
+  }
+  recorder_->SetArrows(arrows);
+}
+
+std::vector<double> TpoRig::TpoRow() const {
+  std::vector<double> row;
+  row.reserve(64 + extra_columns_.size());
+  const auto& in = tpo_->inputs();
+  for (int side = 0; side < kNumInputs; ++side)
+    for (int k = 0; k < 3; ++k) row.push_back(in[side].force.f_B[k]);
+  row.push_back(in[0].active);
+  row.push_back(in[1].active);
+  row.push_back(in[0].control_point);
+  row.push_back(in[1].control_point);
+  row.push_back(tpo_->mirroring());
+  row.push_back(tpo_->blocking());
+  row.push_back(tpo_->mode() == TpoMode::kReplay);
+  for (int k = 0; k < 3; ++k) row.push_back(last_left_ee_[k]);
+  for (int k = 0; k < 3; ++k) row.push_back(last_right_ee_[k]);
+  for (int k = 0; k < 3; ++k) row.push_back(v_left_ee_[k]);
+  for (int k = 0; k < 3; ++k) row.push_back(v_right_ee_[k]);
+  const std::vector<int>& io_q = robot_->controller().params().io_joint_q;
+  for (InputSide side : {InputSide::kLeft, InputSide::kRight})
+    for (int qi : io_q) row.push_back(tpo_->input_torque(side)[qi]);
+  return row;
+}
+
+bool TpoRig::Cycle(const std::vector<double>& extra) {
+  const double now = robot_->sim().time();
+  // Operator input.
+  samples_.clear();
+  events_.clear();
+  if (!source_->Poll(now, &samples_, &events_)) source_exhausted_ = true;
+  robot_->BeginCycle();
+  WholeBodyController& wb = robot_->controller();
+  for (const OperatorEvent& e : events_) tpo_->HandleEvent(e, wb.data());
+  for (const WristPoseSample& s : samples_) tpo_->HandleSample(s);
+  // TPO -> IK -> robot -> physics.
+  tpo_->Step(now, wb.q(), &wb);
+  robot_->EndCycle();
+  tpo_->AfterSolve(wb);
+  ++cycles_;
+  // Metrics: how long stale inputs take to bring their joints to rest (simulator velocities).
+  const mjModel* m = robot_->sim().model();
+  const mjData* d = robot_->sim().data();
+  for (int side = 0; side < kNumInputs; ++side) {
+    const TpoInputStatus& input = tpo_->inputs()[side];
+    if (input.stale_since >= 0 && stale_start_[side] < 0) stale_start_[side] = input.stale_since;
+    if (stale_start_[side] >= 0) {
+      double speed = 0.0;
+      for (int qi : tpo_->params().control_points[input.control_point].joints) {
+        const int j = robot_->kinematics().mujoco_joint[qi];
+        speed = std::max(speed, std::abs(d->qvel[m->jnt_dofadr[j]]));
+      }
+      if (speed < 0.02) {
+        max_stale_stop_time_s_ = std::max(max_stale_stop_time_s_, now - stale_start_[side]);
+        stale_start_[side] = -2.0;  // measured; wait for the input to come back
+      }
+    }
+    if (input.stale_since < 0 && stale_start_[side] == -2.0) stale_start_[side] = -1.0;
+  }
+  ObserveForOperator();
+  // End-effector motion from the simulator, for plots.
+  const Eigen::Vector3d left = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * left_ee_site_);
+  const Eigen::Vector3d right = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * right_ee_site_);
+  const double alpha = 0.02;  // ~50 ms smoothing of the finite-difference velocity
+  v_left_ee_ += alpha * ((left - last_left_ee_) / robot_->dt() - v_left_ee_);
+  v_right_ee_ += alpha * ((right - last_right_ee_) / robot_->dt() - v_right_ee_);
+  last_left_ee_ = left;
+  last_right_ee_ = right;
+  bool keep_going = true;
+  if (recorder_->RowDue()) {
+    row_ = TpoRow();
+    row_.insert(row_.end(), extra.begin(), extra.end());
+    UpdateArrows();
+  }
+  keep_going = recorder_->AfterCycle(row_);
+  return keep_going;
+}
+
+bool TpoRig::RunPhase(const OperatorPhase& phase, const std::vector<double>* extra) {
+  if (!operator_) return false;
+  phase_log_.emplace_back(phase.name, robot_->sim().time());
+  for (const OperatorEvent& e : phase.start_events) operator_->QueueEvent(e);
+  for (int side = 0; side < kNumInputs; ++side) operator_->SetGoal(static_cast<InputSide>(side), phase.goals[side]);
+  const double start = robot_->sim().time();
+  double held_since = -1.0;
+  static const std::vector<double> kNoExtra;
+  while (robot_->sim().time() - start < phase.timeout_s) {
+    if (!Cycle(extra ? *extra : kNoExtra)) return false;
+    // The phase's own test runs every cycle (missions also use it to track metrics).
+    const bool done = phase.done ? phase.done() : true;
+    if (operator_->EventsPending()) continue;
+    bool reached = true;
+    bool any_goal = false;
+    for (int side = 0; side < kNumInputs; ++side) {
+      if (phase.goals[side].kind == WristGoal::Kind::kRest) continue;
+      any_goal = true;
+      reached &= operator_->PerceivedError(static_cast<InputSide>(side)) < phase.tolerance;
+    }
+    if (phase.done) reached = (any_goal ? reached : true) && done;
+    if (reached) {
+      if (held_since < 0) held_since = robot_->sim().time();
+      if (robot_->sim().time() - held_since >= phase.hold_s) {
+        for (const OperatorEvent& e : phase.end_events) operator_->QueueEvent(e);
+        // Let the end events go out, hands returning to rest.
+        for (int side = 0; side < kNumInputs; ++side) operator_->SetGoal(static_cast<InputSide>(side), WristGoal{});
+        while (operator_->EventsPending()) {
+          if (!Cycle(extra ? *extra : kNoExtra)) return false;
+        }
+        return true;
+      }
+    } else {
+      held_since = -1.0;
+    }
+  }
+  return false;
+}
+
+void TpoRig::RunRecording(double max_time_s, double settle_s, const std::function<void()>& each_cycle) {
+  phase_log_.emplace_back("recording", robot_->sim().time());
+  double exhausted_at = -1.0;
+  // A recording may also hold a teaching replay: keep going while it runs.
+  while (robot_->sim().time() < max_time_s) {
+    if (each_cycle) each_cycle();
+    if (!Cycle()) return;
+    if (tpo_->mode() == TpoMode::kReplay) continue;
+    if (source_exhausted_ && exhausted_at < 0) exhausted_at = robot_->sim().time();
+    if (exhausted_at >= 0 && robot_->sim().time() - exhausted_at > settle_s) return;
+  }
+}
+
+void TpoRig::Idle(double seconds) {
+  if (operator_)
+    for (int side = 0; side < kNumInputs; ++side) operator_->SetGoal(static_cast<InputSide>(side), WristGoal{});
+  const double end = robot_->sim().time() + seconds;
+  while (robot_->sim().time() < end)
+    if (!Cycle()) return;
+}
+
+void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
+  (*summary)["operator"] = operator_ ? "simulated" : options_.operator_csv.string();
+  (*summary)["rejected_input_samples"] = source_->rejected_samples();
+  (*summary)["stale_input_events"] = tpo_->stale_events();
+  (*summary)["max_stale_stop_time_s"] = max_stale_stop_time_s_;
+  (*summary)["control_point_switches"] = tpo_->control_point_switches();
+  (*summary)["rejected_operator_events"] = tpo_->rejected_events();
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& [name, t] : phase_log_) phases.push_back({{"phase", name}, {"start_s", t}});
+  (*summary)["phases"] = phases;
+}
+
+std::vector<std::pair<std::string, PlotSpec>> TpoRig::StandardPlots() const {
+  // Control-point intervals per input, from the logged control point indices.
+  const TimeSeriesLog& log = const_cast<TpoRig*>(this)->recorder().log();
+  auto intervals = [&](const std::string& column, const std::string& active_column) {
+    std::vector<ShadedInterval> out;
+    if (log.num_rows() == 0) return out;
+    const std::vector<double> t = log.Column("t"), cp = log.Column(column), active = log.Column(active_column);
+    std::size_t begin = 0;
+    for (std::size_t i = 1; i <= t.size(); ++i) {
+      if (i == t.size() || cp[i] != cp[begin] || active[i] != active[begin]) {
+        if (active[begin] > 0.5) {
+          ShadedInterval s;
+          s.begin = t[begin];
+          s.end = t[i - 1];
+          s.label = tpo_->params().control_points[static_cast<int>(cp[begin])].name;
+          out.push_back(s);
+        }
+        begin = i;
+      }
+    }
+    return out;
+  };
+  std::vector<std::pair<std::string, PlotSpec>> plots;
+  for (const char* side : {"left", "right"}) {
+    const std::string s(side);
+    PlotSpec forces;
+    forces.title = "Virtual force of the " + s + " input (shaded: control point while active)";
+    forces.x_label = "time [s]";
+    forces.y_label = "force [N] (robot base frame)";
+    forces.x_column = "t";
+    forces.series = {{"f_" + s + "_x", "f x"}, {"f_" + s + "_y", "f y"}, {"f_" + s + "_z", "f z"}};
+    forces.intervals = intervals(s + "_cp", s + "_active");
+    plots.emplace_back("forces_" + s + ".png", forces);
+    PlotSpec torques;
+    torques.title = "Joint torques from the " + s + " input's virtual force (tau_cp = J^T f)";
+    torques.x_label = "time [s]";
+    torques.y_label = "torque [N m]";
+    torques.x_column = "t";
+    const std::string arm = s == "left" ? "j_arm1_" : "j_arm2_";
+    for (int k = 1; k <= 7; ++k) torques.series.push_back({"tau_" + s + "_" + arm + std::to_string(k), arm + std::to_string(k)});
+    torques.intervals = forces.intervals;
+    plots.emplace_back("torques_" + s + ".png", torques);
+    PlotSpec joints;
+    joints.title = "Joint positions, " + s + " arm";
+    joints.x_label = "time [s]";
+    joints.y_label = "[rad]";
+    joints.x_column = "t";
+    for (int k = 1; k <= 7; ++k) joints.series.push_back({"q_" + arm + std::to_string(k), arm + std::to_string(k)});
+    plots.emplace_back("joints_" + s + ".png", joints);
+    PlotSpec velocity;
+    velocity.title = "End-effector linear velocity, " + s + " (simulator)";
+    velocity.x_label = "time [s]";
+    velocity.y_label = "[m/s]";
+    velocity.x_column = "t";
+    velocity.series = {{s + "_ee_vx", "vx"}, {s + "_ee_vy", "vy"}, {s + "_ee_vz", "vz"}};
+    plots.emplace_back("ee_velocity_" + s + ".png", velocity);
+  }
+  return plots;
+}
+
+void TpoRig::SaveOperatorRecording() const {
+  if (!operator_) return;
+  WriteOperatorCsv(options_.out_dir / "operator.csv", operator_->sent_samples(), operator_->sent_events());
+}
+
+}  // namespace marionette
