@@ -33,5 +33,6 @@ if(MARIONETTE_BUILD_TESTS)
   # Behavior-tree engine: values, blackboard, scripting, every node type and condition.
   marionette_add_test(NAME bt_test
                       SOURCES test/bt/bt_value_test.cc test/bt/bt_script_test.cc test/bt/bt_nodes_test.cc
+                              test/bt/bt_alloc_test.cc
                       LIBS marionette::core)
 endif()

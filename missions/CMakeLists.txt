@@ -24,6 +24,8 @@ target_link_libraries(marionette_missions
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
+  marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc
+                      LIBS marionette::missions LABELS integration)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.
   marionette_add_test(NAME worlds_test SOURCES test/worlds_test.cc

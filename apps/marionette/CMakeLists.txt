@@ -9,10 +9,12 @@ add_executable(marionette
   command_missions.cc
   command_bench.cc
   command_view.cc
+  command_bt.cc
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions marionette::config nlohmann_json::nlohmann_json)
+                      marionette::missions marionette::config marionette::bt_xml marionette::groot2
+                      nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)
   target_compile_definitions(marionette PRIVATE MARIONETTE_WITH_KDL=1)
@@ -25,4 +27,7 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME cli_test SOURCES test/cli_test.cc LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
   add_dependencies(cli_test marionette)
+  marionette_add_test(NAME bt_cli_test SOURCES test/bt_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(bt_cli_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
+  add_dependencies(bt_cli_test marionette)
 endif()

@@ -219,6 +219,7 @@ json BenchTpo(const std::filesystem::path& data_dir) {
 }  // namespace
 
 int RunBenchCommand(const std::vector<std::string>& argv) {
+  if (!argv.empty() && argv[0] == "bt") return RunBenchBtCommand({argv.begin() + 1, argv.end()});
   const Args args = Parse(argv, {"--data"}, {});
   if (args.help || args.positional.empty()) {
     std::cout << R"(usage: marionette bench kinematics|tpo [--data DIR]

@@ -1,6 +1,9 @@
 // `marionette bt run|validate|nodes|replay` and `marionette bench bt`: BehaviorTree.CPP v4 XML
 // trees on the core engine (builtin nodes), with Groot2 monitoring and .btlog logs.
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -27,10 +30,12 @@ using nlohmann::json;
 constexpr const char* kBtHelp = R"(usage: marionette bt COMMAND ...
 
 Behavior trees in BehaviorTree.CPP 4.x XML (<root BTCPP_format="4">), run with the builtin nodes
-(Sequence, Fallback, Reactive*, Parallel*, IfThenElse, WhileDoElse, Switch2..6, Inverter, Force*,
-Repeat, RetryUntilSuccessful, KeepRunningUntilFailure, Timeout, Delay, RunOnce, Precondition,
-SubTree, InfiniteLoop, AlwaysSuccess/Failure, Script, ScriptCondition, SetBlackboard,
-UnsetBlackboard, Sleep).
+(Sequence, SequenceWithMemory, AsyncSequence, Fallback, AsyncFallback, ReactiveSequence,
+ReactiveFallback, Parallel, ParallelAll, IfThenElse, WhileDoElse, Switch2..6, TryCatch, Inverter,
+ForceSuccess, ForceFailure, Repeat, RetryUntilSuccessful, KeepRunningUntilFailure, Timeout, Delay,
+RunOnce, Precondition, SubTree, Loop{Int,Bool,Double,String}, SkipUnlessUpdated,
+WaitValueUpdate, InfiniteLoop, AlwaysSuccess, AlwaysFailure, Script, ScriptCondition,
+SetBlackboard, UnsetBlackboard, Sleep, WasEntryUpdated; `marionette bt nodes` lists their ports).
 
 Commands:
   run FILE.xml [--max-ticks N] [--tick-period-ms P] [--main-tree ID]
@@ -157,8 +162,16 @@ std::string BenchTreeXml(const std::string& control, const std::string& leaf, in
   return xml;
 }
 
-// Median over runs of the wall time of one whole run (the tree ticked until it completes),
-// divided by the number of leaf ticks in a run.
+// CPU time of this thread (not advanced while another process has the core).
+std::chrono::nanoseconds ThreadCpuTime() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
+}
+
+// Median over runs of the time of one whole run (the tree ticked until it completes), divided
+// by the number of leaf ticks in a run: thread CPU time (robust to other processes on a shared
+// machine) and wall time.
 json BenchTree(const bt::Factory& factory, const std::string& xml, long leaf_ticks, int runs) {
   bt::Tree tree = bt_xml::ParseTree(xml, factory);
   tree.root_blackboard()->Set("x", 0);
@@ -173,16 +186,24 @@ json BenchTree(const bt::Factory& factory, const std::string& xml, long leaf_tic
     return ticks;
   };
   run_once();  // warm up
-  std::vector<double> ns;
+  std::vector<double> cpu, wall;
   long ticks = 0;
   for (int r = 0; r < runs; ++r) {
+    const auto cpu_start = ThreadCpuTime();
     const auto start = std::chrono::steady_clock::now();
     ticks = run_once();
     const auto stop = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(leaf_ticks));
+    const auto cpu_stop = ThreadCpuTime();
+    const double n = static_cast<double>(leaf_ticks);
+    wall.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / n);
+    cpu.push_back(std::chrono::duration<double, std::nano>(cpu_stop - cpu_start).count() / n);
   }
-  std::sort(ns.begin(), ns.end());
-  return {{"ns_per_leaf", ns[ns.size() / 2]}, {"min_ns_per_leaf", ns.front()}, {"tick_once_calls_per_run", ticks}};
+  std::sort(cpu.begin(), cpu.end());
+  std::sort(wall.begin(), wall.end());
+  return {{"ns_per_leaf", cpu[cpu.size() / 2]},
+          {"min_ns_per_leaf", cpu.front()},
+          {"wall_ns_per_leaf", wall[wall.size() / 2]},
+          {"tick_once_calls_per_run", ticks}};
 }
 
 }  // namespace
@@ -212,7 +233,8 @@ int RunBenchBtCommand(const std::vector<std::string>& argv) {
   if (args.help) {
     std::cout << R"(usage: marionette bench bt [--runs R]
 
-Prints JSON: nanoseconds per leaf tick (median of R runs, default 15) for a Repeat(2000) of
+Prints JSON: nanoseconds per leaf tick (median over R runs, default 15, of the thread's CPU time;
+wall_ns_per_leaf: the same in wall-clock time) for a Repeat(2000) of
   sequence              a Sequence of 100 AlwaysSuccess
   reactive_sequence     a ReactiveSequence of 100 AlwaysSuccess
   script_condition      a Sequence of 100 ScriptCondition code="x < 1000000" (x = 0)

@@ -12,5 +12,7 @@ int RunMissionsCommand(const std::vector<std::string>& argv);
 int RunRunCommand(const std::vector<std::string>& argv);
 int RunBenchCommand(const std::vector<std::string>& argv);
 int RunViewCommand(const std::vector<std::string>& argv);
+int RunBtCommand(const std::vector<std::string>& argv);       // bt run|validate|nodes|replay
+int RunBenchBtCommand(const std::vector<std::string>& argv);  // bench bt (argv after "bt")
 
 }  // namespace marionette::cli

@@ -23,6 +23,11 @@ Commands:
                                  pose and 6xN Jacobian of a link (JSON)
   bench kinematics               kinematics/IK/physics/render timings vs KDL (JSON)
   view FILE.xml [--simulate]     look at a world or robot in a window (needs a display)
+  bt run FILE.xml [--max-ticks N] [--tick-period-ms P]
+                                 tick a BehaviorTree.CPP v4 tree; status, ticks, blackboard (JSON)
+  bt validate FILE.xml | bt nodes | bt replay FILE.btlog
+  bench tpo                      TPO sample-to-command latency (JSON)
+  bench bt                       behavior-tree ns per leaf tick (JSON)
 
 Run `marionette COMMAND --help` for the options of each command.
 )";
@@ -43,6 +48,7 @@ int main(int argc, char** argv) {
     if (command == "run") return marionette::cli::RunRunCommand(args);
     if (command == "bench") return marionette::cli::RunBenchCommand(args);
     if (command == "view") return marionette::cli::RunViewCommand(args);
+    if (command == "bt") return marionette::cli::RunBtCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

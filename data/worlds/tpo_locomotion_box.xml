@@ -1,7 +1,7 @@
 <!-- Marionette world: TPO "locomotion and pick & place box" [T 4.3.5].  CENTAURO-like robot at the
      origin facing +x.  2.5 m ahead a low passage the robot only passes squatted; behind it a box on
      a table (bimanual grasp: left ball hand + right DAGANA gripper squeeze it from the sides), and
-     a place table 1.5 m to the left (+y) with a coloured target rectangle.
+     a place table 1.4 m to the left (+y) of the box line with a coloured target rectangle.
      Heights (robot, base at the origin, home arms; computed from the model):
        highest robot point  = top of the Velodyne puck (visual geom velodyne_puck):
                               1.449 m at pelvis_z = 0, 1.249 at -0.20, 1.199 at -0.25, 1.149 at -0.30
@@ -15,26 +15,38 @@
      Movable elements (top-level bodies; code may set model.body_pos, world frame, metres):
        passage     frame on the floor at the middle of the opening.  Default (2.5, 0, 0).  Two posts
                    (0.1 x 0.1 m, inner faces at y = +-0.80) and a crossbar passage_bar_geom
-                   (x 0.1 m deep, spans y +-0.90, z 1.30..1.38).  Range: x 2.3..2.7, y -0.1..0.1.
+                   (x 0.1 m deep, spans y +-0.90, z 1.30..1.38; site passage_bar_bottom at the bar's
+                   bottom centre).  Range: x 2.3..2.6, y -0.05..0.05 (keep z 0).
        box_table   frame at the centre of the table-top surface.  Default (4.35, 0, 0.80); top
-                   0.6 (x) x 0.8 (y) m, front edge at x = 4.05.  Range: x 4.25..4.5, y -0.1..0.1;
-                   keep z (0.80) unless you also move box.
-       box         free body (joint box_free), frame at the box centre.  geom box_geom:
+                   0.6 (x) x 0.8 (y) m, front edge at x = box_table.x - 0.30.  Range: x 4.3..4.5,
+                   y -0.1..0.1; keep z 0.80.
+       box         FREE body (joint box_free), frame at the box centre.  geom box_geom:
                    0.25 (x) x 0.40 (y) x 0.25 (z) m, 2.0 kg, friction 1.0, condim 4.  Default
-                   (4.20, 0, 0.925) = on box_table, 0.15 m behind its front edge.  Range: keep it on
-                   the table: x = box_table.x - 0.15 +- 0.03, y = box_table.y +- 0.05,
-                   z = box_table.z + 0.125 (+0.001 to drop in without penetration).
-                   Its +-y faces (y = box.y +- 0.20) are the grasp faces.
+                   (4.20, 0, 0.926) (1 mm above the table top; it settles to 0.925).  Because it has
+                   a free joint, move it through qpos of box_free (d->qpos, or m->qpos0 before
+                   mj_resetData), not only body_pos.  Range: x = box_table.x - 0.15 .. - 0.17
+                   (box centre 0.13..0.15 m behind the table's front edge; farther back, the
+                   forearms beside the box reach over the table top and hit it),
+                   y = box_table.y +- 0.05, z = box_table.z + 0.126.  Grasp faces: y = box.y +- 0.20.
        place_area  the place table; frame at the centre of the target rectangle ON the table top.
-                   Default (3.20, 1.55, 0.80); top 0.8 (x) x 0.6 (y) m (front edge, towards the
-                   robot path, at y = 1.25); place_area_marker = green visual rectangle 0.50 (x) x
-                   0.35 (y) m (the box, carried by a robot facing +y, lies 0.40 along x).
-                   Range: x 3.0..3.4, y 1.45..1.65 (1.45..1.65 m to the side of the box table).
-     Robot stations that were checked (see the report): pass the bar at pelvis_z = -0.25, stop at
-     base x = box.x - 0.65 (chassis front 0.21 m from the table edge), grasp with left_ee at
-     (box.x, box.y + 0.265, box.z) and the right jaw face on the -y face; to place: back off to
-     base x ~3.2, yaw to +pi/2, drive to base y = place_area.y - 0.65 (chassis front then 0.06 m
-     from the place table edge: do not go further). -->
+                   Default (3.30, 1.40, 0.80); top 0.8 (x) x 0.6 (y) m, its robot-facing (-y)
+                   edge at y = place_area.y - 0.15 (like the box on box_table); geom
+                   place_area_marker = green visual rectangle 0.46 (x) x 0.28 (y) m, the footprint of
+                   the box carried by a robot facing +y is 0.40 (x) x 0.25 (y).
+                   Range: x 3.2..3.5, y 1.3..1.5 (1.3..1.5 m to the side of the box table line);
+                   keep z 0.80.  Closer to the passage than x 3.2 the left arm hits the left post
+                   while the robot places facing +y.
+     Verified scripted run (scratch, PD + gravity compensation with robot.yaml gains, ~18 s, at the
+     defaults and at the corners of the ranges; 0 unexpected robot-world contacts): squat to
+     pelvis_z -0.25, drive to base x = box.x - 0.85 (arms at home: they reach x + 0.62), stand up,
+     spread the arms (left_ee at (box.x, box.y + 0.30, box.z + 0.08), right_ee at (box.x,
+     box.y - 0.2525, box.z + 0.08) with the tool axis (0.87, 0, 0.5)), drive 0.2 m forward, squeeze
+     (targets 8 mm inside the faces), lift pelvis_z to +0.06 (box rises 6.8 cm, no slip), back off
+     0.3 m, yaw +90 deg, drive to base (place_area.x, place_area.y - 0.65), lower pelvis_z to 0,
+     open, back off.  The box ends within 2 cm of the rectangle centre, flat on the table.
+     Grasp about 8 cm above the box centre: at the box centre height the right wrist (arm2_6) and
+     the left forearm (arm1_5) hang below the table top.  The base is a velocity servo, so an
+     unbalanced squeeze makes it creep (a few degrees of yaw): close the loop on the base pose. -->
 <mujoco model="tpo_locomotion_box">
   <compiler autolimits="true" angle="radian"/>
   <!-- 1 kHz.  Semi-implicit Euler: with the PD torques computed outside, "implicit" gives no extra
@@ -87,16 +99,17 @@
       <geom name="box_geom" type="box" size="0.125 0.2 0.125" mass="2.0" material="cardboard" friction="1.0 0.02 0.0001" condim="4"/>
       <site name="box_site" pos="0 0 0" size="0.01" rgba="1 1 1 0.6" group="3"/>
     </body>
-    <!-- place table: frame at the centre of the target rectangle, on the table top -->
-    <body name="place_area" pos="3.20 1.55 0.80">
-      <geom name="place_table_top" type="box" size="0.4 0.3 0.02" pos="0 0 -0.02" material="wood" friction="0.8 0.005 0.0001"/>
-      <geom name="place_area_marker" type="box" size="0.25 0.175 0.0005" pos="0 0 0.0005" material="place_marker" contype="0" conaffinity="0" group="1" mass="0"/>
-      <geom name="place_table_leg_0" type="box" size="0.025 0.025 0.38" pos="0.35 0.25 -0.42" material="table_leg"/>
-      <geom name="place_table_leg_1" type="box" size="0.025 0.025 0.38" pos="0.35 -0.25 -0.42" material="table_leg"/>
-      <geom name="place_table_leg_2" type="box" size="0.025 0.025 0.38" pos="-0.35 0.25 -0.42" material="table_leg"/>
-      <geom name="place_table_leg_3" type="box" size="0.025 0.025 0.38" pos="-0.35 -0.25 -0.42" material="table_leg"/>
+    <!-- place table: frame at the centre of the target rectangle, on the table top; the rectangle
+         sits 0.15 m behind the robot-facing (-y) edge of the table, like the box on box_table -->
+    <body name="place_area" pos="3.30 1.40 0.80">
+      <geom name="place_table_top" type="box" size="0.4 0.3 0.02" pos="0 0.15 -0.02" material="wood" friction="0.8 0.005 0.0001"/>
+      <geom name="place_area_marker" type="box" size="0.23 0.14 0.0005" pos="0 0 0.0005" material="place_marker" contype="0" conaffinity="0" group="1" mass="0"/>
+      <geom name="place_table_leg_0" type="box" size="0.025 0.025 0.38" pos="0.35 0.40 -0.42" material="table_leg"/>
+      <geom name="place_table_leg_1" type="box" size="0.025 0.025 0.38" pos="0.35 -0.10 -0.42" material="table_leg"/>
+      <geom name="place_table_leg_2" type="box" size="0.025 0.025 0.38" pos="-0.35 0.40 -0.42" material="table_leg"/>
+      <geom name="place_table_leg_3" type="box" size="0.025 0.025 0.38" pos="-0.35 -0.10 -0.42" material="table_leg"/>
       <site name="place_area_site" pos="0 0 0" size="0.01" rgba="1 1 1 0.6" group="3"/>
     </body>
-    <camera name="scene_camera" pos="0.8 -4.2 3.2" xyaxes="0.93124 -0.3644 0 0.15925 0.40697 0.89945" fovy="50"/>
+    <camera name="scene_camera" pos="2.1 -2.5 4.2" xyaxes="0.99771 -0.067641 0 0.052271 0.771 0.63469" fovy="55"/>
   </worldbody>
 </mujoco>

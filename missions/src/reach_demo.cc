@@ -15,8 +15,6 @@
 #include "reach_demo.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <random>
 
 #include "marionette/missions/mission_recorder.h"
@@ -245,9 +243,6 @@ class ReachDemo final : public Mission {
         const double tip_speed = (p_tip - previous_tip).norm() / robot.dt();
         extra = {p_tip.x(), p_tip.y(), p_tip.z(), goal.p.x(), goal.p.y(), goal.p.z(), error.norm(), tip_speed,
                  edge_distance, static_cast<double>(current), static_cast<double>(ik.saturated_joints)};
-        if (std::getenv("MARIONETTE_DEBUG_IK") && ik.saturated_joints)
-          std::fprintf(stderr, "t=%.3f saturated=%d first=%s\n", sim.time(), ik.saturated_joints,
-                       model.joint(model.movable_joints()[ik.first_saturated_q]).name.c_str());
       }
       previous_tip = p_tip;
       if (!recorder.AfterCycle(extra)) break;  // viewer closed

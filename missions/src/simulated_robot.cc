@@ -74,6 +74,12 @@ SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::fi
       velocity_limit_.push_back(config_.base_velocity[k]);
     }
   }
+  link_of_body_.assign(m->nbody, -1);
+  for (int b = 0; b < m->nbody; ++b) {
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (name) link_of_body_[b] = kinematics_.model.FindLink(name);
+  }
+  proximity_.reserve(256);
   io_->Read(&state_);
   command_ = io_->HoldCommand(state_);
   controller_->Reset(state_);
@@ -109,6 +115,18 @@ void SimulatedRobot::SetJointPositions(const Eigen::VectorXd& q) {
 void SimulatedRobot::BeginCycle() {
   io_->Read(&state_);
   controller_->Update(state_);
+  // Self-collision avoidance: MuJoCo's proximity pairs of robot geoms become distance
+  // constraints at the top priority of the IK.
+  proximity_.clear();
+  CollectSelfProximity(sim_.model(), sim_.data(), sim_.BodyId(config_.root_body), config_.self_collision_activation,
+                       &proximity_);
+  for (const ProximityPair& p : proximity_) {
+    const int a = link_of_body_[p.body_a], b = link_of_body_[p.body_b];
+    if (a < 0 || b < 0) continue;
+    if (controller_->AddDistanceConstraint(a, p.p_a, b, p.p_b, p.n_ab, p.distance, config_.self_collision_safe_distance,
+                                           config_.self_collision_gain))
+      ++self_collision_constraints_;
+  }
 }
 
 IkResult SimulatedRobot::EndCycle() {

@@ -141,7 +141,7 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   const mjData* d = robot_->sim().data();
   for (int side = 0; side < kNumInputs; ++side) {
     const TpoInputStatus& input = tpo_->inputs()[side];
-    if (input.stale_since >= 0 && stale_start_[side] < 0) stale_start_[side] = input.stale_since;
+    if (input.stale_since >= 0 && stale_start_[side] == -1.0) stale_start_[side] = input.stale_since;
     if (stale_start_[side] >= 0) {
       double speed = 0.0;
       for (int qi : tpo_->params().control_points[input.control_point].joints) {
@@ -153,8 +153,22 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
         stale_start_[side] = -2.0;  // measured; wait for the input to come back
       }
     }
+    if (input.stale_since < 0 && stale_start_[side] >= 0) {
+      // The input came back before its joints were at rest: they took at least this long.
+      max_stale_stop_time_s_ = std::max(max_stale_stop_time_s_, now - stale_start_[side]);
+      stale_start_[side] = -1.0;
+    }
     if (input.stale_since < 0 && stale_start_[side] == -2.0) stale_start_[side] = -1.0;
   }
+  // Robot parts touching each other (self-collision) and robot parts touching the world.
+  const int root = robot_->sim().BodyId(robot_->config().root_body);
+  bool self_contact = false;
+  for (int i = 0; i < d->ncon; ++i) {
+    if (d->contact[i].dist >= 0.0) continue;  // proximity report, not a touch
+    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
+    if (m->body_rootid[b1] == root && m->body_rootid[b2] == root) self_contact = true;
+  }
+  if (self_contact) ++self_collision_cycles_;
   ObserveForOperator();
   // End-effector motion from the simulator, for plots.
   const Eigen::Vector3d left = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * left_ee_site_);
@@ -241,6 +255,7 @@ void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
   (*summary)["max_stale_stop_time_s"] = max_stale_stop_time_s_;
   (*summary)["control_point_switches"] = tpo_->control_point_switches();
   (*summary)["rejected_operator_events"] = tpo_->rejected_events();
+  (*summary)["self_collision_cycles"] = self_collision_cycles_;
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& [name, t] : phase_log_) phases.push_back({{"phase", name}, {"start_s", t}});
   (*summary)["phases"] = phases;

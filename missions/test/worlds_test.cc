@@ -694,9 +694,10 @@ TEST_F(GripperTest, CentauroHandClosesOnABoxAndLiftsIt) {
   const int box_geom = sim.GeomId("test_box");
   const int box_body = sim.BodyId("test_box");
   const auto box_position = [&] { return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * box_body)); };
-  // Nothing touches the box yet: it is free between the jaws.
+  // Nothing touches the box yet: it is free between the jaws. (Robot geoms have a proximity
+  // margin: MuJoCo also lists pairs closer than it, with dist >= 0, which are not touches.)
   for (int i = 0; i < d->ncon; ++i)
-    ASSERT_TRUE(d->contact[i].geom1 != box_geom && d->contact[i].geom2 != box_geom)
+    ASSERT_TRUE(d->contact[i].dist >= 0 || (d->contact[i].geom1 != box_geom && d->contact[i].geom2 != box_geom))
         << "box placed in contact with " << mj_id2name(m, mjOBJ_GEOM, d->contact[i].geom1) << " / "
         << mj_id2name(m, mjOBJ_GEOM, d->contact[i].geom2);
 

@@ -118,6 +118,13 @@ class Reader {
                                             "end_effectors." + name + ".site");
       }
     }
+    if (const YAML::Node sc = root["self_collision"]) {
+      if (sc["safe_distance"]) c.self_collision_safe_distance = Number(sc["safe_distance"], "self_collision.safe_distance", false);
+      if (sc["activation"]) c.self_collision_activation = Number(sc["activation"], "self_collision.activation", true);
+      if (sc["gain"]) c.self_collision_gain = Number(sc["gain"], "self_collision.gain", true);
+      if (c.self_collision_activation <= c.self_collision_safe_distance)
+        Fail(sc, "self_collision", "activation must be larger than safe_distance");
+    }
     if (const YAML::Node ik = root["ik"]) {
       if (ik["damping"]) c.ik_damping = Number(ik["damping"], "ik.damping", true);
       if (ik["singular_threshold"]) c.ik_singular_threshold = Number(ik["singular_threshold"], "ik.singular_threshold", true);

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <deque>
 #include <set>
 
 #include "marionette/core/bt/factory.h"
@@ -493,6 +494,78 @@ class SwitchNode final : public ControlNode {
   std::vector<std::string> case_keys_;
 };
 
+// TryCatch: the children but the last run as a Sequence (the try block); when one fails they
+// are reset and the last child (the catch block) runs, after which TryCatch fails.
+class TryCatchNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+  static PortsList ProvidedPorts() {
+    return {InputPort<bool>("catch_on_halt", false,
+                            "If true, execute the catch child when the node is halted during the try-block")};
+  }
+
+ private:
+  NodeStatus Tick() override {
+    const std::size_t n = children_.size();
+    if (n < 2) throw RuntimeError("[" + name() + "]: TryCatch requires at least 2 children");
+    if (!IsActive(status())) {
+      skipped_ = 0;
+      in_catch_ = false;
+    }
+    SetStatus(NodeStatus::kRunning);
+    const std::size_t try_count = n - 1;
+    while (true) {
+      if (in_catch_) {
+        const NodeStatus s = children_.back()->ExecuteTick();
+        if (s == NodeStatus::kRunning) return NodeStatus::kRunning;
+        ResetChildren();
+        current_ = 0;
+        in_catch_ = false;
+        return NodeStatus::kFailure;
+      }
+      bool failed = false;
+      while (current_ < try_count && !failed) {
+        switch (children_[current_]->ExecuteTick()) {
+          case NodeStatus::kRunning: return NodeStatus::kRunning;
+          case NodeStatus::kFailure:
+            ResetChildren();
+            current_ = 0;
+            in_catch_ = true;
+            failed = true;
+            break;
+          case NodeStatus::kSuccess: ++current_; break;
+          case NodeStatus::kSkipped:
+            ++current_;
+            ++skipped_;
+            break;
+          case NodeStatus::kIdle: ThrowIdleChild(*this);
+        }
+      }
+      if (failed) continue;  // tick the catch child now
+      const bool all_skipped = skipped_ == try_count;
+      ResetChildren();
+      current_ = 0;
+      skipped_ = 0;
+      return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+    }
+  }
+  void Halt() override {
+    bool catch_on_halt = false;
+    if (const Expected<bool> r = GetInput<bool>("catch_on_halt")) catch_on_halt = *r;
+    if (catch_on_halt && !in_catch_ && IsActive(status()) && children_.size() >= 2) {
+      for (std::size_t i = 0; i + 1 < children_.size(); ++i) HaltChild(i);
+      if (children_.back()->ExecuteTick() == NodeStatus::kRunning) HaltChild(children_.size() - 1);
+    }
+    current_ = 0;
+    skipped_ = 0;
+    in_catch_ = false;
+    ControlNode::Halt();
+  }
+  std::size_t current_ = 0;
+  std::size_t skipped_ = 0;
+  bool in_catch_ = false;
+};
+
 //------------------------------------------------------------------------------------------
 // Decorators
 
@@ -719,9 +792,12 @@ class DelayNode final : public DecoratorNode {
     const Expected<unsigned> msec = GetInput<unsigned>("delay_msec");
     if (!msec) ThrowMissing("delay_msec", "DelayNode");
     if (!started_) {
+      // The reference arms a timer thread and returns RUNNING: the child is never ticked in
+      // the starting tick, even for delay_msec = 0.
       started_ = true;
       SetStatus(NodeStatus::kRunning);
       deadline_ = Now() + milliseconds(*msec);
+      return NodeStatus::kRunning;
     }
     if (Now() >= deadline_) {
       const NodeStatus s = child()->ExecuteTick();
@@ -768,6 +844,74 @@ class RunOnceNode final : public DecoratorNode {
   }
   bool done_ = false;
   NodeStatus returned_ = NodeStatus::kIdle;
+};
+
+// LoopInt/LoopBool/LoopDouble/LoopString: pops the front of the "queue" (a literal "a;b;c",
+// a text entry, a std::vector<T> or a shared std::deque<T> entry, which is consumed) into
+// "value" and ticks the child, until the queue is empty (then "if_empty") or the child fails.
+template <typename T>
+class LoopNode final : public DecoratorNode {
+ public:
+  using Queue = std::shared_ptr<std::deque<T>>;
+  LoopNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {
+    const PortBinding* b = FindPort("queue");
+    if (b != nullptr && !b->is_pointer) static_queue_ = Parse(b->raw);
+  }
+  static PortsList ProvidedPorts() {
+    return {BidirectionalPort("queue"),
+            InputPort<NodeStatus>("if_empty", NodeStatus::kSuccess,
+                                  "Status to return if queue is empty: SUCCESS, FAILURE, SKIPPED"),
+            OutputPort<T>("value")};
+  }
+
+ private:
+  static Queue Parse(std::string_view text) {
+    auto q = std::make_shared<std::deque<T>>();
+    for (std::string_view part : SplitString(text, ';')) q->push_back(ConvertFromString<T>(part));
+    return q;
+  }
+  NodeStatus Tick() override {
+    bool popped = false;
+    if (status() == NodeStatus::kIdle) {
+      child_running_ = false;
+      current_.reset();
+      if (static_queue_) current_ = std::make_shared<std::deque<T>>(*static_queue_);
+    }
+    if (!child_running_) {
+      const PortBinding* b = FindPort("queue");
+      if (!static_queue_ && b != nullptr && b->is_pointer) {
+        Blackboard::Entry* entry = blackboard().GetEntry(b->key);
+        if (entry == nullptr) entry = blackboard().CreateEntry(b->key, b->info->type);
+        const Value& v = entry->value;
+        if (const Queue* shared = v.ObjectPtr<Queue>()) {
+          current_ = *shared;
+        } else if (!current_) {
+          if (const auto* vec = v.ObjectPtr<std::vector<T>>()) {
+            current_ = std::make_shared<std::deque<T>>(vec->begin(), vec->end());
+          } else if (v.IsString()) {
+            current_ = Parse(v.string_value());
+          } else if (!v.empty()) {
+            throw RuntimeError("LoopNode: port 'queue' must contain either SharedQueue<T>, std::vector<T>, or a string");
+          }
+        }
+      }
+      if (current_ && !current_->empty()) {
+        T value = std::move(current_->front());
+        current_->pop_front();
+        popped = true;
+        if (const Result r = SetOutput("value", value); !r) throw RuntimeError(r.error());
+      }
+    }
+    if (!popped && !child_running_) return GetInput<NodeStatus>("if_empty").value();
+    if (status() == NodeStatus::kIdle) SetStatus(NodeStatus::kRunning);
+    const NodeStatus s = child()->ExecuteTick();
+    child_running_ = s == NodeStatus::kRunning;
+    if (IsCompleted(s)) ResetChild();
+    return s == NodeStatus::kFailure ? NodeStatus::kFailure : NodeStatus::kRunning;
+  }
+  Queue static_queue_;
+  Queue current_;
+  bool child_running_ = false;
 };
 
 // Holds a script from a port: parsed once for a literal, re-parsed when a blackboard text changes.
@@ -828,6 +972,48 @@ class PreconditionNode final : public DecoratorNode {
 
 //------------------------------------------------------------------------------------------
 // Leaves
+
+// The blackboard key named by the "entry" port ("{key}" or "key").
+std::string EntryKey(const TreeNode& node) {
+  const PortBinding* b = node.FindPort("entry");
+  if (b == nullptr || b->raw.empty()) throw RuntimeError("Missing port 'entry' in " + node.name());
+  return b->is_pointer ? b->key : b->raw;
+}
+
+// SkipUnlessUpdated (SKIPPED) / WaitValueUpdate (RUNNING) when the entry was not written since
+// the last check; otherwise ticks the child (until it completes).
+class EntryUpdatedDecorator final : public DecoratorNode {
+ public:
+  EntryUpdatedDecorator(const std::string& name, const NodeConfig& config, NodeStatus if_not_updated)
+      : DecoratorNode(name, config), key_(EntryKey(*this)), if_not_updated_(if_not_updated) {}
+  static PortsList ProvidedPorts() { return {InputPort<Value>("entry", "Entry to check")}; }
+
+ private:
+  NodeStatus Tick() override {
+    if (still_running_) {
+      const NodeStatus s = child()->ExecuteTick();
+      still_running_ = s == NodeStatus::kRunning;
+      return s;
+    }
+    const Blackboard::Entry* entry = blackboard().GetEntry(key_);
+    if (entry == nullptr) return if_not_updated_;
+    const uint64_t previous = sequence_id_;
+    sequence_id_ = entry->sequence_id;
+    if (previous == sequence_id_) return if_not_updated_;
+    const NodeStatus s = child()->ExecuteTick();
+    still_running_ = s == NodeStatus::kRunning;
+    return s;
+  }
+  void Halt() override {
+    still_running_ = false;
+    DecoratorNode::Halt();
+  }
+  std::string key_;
+  NodeStatus if_not_updated_;
+  uint64_t sequence_id_ = 0;
+  bool still_running_ = false;
+};
+
 
 class AlwaysNode final : public SyncActionNode {
  public:
@@ -938,6 +1124,25 @@ class UnsetBlackboardNode final : public SyncActionNode {
   }
 };
 
+// WasEntryUpdated: SUCCESS when the entry was written since the previous tick of this node.
+class EntryUpdatedAction final : public SyncActionNode {
+ public:
+  EntryUpdatedAction(const std::string& name, const NodeConfig& config)
+      : SyncActionNode(name, config), key_(EntryKey(*this)) {}
+  static PortsList ProvidedPorts() { return {InputPort<Value>("entry", "Entry to check")}; }
+
+ private:
+  NodeStatus Tick() override {
+    const Blackboard::Entry* entry = blackboard().GetEntry(key_);
+    if (entry == nullptr) return NodeStatus::kFailure;
+    const uint64_t previous = sequence_id_;
+    sequence_id_ = entry->sequence_id;
+    return previous != sequence_id_ ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  }
+  std::string key_;
+  uint64_t sequence_id_ = 0;
+};
+
 // Sleep: RUNNING until msec have passed on the tree clock.
 class SleepNode final : public StatefulActionNode {
  public:
@@ -1010,6 +1215,8 @@ void RegisterBuiltinNodes(Factory& f) {
   f.Register(Manifest(NT::kControl, "Switch5", SwitchNode<5>::ProvidedPorts()), Builder<SwitchNode<5>>());
   f.Register(Manifest(NT::kControl, "Switch6", SwitchNode<6>::ProvidedPorts()), Builder<SwitchNode<6>>());
 
+  f.Register(Manifest(NT::kControl, "TryCatch", TryCatchNode::ProvidedPorts()), Builder<TryCatchNode>());
+
   f.Register(Manifest(NT::kDecorator, "Inverter"), Builder<InverterNode>());
   f.Register(Manifest(NT::kDecorator, "ForceSuccess"), BuilderWith<ForceNode>(NodeStatus::kSuccess));
   f.Register(Manifest(NT::kDecorator, "ForceFailure"), BuilderWith<ForceNode>(NodeStatus::kFailure));
@@ -1022,6 +1229,15 @@ void RegisterBuiltinNodes(Factory& f) {
   f.Register(Manifest(NT::kDecorator, "RunOnce", RunOnceNode::ProvidedPorts()), Builder<RunOnceNode>());
   f.Register(Manifest(NT::kDecorator, "Precondition", PreconditionNode::ProvidedPorts()), Builder<PreconditionNode>());
   f.Register(Manifest(NT::kSubTree, "SubTree", SubTreeNode::ProvidedPorts()), Builder<SubTreeNode>());
+  f.Register(Manifest(NT::kDecorator, "LoopInt", LoopNode<int>::ProvidedPorts()), Builder<LoopNode<int>>());
+  f.Register(Manifest(NT::kDecorator, "LoopBool", LoopNode<bool>::ProvidedPorts()), Builder<LoopNode<bool>>());
+  f.Register(Manifest(NT::kDecorator, "LoopDouble", LoopNode<double>::ProvidedPorts()), Builder<LoopNode<double>>());
+  f.Register(Manifest(NT::kDecorator, "LoopString", LoopNode<std::string>::ProvidedPorts()),
+             Builder<LoopNode<std::string>>());
+  f.Register(Manifest(NT::kDecorator, "SkipUnlessUpdated", EntryUpdatedDecorator::ProvidedPorts()),
+             BuilderWith<EntryUpdatedDecorator>(NodeStatus::kSkipped));
+  f.Register(Manifest(NT::kDecorator, "WaitValueUpdate", EntryUpdatedDecorator::ProvidedPorts()),
+             BuilderWith<EntryUpdatedDecorator>(NodeStatus::kRunning));
 
   f.Register(Manifest(NT::kAction, "AlwaysSuccess"), BuilderWith<AlwaysNode>(NodeStatus::kSuccess));
   f.Register(Manifest(NT::kAction, "AlwaysFailure"), BuilderWith<AlwaysNode>(NodeStatus::kFailure));
@@ -1032,6 +1248,8 @@ void RegisterBuiltinNodes(Factory& f) {
   f.Register(Manifest(NT::kAction, "UnsetBlackboard", UnsetBlackboardNode::ProvidedPorts()),
              Builder<UnsetBlackboardNode>());
   f.Register(Manifest(NT::kAction, "Sleep", SleepNode::ProvidedPorts()), Builder<SleepNode>());
+  f.Register(Manifest(NT::kAction, "WasEntryUpdated", EntryUpdatedAction::ProvidedPorts()),
+             Builder<EntryUpdatedAction>());
 }
 
 }  // namespace marionette::bt

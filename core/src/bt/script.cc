@@ -186,6 +186,13 @@ double TextToNumber(const Value& v, const ScriptEnvironment& env) {
 struct Expr {
   virtual ~Expr() = default;
   virtual Value Eval(const ScriptEnvironment& env) const = 0;
+  // The value without a copy when it already exists (a literal, a blackboard entry), else
+  // evaluated into `scratch`. Valid until the next evaluation that may write the blackboard.
+  virtual const Value& Ref(const ScriptEnvironment& env, Value& scratch) const {
+    scratch = Eval(env);
+    return scratch;
+  }
+  bool writes = false;  // contains an assignment
 };
 using ExprPtr = std::unique_ptr<Expr>;
 
@@ -193,6 +200,7 @@ struct Literal final : Expr {
   Value value;
   explicit Literal(Value v) : value(std::move(v)) {}
   Value Eval(const ScriptEnvironment&) const override { return value; }
+  const Value& Ref(const ScriptEnvironment&, Value&) const override { return value; }
 };
 
 // A blackboard key or an enum name. The lookups are cached: the enum table is fixed for a
@@ -230,7 +238,14 @@ struct Name final : Expr {
   }
 
   Value Eval(const ScriptEnvironment& env) const override {
-    if (const auto& e = EnumValue(env)) return Value(static_cast<double>(*e));
+    Value scratch;
+    return Ref(env, scratch);
+  }
+  const Value& Ref(const ScriptEnvironment& env, Value& scratch) const override {
+    if (const auto& e = EnumValue(env)) {
+      scratch = Value(static_cast<double>(*e));
+      return scratch;
+    }
     const Blackboard::Entry* entry = Lookup(env);
     if (entry == nullptr) throw RuntimeError("Variable not found: " + name);
     return entry->value;
@@ -240,7 +255,7 @@ struct Name final : Expr {
 struct Unary final : Expr {
   enum Op { kNegate, kComplement, kNot } op;
   ExprPtr rhs;
-  Unary(Op o, ExprPtr r) : op(o), rhs(std::move(r)) {}
+  Unary(Op o, ExprPtr r) : op(o), rhs(std::move(r)) { writes = rhs->writes; }
   Value Eval(const ScriptEnvironment& env) const override {
     const Value v = rhs->Eval(env);
     if (v.IsNumber()) {
@@ -263,7 +278,9 @@ struct Unary final : Expr {
 struct Binary final : Expr {
   enum Op { kPlus, kMinus, kTimes, kDiv, kConcat, kBitAnd, kBitOr, kBitXor, kAnd, kOr } op;
   ExprPtr lhs, rhs;
-  Binary(ExprPtr l, Op o, ExprPtr r) : op(o), lhs(std::move(l)), rhs(std::move(r)) {}
+  Binary(ExprPtr l, Op o, ExprPtr r) : op(o), lhs(std::move(l)), rhs(std::move(r)) {
+    writes = lhs->writes || rhs->writes;
+  }
 
   const char* OpText() const {
     static constexpr const char* kText[] = {"+", "-", "*", "/", "..", "&", "|", "^", "&&", "||"};
@@ -271,8 +288,15 @@ struct Binary final : Expr {
   }
 
   Value Eval(const ScriptEnvironment& env) const override {
-    const Value l = lhs->Eval(env);
-    const Value r = rhs->Eval(env);
+    // The left value is copied only when evaluating the right one may change it.
+    Value left_scratch, right_scratch, left_copy;
+    const Value* lp = &lhs->Ref(env, left_scratch);
+    if (rhs->writes) {
+      left_copy = *lp;
+      lp = &left_copy;
+    }
+    const Value& l = *lp;
+    const Value& r = rhs->Ref(env, right_scratch);
     if (l.empty()) throw RuntimeError(NotInitialized("left", OpText()));
     if (r.empty()) throw RuntimeError(NotInitialized("right", OpText()));
     if (l.IsNumber() && r.IsNumber()) {
@@ -342,25 +366,36 @@ struct Comparison final : Expr {
   }
 
   Value Eval(const ScriptEnvironment& env) const override {
+    if (writes) return EvalCopying(env);
+    // No operand writes the blackboard: compare references (no copies). The two scratch
+    // values alternate, as the right operand of one step is the left of the next.
+    Value scratch[2];
+    const Value* l = &operands[0]->Ref(env, scratch[0]);
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      const Value* r = &operands[i + 1]->Ref(env, scratch[(i + 1) % 2]);
+      if (!Step(*l, *r, ops[i], env)) return Value(0.0);
+      l = r;
+    }
+    return Value(1.0);
+  }
+
+  // Whether `l op r` holds; throws on empty or incomparable values.
+  static bool Step(const Value& l, const Value& r, Op op, const ScriptEnvironment& env) {
+    if (l.empty()) throw RuntimeError(NotInitialized("left", OpText(op)));
+    if (r.empty()) throw RuntimeError(NotInitialized("right", OpText(op)));
+    if (l.IsNumber() && r.IsNumber()) return Holds(l.NumberAsDouble(), r.NumberAsDouble(), op);
+    if (l.IsString() && r.IsString()) return Holds(l.string_value(), r.string_value(), op);
+    if (l.IsString() && r.IsNumber()) return Holds(TextToNumber(l, env), r.NumberAsDouble(), op);
+    if (l.IsNumber() && r.IsString()) return Holds(l.NumberAsDouble(), TextToNumber(r, env), op);
+    throw RuntimeError("Can't mix different types in Comparison. Left operand [" + DemangledTypeName(l.type()) +
+                       "] right operand [" + DemangledTypeName(r.type()) + "]");
+  }
+
+  Value EvalCopying(const ScriptEnvironment& env) const {
     Value l = operands[0]->Eval(env);
     for (std::size_t i = 0; i < ops.size(); ++i) {
       Value r = operands[i + 1]->Eval(env);
-      if (l.empty()) throw RuntimeError(NotInitialized("left", OpText(ops[i])));
-      if (r.empty()) throw RuntimeError(NotInitialized("right", OpText(ops[i])));
-      bool holds = false;
-      if (l.IsNumber() && r.IsNumber()) {
-        holds = Holds(l.NumberAsDouble(), r.NumberAsDouble(), ops[i]);
-      } else if (l.IsString() && r.IsString()) {
-        holds = Holds(l.string_value(), r.string_value(), ops[i]);
-      } else if (l.IsString() && r.IsNumber()) {
-        holds = Holds(TextToNumber(l, env), r.NumberAsDouble(), ops[i]);
-      } else if (l.IsNumber() && r.IsString()) {
-        holds = Holds(l.NumberAsDouble(), TextToNumber(r, env), ops[i]);
-      } else {
-        throw RuntimeError("Can't mix different types in Comparison. Left operand [" + DemangledTypeName(l.type()) +
-                           "] right operand [" + DemangledTypeName(r.type()) + "]");
-      }
-      if (!holds) return Value(0.0);
+      if (!Step(l, r, ops[i], env)) return Value(0.0);
       l = std::move(r);
     }
     return Value(1.0);
@@ -379,7 +414,7 @@ struct Ternary final : Expr {
 struct Assignment final : Expr {
   enum Op { kCreate, kExisting, kPlus, kMinus, kTimes, kDiv } op;
   ExprPtr lhs, rhs;
-  Assignment(ExprPtr l, Op o, ExprPtr r) : op(o), lhs(std::move(l)), rhs(std::move(r)) {}
+  Assignment(ExprPtr l, Op o, ExprPtr r) : op(o), lhs(std::move(l)), rhs(std::move(r)) { writes = true; }
 
   const char* OpText() const {
     static constexpr const char* kText[] = {":=", "=", "+=", "-=", "*=", "/="};
@@ -599,6 +634,7 @@ class Parser {
            Peek().pos);
     Advance();
     node->else_expr = ParseExpr(kTernaryBp);
+    node->writes = node->condition->writes || node->then_expr->writes || node->else_expr->writes;
     return node;
   }
 
@@ -615,6 +651,7 @@ class Parser {
                                                  : Comparison::kGe);
       node->operands.push_back(ParseExpr(kComparisonBp + 1));
     }
+    for (const ExprPtr& operand : node->operands) node->writes = node->writes || operand->writes;
     return node;
   }
 

@@ -31,7 +31,11 @@ NodeStatus Tree::Tick(bool honour_wake_up) {
   NodeStatus status = r->ExecuteTick();
   // A node asked to be ticked again at once (the reference's wake-up signal, polled with a
   // zero timeout: reading it clears it).
-  while (honour_wake_up && status == NodeStatus::kRunning) {
+  // Bounded, unlike the reference, so that e.g. Repeat num_cycles="-1" of a synchronous child
+  // returns RUNNING after a while instead of never returning.
+  constexpr long kMaxImmediateReticks = 1'000'000;
+  for (long reticks = 0; honour_wake_up && status == NodeStatus::kRunning && reticks < kMaxImmediateReticks;
+       ++reticks) {
     const bool woken = context_->wake_up;
     context_->wake_up = false;
     if (!woken) break;

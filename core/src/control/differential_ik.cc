@@ -10,13 +10,17 @@
 namespace marionette {
 
 DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIkParams& params,
-                               int max_tasks)
-    : model_(model), params_(params), max_tasks_(max_tasks), tasks_(max_tasks) {
+                               int max_tasks, int max_row_tasks)
+    : model_(model),
+      params_(params),
+      max_tasks_(max_tasks),
+      max_row_tasks_(max_row_tasks >= 0 ? max_row_tasks : max_tasks + model.num_q() + 32),
+      tasks_(max_tasks) {
   const int n = model.num_q();
-  const int max_rows = 6 * max_tasks;
+  const int max_rows = 6 * max_tasks + max_row_tasks_;
   posture_qdot_ = Eigen::VectorXd::Zero(n);
   posture_weights_ = Eigen::VectorXd::Zero(n);
-  level_begin_.reserve(max_tasks + 1);
+  level_begin_.reserve(max_tasks + max_row_tasks_ + 1);
   J_all_.resize(max_rows, n);
   xdot_all_.resize(max_rows);
   J6_.resize(6, n);
@@ -34,7 +38,9 @@ DifferentialIk::DifferentialIk(const KinematicModel& model, const DifferentialIk
   free_.resize(n);
   row_one_sided_.resize(max_rows);
   row_active_.resize(max_rows);
-  order_.resize(max_tasks);
+  order_.resize(max_tasks + max_row_tasks_);
+  row_tasks_.resize(max_row_tasks_);
+  row_task_rows_.resize(max_row_tasks_, n);
   llt_ = Eigen::LLT<LevelMatrix>(kMaxLevelRows);
 }
 
@@ -49,6 +55,21 @@ bool DifferentialIk::AddTask(const CartesianTask& task) {
   return true;
 }
 
+bool DifferentialIk::AddRowTask(int priority, const Eigen::Ref<const Eigen::RowVectorXd>& row, double value,
+                                bool upper_bound_only) {
+  if (num_row_tasks_ >= max_row_tasks_ || row.size() != model_.num_q()) return false;
+  int rows_at_priority = 0;
+  for (int i = 0; i < num_tasks_; ++i)
+    if (tasks_[i].priority == priority) rows_at_priority += (tasks_[i].weights.array() > 0).count();
+  for (int i = 0; i < num_row_tasks_; ++i)
+    if (row_tasks_[i].priority == priority) ++rows_at_priority;
+  if (rows_at_priority + 1 > kMaxLevelRows) return false;
+  row_tasks_[num_row_tasks_] = {priority, value, upper_bound_only};
+  row_task_rows_.row(num_row_tasks_) = row;
+  ++num_row_tasks_;
+  return true;
+}
+
 void DifferentialIk::SetPosture(const Eigen::Ref<const Eigen::VectorXd>& qdot_posture,
                                 const Eigen::Ref<const Eigen::VectorXd>& weights) {
   posture_qdot_ = qdot_posture;
@@ -56,16 +77,29 @@ void DifferentialIk::SetPosture(const Eigen::Ref<const Eigen::VectorXd>& qdot_po
 }
 
 void DifferentialIk::BuildRows(const KinematicData& data) {
-  // Stable sort of task indices by priority (insertion sort: few tasks, no allocation).
+  // Stable order by priority over Cartesian tasks (ids 0..) and row tasks (ids max_tasks_..);
+  // insertion sort: few tasks, no allocation.
+  const int count = num_tasks_ + num_row_tasks_;
+  auto priority_of = [&](int id) { return id < max_tasks_ ? tasks_[id].priority : row_tasks_[id - max_tasks_].priority; };
   for (int i = 0; i < num_tasks_; ++i) order_[i] = i;
-  for (int i = 1; i < num_tasks_; ++i)
-    for (int k = i; k > 0 && tasks_[order_[k]].priority < tasks_[order_[k - 1]].priority; --k)
-      std::swap(order_[k], order_[k - 1]);
+  for (int i = 0; i < num_row_tasks_; ++i) order_[num_tasks_ + i] = max_tasks_ + i;
+  for (int i = 1; i < count; ++i)
+    for (int k = i; k > 0 && priority_of(order_[k]) < priority_of(order_[k - 1]); --k) std::swap(order_[k], order_[k - 1]);
   num_rows_ = 0;
   level_begin_.clear();
-  for (int i = 0; i < num_tasks_; ++i) {
-    const CartesianTask& task = tasks_[order_[i]];
-    if (i == 0 || task.priority != tasks_[order_[i - 1]].priority) level_begin_.push_back(num_rows_);
+  for (int i = 0; i < count; ++i) {
+    const int id = order_[i];
+    if (i == 0 || priority_of(id) != priority_of(order_[i - 1])) level_begin_.push_back(num_rows_);
+    if (id >= max_tasks_) {
+      const RowTask& task = row_tasks_[id - max_tasks_];
+      J_all_.row(num_rows_) = row_task_rows_.row(id - max_tasks_);
+      xdot_all_[num_rows_] = task.value;
+      row_one_sided_[num_rows_] = task.upper_bound_only;
+      row_active_[num_rows_] = !task.upper_bound_only;
+      ++num_rows_;
+      continue;
+    }
+    const CartesianTask& task = tasks_[id];
     PointJacobian(model_, data, task.link, task.p_LP, J6_);
     if (!task.R_RT.isIdentity(0.0)) {
       // Rows in the task frame: J_T = blockdiag(R_RTᵀ, R_RTᵀ) J.

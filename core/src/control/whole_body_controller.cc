@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace marionette {
@@ -33,7 +34,11 @@ WholeBodyController::WholeBodyController(const KinematicModel& model, WholeBodyP
   lower_.resize(n);
   upper_.resize(n);
   prescribed_qdot_ = Eigen::VectorXd::Zero(n);
+  q_measured_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   prescribed_.assign(n, 0);
+  J_a_.resize(3, n);
+  J_b_.resize(3, n);
+  distance_row_.resize(n);
   q_min_ = model.LowerLimits();
   q_max_ = model.UpperLimits();
 }
@@ -47,6 +52,9 @@ void WholeBodyController::Reset(const RobotState& state) {
 }
 
 void WholeBodyController::Update(const RobotState& state) {
+  // Measured joints, for the anti-windup bound in Solve().
+  for (std::size_t i = 0; i < params_.io_joint_q.size() && static_cast<Eigen::Index>(i) < state.q.size(); ++i)
+    q_measured_[params_.io_joint_q[i]] = state.q[static_cast<Eigen::Index>(i)];
   q_ = q_ref_;
   if (params_.base_q[0] >= 0) {
     for (int k = 0; k < 3; ++k) q_[params_.base_q[k]] = state.base_pose[k];
@@ -60,6 +68,38 @@ void WholeBodyController::Update(const RobotState& state) {
   std::fill(prescribed_.begin(), prescribed_.end(), 0);
 }
 
+void WholeBodyController::HoldMeasured(int q_index) {
+  if (q_index < 0 || q_index >= model_.num_q() || !std::isfinite(q_measured_[q_index])) return;
+  q_ref_[q_index] = q_measured_[q_index];
+  q_[q_index] = q_measured_[q_index];
+}
+
+bool WholeBodyController::AddDistanceConstraint(int link_a, const Eigen::Vector3d& p_a, int link_b,
+                                                const Eigen::Vector3d& p_b, const Eigen::Vector3d& n_ab, double distance,
+                                                double safe_distance, double gain) {
+  if (link_a < 0 || link_a >= model_.num_links() || link_b >= model_.num_links() || !n_ab.allFinite() ||
+      !std::isfinite(distance))
+    return false;
+  // d(distance)/dt = n · (v_b − v_a); the row asks −n · (J_b − J_a) q̇ <= gain (d − d_safe).
+  PointLinearJacobian(model_, data_, link_a, data_.X_RL[link_a].Inverse() * p_a, J_a_);
+  if (link_b >= 0) {
+    PointLinearJacobian(model_, data_, link_b, data_.X_RL[link_b].Inverse() * p_b, J_b_);
+  } else {
+    J_b_.setZero();
+  }
+  distance_row_.noalias() = n_ab.transpose() * J_a_;
+  distance_row_.noalias() -= n_ab.transpose() * J_b_;
+  // Approach speed bound: exponential near the safe distance, and never faster than what can
+  // still be braked at max_approach_deceleration (like the joint-limit braking distance).
+  const double gap = distance - safe_distance;
+  double bound = gain * gap;
+  if (gap > 0) bound = std::min(bound, std::sqrt(2.0 * params_.max_approach_deceleration * gap));
+  // Inside the safe distance the pair is pushed apart gently: a single bad distance (deep
+  // penetration reports happen between thin boxes) must not make the robot jump.
+  bound = std::max(bound, -params_.max_separation_speed);
+  return ik_.AddRowTask(/*priority=*/-1, distance_row_, bound, /*upper_bound_only=*/true);
+}
+
 void WholeBodyController::PrescribeJointVelocity(int q_index, double qdot) {
   if (q_index < 0 || q_index >= model_.num_q()) return;
   prescribed_[q_index] = 1;
@@ -70,9 +110,24 @@ IkResult WholeBodyController::Solve(RobotCommand* command) {
   const int n = model_.num_q();
   ComputeJointVelocityBounds(params_.bounds, q_min_, q_max_, params_.velocity_limit, params_.acceleration_limit,
                              q_, qdot_previous_, lower_, upper_);
+  // Anti-windup: a reference may not run further than max_reference_lead ahead of its joint
+  // (held back by a contact, say); it may always come back towards it.
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(q_measured_[i])) continue;
+    const double lead = params_.max_reference_lead;
+    const double up = (q_measured_[i] + lead - q_[i]) / params_.dt;
+    const double down = (q_measured_[i] - lead - q_[i]) / params_.dt;
+    upper_[i] = std::max(std::min(upper_[i], up), std::min(0.0, upper_[i]));
+    lower_[i] = std::min(std::max(lower_[i], down), std::max(0.0, lower_[i]));
+    if (lower_[i] > upper_[i]) lower_[i] = upper_[i] = 0.5 * (lower_[i] + upper_[i]);
+  }
   for (int i = 0; i < n; ++i) {
     if (prescribed_[i]) {
-      lower_[i] = upper_[i] = std::clamp(prescribed_qdot_[i], lower_[i], upper_[i]);
+      // Joint-velocity task at priority 0 (safety constraints are at -1).
+      distance_row_.setZero();
+      distance_row_[i] = 1.0;
+      if (!ik_.AddRowTask(0, distance_row_, std::clamp(prescribed_qdot_[i], lower_[i], upper_[i]), false))
+        lower_[i] = upper_[i] = std::clamp(prescribed_qdot_[i], lower_[i], upper_[i]);
     } else if (!params_.driven[i]) {
       lower_[i] = upper_[i] = 0.0;
     }

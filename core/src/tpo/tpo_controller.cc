@@ -262,19 +262,20 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
     else if (!admittance_active_[i] && std::abs(admittance_.qdot_ref[i]) > 1e-6) admittance_active_[i] = 1;
   }
   StepJointAdmittance(params_.admittance, wb->params().dt, q_measured, tau_, admittance_active_, &admittance_);
-  // 5. Stale inputs brake their joints: exponential decay (time constant stop_time_s / 5) and
-  // a hard zero once stop_time_s has passed.
+  // 5. Stale inputs brake their joints: exponential decay (time constant stop_time_s / 5), then
+  // from half of stop_time_s on a hard stop that holds the joints where they are measured.
   std::fill(braking_.begin(), braking_.end(), 0);
   for (int s = 0; s < kNumInputs; ++s) {
     const TpoInputStatus& input = inputs_[s];
     if (input.stale_since < 0) continue;
     const ControlPointParams& cp = params_.control_points[input.control_point];
-    const bool expired = now - input.stale_since >= params_.stop_time_s;
+    const bool expired = now - input.stale_since >= 0.5 * params_.stop_time_s;
     const double decay = std::exp(-5.0 * wb->params().dt / params_.stop_time_s);
     auto brake = [&](const ControlPointParams& c) {
       for (int qi : c.joints) {
         braking_[qi] = 1;
         admittance_.qdot_ref[qi] = expired ? 0.0 : admittance_.qdot_ref[qi] * decay;
+        if (expired) wb->HoldMeasured(qi);
       }
     };
     brake(cp);

@@ -215,6 +215,21 @@ TEST(BtSwitch, NumbersFromScriptsCompareAsText) {
   EXPECT_EQ(h.Events(), "Two:start");
 }
 
+TEST(BtTryCatch, RunsTheCatchChildAfterAFailureThenFails) {
+  Harness h;
+  h.Build(N("TryCatch", {}, {Act("A"), Act("B", 1, "FAILURE"), Act("C"), Act("Catch", 1)}));
+  EXPECT_EQ(h.Tick(), kRunning);
+  EXPECT_EQ(h.Events(), "A:start B:start");
+  EXPECT_EQ(h.Tick(), kRunning);
+  EXPECT_EQ(h.Events(), "B:run Catch:start");
+  EXPECT_EQ(h.Tick(), kFailure);
+  EXPECT_EQ(h.Events(), "Catch:run");
+  Harness ok;
+  ok.Build(N("TryCatch", {}, {Act("A"), Act("Catch")}));
+  EXPECT_EQ(ok.Tick(), kSuccess);
+  EXPECT_EQ(ok.Events(), "A:start");
+}
+
 //------------------------------------------------------------------------------------------
 // Decorators
 
@@ -383,6 +398,37 @@ TEST(BtPrecondition, GuardsTheStartAndNotTheRunningChild) {
   Harness f;
   f.Build(N("Precondition", {{"if", "false"}}, {Act("A")}));
   EXPECT_EQ(f.Tick(), kFailure);  // else defaults to FAILURE
+}
+
+TEST(BtLoop, PopsOneElementPerTickIntoTheValuePort) {
+  Harness h;
+  h.Build(N("Sequence", {}, {Script("sum := 0"),
+                             N("LoopInt", {{"queue", "1;2;3"}, {"value", "{v}"}}, {Script("sum += v")})}));
+  EXPECT_EQ(h.Tick(), kRunning);
+  EXPECT_EQ(h.Tick(), kRunning);
+  EXPECT_EQ(h.Tick(), kRunning);
+  EXPECT_EQ(h.Tick(), kSuccess);  // empty: if_empty
+  EXPECT_EQ(h.Get<int>("sum"), 6);
+  Harness empty;
+  empty.Build(N("LoopString", {{"queue", "{q}"}, {"value", "{v}"}, {"if_empty", "FAILURE"}}, {N("AlwaysSuccess")}));
+  empty.bb().Set("q", std::string(""));
+  EXPECT_EQ(empty.Tick(), kFailure);
+}
+
+TEST(BtEntryUpdated, ChecksTheSequenceNumberOfAnEntry) {
+  Harness h;
+  h.Build(N("Sequence", {}, {N("SkipUnlessUpdated", {{"entry", "{x}"}}, {Script("n += 1")}),
+                             N("WasEntryUpdated", {{"entry", "x"}, {"_onSuccess", "seen += 1"}, {"_skipIf", "false"}}),
+                             N("AlwaysSuccess")}));
+  h.bb().Set("n", 0);
+  h.bb().Set("seen", 0);
+  h.bb().Set("x", 1);
+  EXPECT_EQ(h.Tick(), kSuccess);
+  EXPECT_EQ(h.Tick(), kFailure);  // not written since: skipped, then WasEntryUpdated fails
+  h.bb().Set("x", 2);
+  EXPECT_EQ(h.Tick(), kSuccess);
+  EXPECT_EQ(h.Get<int>("n"), 2);
+  EXPECT_EQ(h.Get<int>("seen"), 2);
 }
 
 //------------------------------------------------------------------------------------------

@@ -12,14 +12,16 @@
 
   <default>
     <default class="centauro">
-      <joint damping="1" armature="0.05"/>
+      <joint damping="1" armature="0.05" solreflimit="0.004 1"/>
       <geom contype="0" conaffinity="0" group="1" condim="3" friction="1 0.005 0.0001"/>
       <site group="3"/>
       <motor ctrllimited="true"/>
       <default class="centauro_visual"><geom contype="0" conaffinity="0" group="1" mass="0"/></default>
-      <default class="centauro_body"><geom contype="2" conaffinity="13" group="2"/></default>
-      <default class="centauro_left"><geom contype="4" conaffinity="9" group="2"/></default>
-      <default class="centauro_right"><geom contype="8" conaffinity="5" group="2"/></default>
+      <!-- margin = gap: MuJoCo reports pairs closer than 15 cm (for self-collision avoidance)
+           without any contact force until they really touch. -->
+      <default class="centauro_body"><geom contype="2" conaffinity="13" group="2" margin="0.15" gap="0.15"/></default>
+      <default class="centauro_left"><geom contype="4" conaffinity="9" group="2" margin="0.15" gap="0.15"/></default>
+      <default class="centauro_right"><geom contype="8" conaffinity="5" group="2" margin="0.15" gap="0.15"/></default>
       <default class="centauro_jaw">
         <geom contype="8" conaffinity="5" group="2" condim="4" friction="1.5 0.02 0.001"
               solref="0.004 1" solimp="0.95 0.99 0.001 0.5 2" priority="1" margin="0.0005"/>
@@ -139,7 +141,10 @@
           <body name="neck_1" pos="0.0030637045 0.0061607221 0.158">
             <inertial pos="0 0 0" mass="0.33878686" fullinertia="0.0003718568 0.0001886879 0.0005023443 -9.42983e-05 -2.80644e-05 -1.54534e-05"/>
             <geom name="neck_column" class="centauro_body" type="cylinder" size="0.05 0.04" pos="0 0 0.04" material="cl_grey"/>
-            <geom name="head_box" class="centauro_body" type="box" size="0.07 0.078 0.085" pos="-0.025 0 0.155" material="cl_dark"/>
+            <geom name="head_box" class="centauro_visual" type="box" size="0.07 0.078 0.085" pos="-0.025 0 0.155" material="cl_dark"/>
+            <!-- collision stand-in for the head box: box-box contacts with the thin gripper jaws
+                 can report deep false penetrations, capsule-box contacts do not -->
+            <geom name="head_collision" class="centauro_body" type="capsule" size="0.08 0.06" pos="-0.025 0 0.155" rgba="0 0 0 0" group="3"/>
             <geom name="head_face" class="centauro_visual" type="box" size="0.004 0.06 0.06" pos="0.046 0 0.2" material="cl_white"/>
             <geom name="head_ear_l" class="centauro_visual" type="box" size="0.035 0.004 0.06" pos="-0.02 0.08 0.16" material="cl_orange"/>
             <geom name="head_ear_r" class="centauro_visual" type="box" size="0.035 0.004 0.06" pos="-0.02 -0.08 0.16" material="cl_orange"/>

@@ -42,8 +42,12 @@ end_effectors:
   left: {site: left_ee}
   right: {site: right_tip}
 
+# Self-collision avoidance (top IK priority): robot links closer than `activation` (MJCF
+# geom margin must be at least this) never approach closer than `safe_distance`.
+self_collision: {safe_distance: 0.02, activation: 0.15, gain: 5.0}
+
 ik:
   damping: 0.05
   singular_threshold: 0.08
   position_margin: 0.02
-  velocity_fraction: 0.95   # plan within 95 % of the velocity limits
+  velocity_fraction: 0.9    # plan within 90 % of the velocity limits (tracking headroom)

@@ -16,6 +16,7 @@
 #include "marionette/core/control/whole_body_controller.h"
 #include "marionette/mujoco/mujoco_kinematics.h"
 #include "marionette/mujoco/mujoco_robot_io.h"
+#include "marionette/mujoco/proximity.h"
 #include "marionette/mujoco/simulation.h"
 
 namespace marionette {
@@ -50,7 +51,11 @@ class SimulatedRobot {
   // Places the robot in a joint configuration (RobotIo joint order) and resets the controller.
   void SetJointPositions(const Eigen::VectorXd& q);
 
+  // Reads the robot, updates kinematics, and adds the self-collision safety constraints
+  // (pairs of robot links closer than self_collision_activation keep at least
+  // self_collision_safe_distance apart).
   void BeginCycle();
+  long self_collision_constraints() const { return self_collision_constraints_; }
   IkResult EndCycle();
   // Physics steps with the robot holding its last command (no controller update).
   void StepHolding();
@@ -71,6 +76,9 @@ class SimulatedRobot {
   RobotCommand command_;
   std::vector<int> limit_qpos_, limit_dof_, limit_joint_;
   std::vector<double> velocity_limit_;
+  std::vector<int> link_of_body_;             // per MuJoCo body: model link or -1
+  std::vector<ProximityPair> proximity_;
+  long self_collision_constraints_ = 0;
 };
 
 }  // namespace marionette

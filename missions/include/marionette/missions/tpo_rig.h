@@ -91,6 +91,7 @@ class TpoRig {
   Eigen::Vector3d v_left_ee_ = Eigen::Vector3d::Zero(), v_right_ee_ = Eigen::Vector3d::Zero();
   int left_ee_site_ = -1, right_ee_site_ = -1;
   long cycles_ = 0;
+  long self_collision_cycles_ = 0;
 };
 
 }  // namespace marionette

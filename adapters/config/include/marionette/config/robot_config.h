@@ -44,6 +44,9 @@ struct RobotConfig {
   double ik_damping = 0.05;
   double ik_singular_threshold = 0.08;
   double position_margin = 0.01;                   // kept from each joint limit, rad or m
+  double self_collision_safe_distance = 0.02;     // m kept between robot links
+  double self_collision_activation = 0.05;        // m: closer pairs get a constraint
+  double self_collision_gain = 5.0;               // 1/s
   double velocity_fraction = 0.95;                 // IK plans within this fraction of the
                                                    // velocity limits (tracking headroom)
 

@@ -36,7 +36,9 @@ class Tree {
   Tree(Tree&&) noexcept;
   Tree& operator=(Tree&&) noexcept;
 
-  // Throws NodeExecutionError (or RuntimeError for an empty tree).
+  // Throws NodeExecutionError (or RuntimeError for an empty tree). At most 1e6 immediate
+  // re-ticks per call (the reference has no bound: an endless Repeat of a synchronous child
+  // would never return); then RUNNING is returned.
   NodeStatus TickOnce();
   // Without the immediate re-ticks requested by nodes.
   NodeStatus TickExactlyOnce();

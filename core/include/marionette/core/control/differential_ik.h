@@ -73,12 +73,21 @@ struct IkResult {
 
 class DifferentialIk {
  public:
-  DifferentialIk(const KinematicModel& model, const DifferentialIkParams& params, int max_tasks);
+  // `max_row_tasks` < 0: room for max_tasks + num_q + 32 row tasks (joint prescriptions and
+  // distance constraints).
+  DifferentialIk(const KinematicModel& model, const DifferentialIkParams& params, int max_tasks, int max_row_tasks = -1);
 
-  void ClearTasks() { num_tasks_ = 0; }
+  void ClearTasks() {
+    num_tasks_ = 0;
+    num_row_tasks_ = 0;
+  }
   // Returns false (and ignores the task) when max_tasks is reached or when the level of its
   // priority would exceed kMaxLevelRows rows.
   bool AddTask(const CartesianTask& task);
+  // A task given directly as one row: row · q̇ = value (or <= value when upper_bound_only), e.g.
+  // a distance constraint between two links. Returns false (ignored) when the row storage or
+  // the level limit is full, or `row` has the wrong size.
+  bool AddRowTask(int priority, const Eigen::Ref<const Eigen::RowVectorXd>& row, double value, bool upper_bound_only);
   // Lowest-priority joint-space velocity (num_q) and per-joint weights in [0, 1].
   void SetPosture(const Eigen::Ref<const Eigen::VectorXd>& qdot_posture,
                   const Eigen::Ref<const Eigen::VectorXd>& weights);
@@ -102,8 +111,17 @@ class DifferentialIk {
   const KinematicModel& model_;
   DifferentialIkParams params_;
   int max_tasks_;
+  int max_row_tasks_;
   int num_tasks_ = 0;
   std::vector<CartesianTask> tasks_;
+  struct RowTask {
+    int priority = 0;
+    double value = 0.0;
+    bool upper_bound_only = false;
+  };
+  std::vector<RowTask> row_tasks_;
+  Eigen::MatrixXd row_task_rows_;  // max_tasks x num_q
+  int num_row_tasks_ = 0;
   Eigen::VectorXd posture_qdot_, posture_weights_;
 
   // Rows of one priority level are bounded at compile time so the eigen-solver never allocates.

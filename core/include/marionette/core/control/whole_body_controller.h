@@ -4,8 +4,9 @@
 //
 // Per control cycle (period dt):
 //   1. Update(state): the model configuration q is the robot's reference q_ref for the joints
-//      (integrated here, so references stay inside the limits) and the measured odometry for the
-//      planar base joints (x, y, yaw in the world/odometry frame); forward kinematics.
+//      (integrated here, so references stay inside the limits, and kept within
+//      max_reference_lead of the measured joints) and the measured odometry for the planar base
+//      joints (x, y, yaw in the world/odometry frame); forward kinematics.
 //   2. The caller adds tasks to ik() using data() (poses at q).
 //   3. Solve(): joint velocity bounds (position, velocity, acceleration limits), IK, integration
 //      q_ref += q̇ dt, and the command: joint references, base twist in the base frame.
@@ -31,6 +32,12 @@ struct WholeBodyParams {
   JointBoundsParams bounds;
   DifferentialIkParams ik;
   int max_tasks = 8;
+  // The joint references may lead the measured joints by at most this (rad or m): a joint held
+  // back by a contact does not wind its reference up and then jump when released.
+  double max_reference_lead = 0.05;
+  // Distance constraints: approach speed limited to sqrt(2 a d) with this a (m/s²).
+  double max_approach_deceleration = 2.0;
+  double max_separation_speed = 0.1;  // m/s, push-apart speed when inside the safe distance
 };
 
 class WholeBodyController {
@@ -44,8 +51,22 @@ class WholeBodyController {
   void Update(const RobotState& state);
   DifferentialIk& ik() { return ik_; }
   // Step 2 (optional): prescribes this cycle's velocity of one joint (e.g. from a joint-space
-  // admittance); the IK treats it as given. It is clamped into the joint's bounds in Solve().
+  // admittance): a joint-velocity task just below the safety constraints, above every
+  // Cartesian task, so it is met exactly unless a safety constraint (or a hard bound) needs
+  // otherwise.
   void PrescribeJointVelocity(int q_index, double qdot);
+  // Step 2 (optional): keeps two links apart (self-collision, obstacles). Points p_a on link a
+  // and p_b on link b (root frame) are `distance` apart along the unit normal n (from a to b);
+  // adds the safety inequality (highest priority) that they do not approach faster than
+  //   −d/dt distance <= min(gain · g, sqrt(2 a g)),  g = distance − safe_distance,
+  // so the gap closes no faster than it can be braked (a = max_approach_deceleration) and
+  // shrinks exponentially towards safe_distance, never below it.
+  // link_b = -1 means a fixed obstacle. Returns false when the IK's row storage is full.
+  // Step 2 (optional): makes a joint's reference its measured position (a stop that holds the
+  // joint where it is rather than where its reference had got to).
+  void HoldMeasured(int q_index);
+  bool AddDistanceConstraint(int link_a, const Eigen::Vector3d& p_a, int link_b, const Eigen::Vector3d& p_b,
+                             const Eigen::Vector3d& n_ab, double distance, double safe_distance, double gain);
   const KinematicData& data() const { return data_; }
   const Eigen::VectorXd& q() const { return q_; }
   // Step 3: solves and writes the command (sized for RobotIo), keeping gripper fields as given.
@@ -63,7 +84,10 @@ class WholeBodyController {
   KinematicData data_;
   Eigen::VectorXd q_, q_ref_, qdot_, qdot_previous_, lower_, upper_, q_min_, q_max_;
   Eigen::VectorXd prescribed_qdot_;     // num_q, valid where prescribed_ is set
+  Eigen::VectorXd q_measured_;          // num_q, measured joints (model order), NaN if unknown
   std::vector<char> prescribed_;
+  Eigen::MatrixXd J_a_, J_b_;           // 3 x num_q scratch
+  Eigen::RowVectorXd distance_row_;     // num_q scratch
   double base_yaw_ = 0.0;
 };
 

@@ -1,0 +1,46 @@
+#include "marionette/mujoco/proximity.h"
+
+#include <algorithm>
+
+namespace marionette {
+
+void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, double activation,
+                          std::vector<ProximityPair>* out) {
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.dist >= activation) continue;
+    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+    if (m->body_rootid[b1] != root_body || m->body_rootid[b2] != root_body) continue;
+    // One pair per body pair: the closest (MuJoCo may report several contact points).
+    bool merged = false;
+    for (ProximityPair& q : *out) {
+      if ((q.body_a == b1 && q.body_b == b2) || (q.body_a == b2 && q.body_b == b1)) {
+        merged = true;
+        if (c.dist < q.distance) {
+          const Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
+          const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);
+          const bool same = q.body_a == b1;
+          q.n_ab = same ? n : Eigen::Vector3d(-n);
+          q.p_a = same ? Eigen::Vector3d(mid - 0.5 * c.dist * n) : Eigen::Vector3d(mid + 0.5 * c.dist * n);
+          q.p_b = same ? Eigen::Vector3d(mid + 0.5 * c.dist * n) : Eigen::Vector3d(mid - 0.5 * c.dist * n);
+          q.distance = c.dist;
+        }
+        break;
+      }
+    }
+    if (merged) continue;
+    ProximityPair p;
+    p.body_a = b1;
+    p.body_b = b2;
+    p.n_ab = Eigen::Vector3d(c.frame[0], c.frame[1], c.frame[2]);  // MuJoCo: from geom1 to geom2
+    const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);
+    p.p_a = mid - 0.5 * c.dist * p.n_ab;
+    p.p_b = mid + 0.5 * c.dist * p.n_ab;
+    p.distance = c.dist;
+    out->push_back(p);
+  }
+  // Closest first, so a caller with limited room keeps the most urgent pairs.
+  std::sort(out->begin(), out->end(), [](const ProximityPair& a, const ProximityPair& b) { return a.distance < b.distance; });
+}
+
+}  // namespace marionette
