@@ -4,6 +4,7 @@
 
 #include "marionette/core/control/differential_ik.h"
 #include "marionette/core/control/joint_velocity_bounds.h"
+#include "marionette/core/control/whole_body_controller.h"
 #include "test_robots.h"
 
 namespace marionette {
@@ -182,6 +183,66 @@ TEST_F(DifferentialIkTest, InequalityTaskBindsOnlyWhenViolated) {
       EXPECT_LT((v - motion.velocity.head<3>()).norm(), 1e-9);  // inactive: task exact
     }
   }
+}
+
+TEST_F(DifferentialIkTest, RowTaskIsMetAndOutranksLowerPriorities) {
+  DifferentialIk ik(model_, {}, 4);
+  Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(model_.num_q());
+  row[2] = 1.0;
+  row[3] = -1.0;  // a_j1 − a_j2 = 0.3
+  ASSERT_TRUE(ik.AddRowTask(0, row, 0.3, false));
+  CartesianTask task;
+  task.priority = 1;
+  task.link = model_.LinkIndex("a_tool");
+  task.velocity << 0.2, 0.1, 0, 0, 0, 0;
+  task.weights << 1, 1, 1, 0, 0, 0;
+  ik.AddTask(task);
+  Eigen::VectorXd qdot(model_.num_q());
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(model_.num_q(), -kInf);
+  const Eigen::VectorXd hi = Eigen::VectorXd::Constant(model_.num_q(), kInf);
+  ik.Solve(data_, lo, hi, qdot);
+  EXPECT_NEAR(qdot[2] - qdot[3], 0.3, 1e-9);
+  EXPECT_FALSE(ik.AddRowTask(0, Eigen::RowVectorXd::Zero(3), 0.0, false));  // wrong size
+}
+
+TEST(WholeBodyController, DistanceConstraintStopsTheApproachAtTheSafeDistance) {
+  // The cart (prismatic x) is pushed towards a wall 0.3 m ahead; the constraint keeps 0.05 m.
+  const KinematicModel model = testing::BranchingRobot();
+  const int n = model.num_q();
+  WholeBodyParams params;
+  params.velocity_limit = Eigen::VectorXd::Constant(n, 1.0);
+  params.acceleration_limit = Eigen::VectorXd::Constant(n, 100.0);
+  params.driven.assign(n, 0);
+  params.driven[0] = 1;
+  params.io_joint_q = {0, 1, 2, 3, 4, 5, 6};
+  params.max_approach_deceleration = 50.0;
+  WholeBodyController wb(model, params);
+  RobotState state;
+  state.q = Eigen::VectorXd::Zero(n);
+  wb.Reset(state);
+  RobotCommand command;
+  command.q_ref.resize(n);
+  command.qdot_ref.resize(n);
+  const int cart = model.LinkIndex("cart");
+  const double wall_x = 0.3;
+  for (int k = 0; k < 3000; ++k) {
+    wb.Update(state);
+    const Eigen::Vector3d p = wb.data().X_RL[cart].translation;
+    const double distance = wall_x - p.x();
+    if (distance < 0.15)
+      wb.AddDistanceConstraint(cart, p, -1, Eigen::Vector3d(wall_x, p.y(), p.z()), Eigen::Vector3d::UnitX(), distance,
+                               0.05, 5.0);
+    CartesianTask push;
+    push.priority = 1;
+    push.link = cart;
+    push.velocity << 0.5, 0, 0, 0, 0, 0;
+    push.weights << 1, 0, 0, 0, 0, 0;
+    wb.ik().AddTask(push);
+    wb.Solve(&command);
+    state.q = command.q_ref;  // perfect tracking
+    ASSERT_GE(wall_x - wb.data().X_RL[cart].translation.x(), 0.05 - 1e-3) << "step " << k;
+  }
+  EXPECT_NEAR(wall_x - state.q[0], 0.05, 2e-3);  // pressed up to the safe distance, not further
 }
 
 TEST_F(DifferentialIkTest, NonFiniteTaskGivesZeroVelocity) {
