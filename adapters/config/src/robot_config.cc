@@ -1,70 +1,29 @@
 #include "marionette/config/robot_config.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
 #include <set>
 #include <stdexcept>
+
+#include "yaml_fields.h"
 
 namespace marionette {
 namespace {
 
-class Reader {
+class Reader : public YamlFields {
  public:
-  explicit Reader(std::filesystem::path path) : path_(std::move(path)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw std::invalid_argument(path_.string() + ":" + std::to_string(line) + ": " + field + ": " + message);
-  }
-
-  YAML::Node Required(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) Fail(parent, field, "missing (expected a value for '" + key + "')");
-    return node;
-  }
+  using YamlFields::YamlFields;
+  using Sign = YamlFields::Sign;
 
   double Number(const YAML::Node& node, const std::string& field, bool positive) const {
-    double v = 0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(node, field, "'" + Text(node) + "' is not a number");
-    }
-    if (!std::isfinite(v)) Fail(node, field, "must be finite");
-    if (positive && !(v > 0)) Fail(node, field, "is " + Text(node) + ", expected a number > 0");
-    return v;
+    return YamlFields::Number(node, field, positive ? Sign::kPositive : Sign::kAny);
   }
-
-  std::string String(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) Fail(node, field, "expected a text value");
-    return node.as<std::string>();
-  }
-
   Eigen::VectorXd Vector(const YAML::Node& node, const std::string& field, std::size_t size, bool positive) const {
-    if (!node.IsSequence() || node.size() != size)
-      Fail(node, field, "expected a list of " + std::to_string(size) + " numbers");
-    Eigen::VectorXd v(size);
-    for (std::size_t i = 0; i < size; ++i) v[i] = Number(node[i], field + "[" + std::to_string(i) + "]", positive);
-    return v;
-  }
-
-  static std::string Text(const YAML::Node& node) {
-    return node.IsScalar() ? node.Scalar() : std::string("<non-scalar>");
+    return YamlFields::Vector(node, field, size, positive ? Sign::kPositive : Sign::kAny);
   }
 
   RobotConfig Read() {
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(path_.string());
-    } catch (const YAML::BadFile&) {
-      throw std::invalid_argument(path_.string() + ": cannot open file");
-    } catch (const YAML::ParserException& e) {
-      throw std::invalid_argument(path_.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-    }
-    if (!root.IsMap()) throw std::invalid_argument(path_.string() + ": expected a YAML mapping at the top level");
+    const YAML::Node root = LoadRoot();
     RobotConfig c;
-    c.source = path_;
+    c.source = path();
     c.name = String(Required(root, "name", "name"), "name");
     c.root_body = String(Required(root, "root_body", "root_body"), "root_body");
     if (const YAML::Node base = root["base"]) {
@@ -98,7 +57,7 @@ class Reader {
         try {
           jc.ik = ik.as<bool>();
         } catch (const YAML::Exception&) {
-          Fail(ik, field + ".ik", "'" + Text(ik) + "' is not true/false");
+          Fail(ik, field + ".ik", "'" + Scalar(ik) + "' is not true/false");
         }
       }
       c.joints.push_back(jc);
@@ -137,8 +96,6 @@ class Reader {
     return c;
   }
 
- private:
-  std::filesystem::path path_;
 };
 
 }  // namespace

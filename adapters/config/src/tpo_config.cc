@@ -1,80 +1,51 @@
 #include "marionette/config/tpo_config.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
 #include <set>
 #include <stdexcept>
+
+#include "yaml_fields.h"
 
 namespace marionette {
 namespace {
 
-class TpoReader {
+class TpoReader : public YamlFields {
  public:
-  explicit TpoReader(std::filesystem::path path) : path_(std::move(path)) {}
+  using YamlFields::YamlFields;
 
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field, const std::string& message) const {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw std::invalid_argument(path_.string() + ":" + std::to_string(line) + ": " + field + ": " + message);
+  double Positive(const YAML::Node& node, const std::string& field) const { return Number(node, field, Sign::kPositive); }
+  double NonNegative(const YAML::Node& node, const std::string& field) const {
+    return Number(node, field, Sign::kNonNegative);
   }
-  double Number(const YAML::Node& node, const std::string& field, double min, bool strict) const {
-    double v = 0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(node, field, "'" + (node.IsScalar() ? node.Scalar() : std::string("<non-scalar>")) + "' is not a number");
-    }
-    if (!std::isfinite(v) || (strict ? !(v > min) : !(v >= min)))
-      Fail(node, field, "is " + node.Scalar() + ", expected a finite number " + (strict ? "> " : ">= ") + std::to_string(min));
-    return v;
-  }
-  double Any(const YAML::Node& node, const std::string& field) const {
-    return Number(node, field, -std::numeric_limits<double>::infinity(), false);
-  }
-  std::string Text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, field, "expected a name");
-    return node.Scalar();
-  }
+  std::string Text(const YAML::Node& node, const std::string& field) const { return String(node, field, true); }
   template <int N>
-  Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != N) Fail(node, field, "expected a list of " + std::to_string(N) + " numbers");
-    Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = Any(node[i], field + "[" + std::to_string(i) + "]");
-    return v;
+  Eigen::Matrix<double, N, 1> Fixed(const YAML::Node& node, const std::string& field) const {
+    return Vector(node, field, N);
   }
   TpoAdmittanceConfig Admittance(const YAML::Node& node, const std::string& field, TpoAdmittanceConfig a) const {
     if (!node.IsMap()) Fail(node, field, "expected {mass, stiffness, damping}");
     for (const auto& item : node) {
       const std::string key = item.first.as<std::string>();
-      if (key == "mass") a.mass = Number(item.second, field + ".mass", 0.0, true);
-      else if (key == "stiffness") a.stiffness = Number(item.second, field + ".stiffness", 0.0, false);
-      else if (key == "damping") a.damping = Number(item.second, field + ".damping", 0.0, false);
+      if (key == "mass") a.mass = Positive(item.second, field + ".mass");
+      else if (key == "stiffness") a.stiffness = NonNegative(item.second, field + ".stiffness");
+      else if (key == "damping") a.damping = NonNegative(item.second, field + ".damping");
       else Fail(item.first, field, "unknown key '" + key + "' (expected mass, stiffness, damping)");
     }
     return a;
   }
 
   TpoConfig Read() {
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(path_.string());
-    } catch (const YAML::BadFile&) {
-      throw std::invalid_argument(path_.string() + ": cannot open file");
-    } catch (const YAML::ParserException& e) {
-      throw std::invalid_argument(path_.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-    }
-    if (!root.IsMap()) throw std::invalid_argument(path_.string() + ": expected a YAML mapping at the top level");
+    const YAML::Node root = LoadRoot();
     TpoConfig c;
-    c.source = path_;
+    c.source = path();
     if (const YAML::Node suit = root["suit"]) {
-      if (suit["k_cam"]) c.k_cam = Number(suit["k_cam"], "suit.k_cam", 0.0, true);
-      if (suit["dead_zone_m"]) c.dead_zone_m = Number(suit["dead_zone_m"], "suit.dead_zone_m", 0.0, false);
+      if (suit["k_cam"]) c.k_cam = Positive(suit["k_cam"], "suit.k_cam");
+      if (suit["dead_zone_m"]) c.dead_zone_m = NonNegative(suit["dead_zone_m"], "suit.dead_zone_m");
       if (suit["filter_time_constant_s"])
-        c.filter_time_constant_s = Number(suit["filter_time_constant_s"], "suit.filter_time_constant_s", 0.0, false);
-      if (suit["stale_timeout_s"]) c.stale_timeout_s = Number(suit["stale_timeout_s"], "suit.stale_timeout_s", 0.0, true);
-      if (suit["operator_to_robot_rpy"]) c.operator_to_robot_rpy = Vector<3>(suit["operator_to_robot_rpy"], "suit.operator_to_robot_rpy");
+        c.filter_time_constant_s = NonNegative(suit["filter_time_constant_s"], "suit.filter_time_constant_s");
+      if (suit["stale_timeout_s"]) c.stale_timeout_s = Positive(suit["stale_timeout_s"], "suit.stale_timeout_s");
+      if (suit["operator_to_robot_rpy"]) c.operator_to_robot_rpy = Fixed<3>(suit["operator_to_robot_rpy"], "suit.operator_to_robot_rpy");
     }
-    if (root["stop_time_s"]) c.stop_time_s = Number(root["stop_time_s"], "stop_time_s", 0.0, true);
+    if (root["stop_time_s"]) c.stop_time_s = Positive(root["stop_time_s"], "stop_time_s");
     if (!root["base_link"]) Fail(root, "base_link", "missing (expected the link whose yaw defines the base frame)");
     c.base_link = Text(root["base_link"], "base_link");
     const YAML::Node initial = root["initial_control_points"];
@@ -113,24 +84,24 @@ class TpoReader {
       if (n["site"]) cp.site = Text(n["site"], field + ".site");
       if (n["link"]) cp.link = Text(n["link"], field + ".link");
       if (cp.site.empty() == cp.link.empty()) Fail(n, field, "give exactly one of 'site' or 'link'");
-      if (n["point"]) cp.point = Vector<3>(n["point"], field + ".point");
+      if (n["point"]) cp.point = Fixed<3>(n["point"], field + ".point");
       const YAML::Node joints = n["joints"];
       if (!joints || !joints.IsSequence() || joints.size() == 0)
         Fail(joints ? joints : n, field + ".joints", "expected a non-empty list of joint names");
       for (std::size_t k = 0; k < joints.size(); ++k) cp.joints.push_back(Text(joints[k], field + ".joints"));
       if (n["twin"]) cp.twin = Text(n["twin"], field + ".twin");
       if (cp.cartesian) {
-        if (n["linear_gain"]) cp.linear_gain = Vector<3>(n["linear_gain"], field + ".linear_gain");
-        if (n["yaw_gain"]) cp.yaw_gain = Any(n["yaw_gain"], field + ".yaw_gain");
+        if (n["linear_gain"]) cp.linear_gain = Fixed<3>(n["linear_gain"], field + ".linear_gain");
+        if (n["yaw_gain"]) cp.yaw_gain = Number(n["yaw_gain"], field + ".yaw_gain");
         if (!n["task_rows"]) Fail(n, field + ".task_rows", "missing (6 weights: linear x y z, angular x y z)");
-        cp.task_rows = Vector<6>(n["task_rows"], field + ".task_rows");
+        cp.task_rows = Fixed<6>(n["task_rows"], field + ".task_rows");
         if (cp.linear_gain.isZero() && cp.yaw_gain == 0.0) Fail(n, field, "a Cartesian control point needs a gain");
       }
       c.control_points.push_back(cp);
     }
     for (const TpoControlPointConfig& cp : c.control_points)
       if (!cp.twin.empty() && !names.count(cp.twin))
-        throw std::invalid_argument(path_.string() + ":" + std::to_string(cp.line) + ": control point '" + cp.name +
+        throw std::invalid_argument(path().string() + ":" + std::to_string(cp.line) + ": control point '" + cp.name +
                                     "': twin '" + cp.twin + "' is not a control point");
     for (const std::string& initial_name : c.initial_control_point)
       if (!names.count(initial_name))
@@ -138,8 +109,6 @@ class TpoReader {
     return c;
   }
 
- private:
-  std::filesystem::path path_;
 };
 
 }  // namespace
