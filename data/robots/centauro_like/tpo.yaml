@@ -29,6 +29,8 @@ control_points:
      joints: [j_arm1_1, j_arm1_2, j_arm1_3, j_arm1_4, j_arm1_5, j_arm1_6, j_arm1_7]}
   - {name: right_ee, kind: postural, site: right_ee, twin: left_ee,
      joints: [j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7]}
+  - {name: right_tip, kind: postural, site: right_tip,
+     joints: [j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7]}
   - {name: left_forearm, kind: postural, link: arm1_5, point: [0, 0, -0.08], twin: right_forearm,
      joints: [j_arm1_1, j_arm1_2, j_arm1_3, j_arm1_4, j_arm1_5, j_arm1_6, j_arm1_7]}
   - {name: right_forearm, kind: postural, link: arm2_5, point: [0, 0, -0.08], twin: left_forearm,
