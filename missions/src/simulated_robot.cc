@@ -115,14 +115,22 @@ void SimulatedRobot::SetJointPositions(const Eigen::VectorXd& q) {
 void SimulatedRobot::BeginCycle() {
   io_->Read(&state_);
   controller_->Update(state_);
-  // Self-collision avoidance: MuJoCo's proximity pairs of robot geoms become distance
-  // constraints at the top priority of the IK.
+  // Collision avoidance: MuJoCo's proximity pairs of robot geoms become distance constraints
+  // at the top priority of the IK.
   proximity_.clear();
   CollectSelfProximity(sim_.model(), sim_.data(), sim_.BodyId(config_.root_body), config_.self_collision_activation,
                        &proximity_);
-  for (const ProximityPair& p : proximity_) {
-    const int a = link_of_body_[p.body_a], b = link_of_body_[p.body_b];
-    if (a < 0 || b < 0) continue;
+  // Static obstacles (bodies welded to the world: tables, walls, bricks) likewise, against the
+  // robot geoms with a proximity margin (not the gripper jaws, which may touch on purpose).
+  const std::size_t num_self = proximity_.size();
+  if (config_.avoid_static_obstacles)
+    CollectObstacleProximity(sim_.model(), sim_.data(), sim_.BodyId(config_.root_body),
+                             config_.self_collision_activation, &proximity_);
+  for (std::size_t i = 0; i < proximity_.size(); ++i) {
+    const ProximityPair& p = proximity_[i];
+    const bool obstacle = i >= num_self;
+    const int a = link_of_body_[p.body_a], b = obstacle ? -1 : link_of_body_[p.body_b];
+    if (a < 0 || (!obstacle && b < 0)) continue;
     if (controller_->AddDistanceConstraint(a, p.p_a, b, p.p_b, p.n_ab, p.distance, config_.self_collision_safe_distance,
                                            config_.self_collision_gain))
       ++self_collision_constraints_;

@@ -81,16 +81,26 @@ class Teaching final : public Mission {
         taught_error[k] = (Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(sim.data()->site_xpos + 3 * ee_site)) - targets[k]).norm();
       }
       if (completed) {
+        // Move the hand away from the last location (towards where it started), then start
+        // the replay; the replay begins wherever the hand is, so reaching the start exactly
+        // does not matter.
         OperatorPhase away;
-        away.name = "back to the start";
+        away.name = "away from the last location";
         away.goals[1].kind = WristGoal::Kind::kPoint;
-        away.goals[1].target_W = start;
+        away.goals[1].target_W = 0.5 * (start + targets[kTargets - 1]);
         away.goals[1].gain = 2.0;
         away.tolerance = 0.03;
+        away.timeout_s = 15.0;
         away.done = track;
-        away.end_events = {OperatorEvent{0, InputSide::kRight, OperatorEventType::kDeactivate},
-                           OperatorEvent{0, InputSide::kRight, OperatorEventType::kReplay}};
-        completed &= rig.RunPhase(away, &extra);
+        rig.RunPhase(away, &extra);
+        OperatorPhase replay;
+        replay.name = "replay";
+        replay.start_events = {OperatorEvent{0, InputSide::kRight, OperatorEventType::kDeactivate},
+                               OperatorEvent{0, InputSide::kRight, OperatorEventType::kReplay}};
+        replay.hold_s = 0.0;
+        replay.timeout_s = 1.0;
+        replay.done = [&] { return rig.tpo().mode() == TpoMode::kReplay; };
+        completed &= rig.RunPhase(replay, &extra);
         // Replay until the controller hands back teleoperation.
         replaying = true;
         const double begin = sim.time();

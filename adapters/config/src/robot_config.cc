@@ -81,6 +81,13 @@ class Reader : public YamlFields {
       if (sc["safe_distance"]) c.self_collision_safe_distance = Number(sc["safe_distance"], "self_collision.safe_distance", false);
       if (sc["activation"]) c.self_collision_activation = Number(sc["activation"], "self_collision.activation", true);
       if (sc["gain"]) c.self_collision_gain = Number(sc["gain"], "self_collision.gain", true);
+      if (const YAML::Node obstacles = sc["static_obstacles"]) {
+        try {
+          c.avoid_static_obstacles = obstacles.as<bool>();
+        } catch (const YAML::Exception&) {
+          Fail(obstacles, "self_collision.static_obstacles", "'" + Scalar(obstacles) + "' is not true/false");
+        }
+      }
       if (c.self_collision_activation <= c.self_collision_safe_distance)
         Fail(sc, "self_collision", "activation must be larger than safe_distance");
     }

@@ -4,20 +4,40 @@
 
 namespace marionette {
 
-void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, double activation,
-                          std::vector<ProximityPair>* out) {
+namespace {
+
+enum class PairKind { kSelf, kObstacle };
+
+void Collect(const mjModel* m, const mjData* d, int root_body, double activation, PairKind kind,
+             std::vector<ProximityPair>* out) {
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.dist >= activation) continue;
-    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-    if (m->body_rootid[b1] != root_body || m->body_rootid[b2] != root_body) continue;
+    int g1 = c.geom1, g2 = c.geom2;
+    int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
+    const bool robot1 = m->body_rootid[b1] == root_body, robot2 = m->body_rootid[b2] == root_body;
+    bool flip = false;
+    if (kind == PairKind::kSelf) {
+      if (!robot1 || !robot2) continue;
+    } else {
+      // Robot geom first, obstacle (welded to the world) second.
+      if (robot1 == robot2) continue;
+      flip = robot2;
+      const int robot_geom = flip ? g2 : g1, other_body = flip ? b1 : b2;
+      if (m->body_weldid[other_body] != 0 || m->geom_margin[robot_geom] < activation) continue;
+    }
+    if (flip) {
+      std::swap(g1, g2);
+      std::swap(b1, b2);
+    }
+    const double sign = flip ? -1.0 : 1.0;  // MuJoCo's normal points from geom1 to geom2
     // One pair per body pair: the closest (MuJoCo may report several contact points).
     bool merged = false;
     for (ProximityPair& q : *out) {
       if ((q.body_a == b1 && q.body_b == b2) || (q.body_a == b2 && q.body_b == b1)) {
         merged = true;
         if (c.dist < q.distance) {
-          const Eigen::Vector3d n(c.frame[0], c.frame[1], c.frame[2]);
+          const Eigen::Vector3d n = sign * Eigen::Vector3d(c.frame[0], c.frame[1], c.frame[2]);
           const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);
           const bool same = q.body_a == b1;
           q.n_ab = same ? n : Eigen::Vector3d(-n);
@@ -32,7 +52,7 @@ void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, doub
     ProximityPair p;
     p.body_a = b1;
     p.body_b = b2;
-    p.n_ab = Eigen::Vector3d(c.frame[0], c.frame[1], c.frame[2]);  // MuJoCo: from geom1 to geom2
+    p.n_ab = sign * Eigen::Vector3d(c.frame[0], c.frame[1], c.frame[2]);
     const Eigen::Vector3d mid(c.pos[0], c.pos[1], c.pos[2]);
     p.p_a = mid - 0.5 * c.dist * p.n_ab;
     p.p_b = mid + 0.5 * c.dist * p.n_ab;
@@ -41,6 +61,18 @@ void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, doub
   }
   // Closest first, so a caller with limited room keeps the most urgent pairs.
   std::sort(out->begin(), out->end(), [](const ProximityPair& a, const ProximityPair& b) { return a.distance < b.distance; });
+}
+
+}  // namespace
+
+void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, double activation,
+                          std::vector<ProximityPair>* out) {
+  Collect(m, d, root_body, activation, PairKind::kSelf, out);
+}
+
+void CollectObstacleProximity(const mjModel* m, const mjData* d, int root_body, double activation,
+                              std::vector<ProximityPair>* out) {
+  Collect(m, d, root_body, activation, PairKind::kObstacle, out);
 }
 
 }  // namespace marionette

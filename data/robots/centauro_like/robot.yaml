@@ -42,9 +42,10 @@ end_effectors:
   left: {site: left_ee}
   right: {site: right_tip}
 
-# Self-collision avoidance (top IK priority): robot links closer than `activation` (MJCF
-# geom margin must be at least this) never approach closer than `safe_distance`.
-self_collision: {safe_distance: 0.02, activation: 0.15, gain: 5.0}
+# Collision avoidance (top IK priority): robot links closer than `activation` (MJCF geom margin
+# must be at least this) never approach closer than `safe_distance`; with static_obstacles also
+# links vs. bodies welded to the world (tables, walls; not the gripper jaws, which may touch).
+self_collision: {safe_distance: 0.02, activation: 0.15, gain: 5.0, static_obstacles: false}
 
 ik:
   damping: 0.05

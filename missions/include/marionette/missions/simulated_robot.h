@@ -51,9 +51,9 @@ class SimulatedRobot {
   // Places the robot in a joint configuration (RobotIo joint order) and resets the controller.
   void SetJointPositions(const Eigen::VectorXd& q);
 
-  // Reads the robot, updates kinematics, and adds the self-collision safety constraints
-  // (pairs of robot links closer than self_collision_activation keep at least
-  // self_collision_safe_distance apart).
+  // Reads the robot, updates kinematics, and adds the collision-avoidance safety constraints:
+  // pairs of robot links, and robot links and static obstacles, closer than
+  // self_collision_activation keep at least self_collision_safe_distance apart.
   void BeginCycle();
   long self_collision_constraints() const { return self_collision_constraints_; }
   IkResult EndCycle();

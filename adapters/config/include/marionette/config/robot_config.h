@@ -47,6 +47,7 @@ struct RobotConfig {
   double self_collision_safe_distance = 0.02;     // m kept between robot links
   double self_collision_activation = 0.05;        // m: closer pairs get a constraint
   double self_collision_gain = 5.0;               // 1/s
+  bool avoid_static_obstacles = false;            // also keep links away from world-welded bodies
   double velocity_fraction = 0.95;                 // IK plans within this fraction of the
                                                    // velocity limits (tracking headroom)
 

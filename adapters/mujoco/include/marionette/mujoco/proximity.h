@@ -26,4 +26,11 @@ struct ProximityPair {
 void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, double activation,
                           std::vector<ProximityPair>* out);
 
+// Pairs of a robot body (subtree of `root_body`) and a static obstacle (a body welded to the
+// world) closer than `activation`, counting only robot geoms whose margin reaches
+// `activation` — tool geoms with small margins (gripper jaws) may touch the world on purpose.
+// body_b is the obstacle body. Same conventions as CollectSelfProximity.
+void CollectObstacleProximity(const mjModel* m, const mjData* d, int root_body, double activation,
+                              std::vector<ProximityPair>* out);
+
 }  // namespace marionette
