@@ -10,12 +10,12 @@
                 the table top.  Default (0.62, -0.20, 0.75).  Geoms brick_geom_0..4: 22 x 10 x 6.5 cm
                 bricks, long side along y, two courses (3 + 2, staggered): wall x 0.57..0.67,
                 y -0.53..+0.13 (bottom course) / -0.42..+0.02 (top course), top at z 0.88 (13 cm
-                above the table).  Range: x 0.62..0.64, y -0.24..-0.20, z = table top.  Do not
-                bring it closer than x 0.62: in the home posture the right wrist (arm2_6) is only
-                5 cm from the wall's front face at x 0.62 (8 cm at 0.64).
+                above the table).  Keep it FIXED at the default: in the home posture the right
+                wrist (arm2_6) is 5 cm from its front face; moved in y by +-0.04 or back by 0.02
+                the simple joint-ordered paths below stop being collision-free.
        button   push button; body frame at the centre of the bottom face of its base, ON the table
-                top.  Default (0.76, -0.20, 0.75).  Range: x 0.74..0.78 and x >= bricks.x + 0.12,
-                y -0.28..-0.12, z = table top.
+                top.  Default (0.76, -0.20, 0.75).  Range: x 0.74..0.78, y -0.28..-0.20,
+                z = table top (0.75).
                   button_base_geom  fixed grey base box 9 x 9 x 3 cm
                   button_cap        child body (frame 3 cm above the button frame) on slide joint
                                     button_press (axis +z, range -0.01..0: pressed by at most 1 cm),
@@ -25,14 +25,15 @@
                   button_cap_geom   red cylinder r 0.035; cap top 5 cm above the table (z 0.80)
                   button_touch      touch sensor (N) on site button_touch_site covering the cap top
                 "Pressed": qpos(button_press) < -0.007 (or button_touch above ~3 N).
-     Reachability (scratch IK + collision checks, pelvis_z = 0, torso and base fixed, over the
-     ranges above): right_tip reaches the cap top (z 0.80) and 1.5 cm below it with the tool axis
-     straight down, collision-free; the arm has the elbow lifted (j_arm2_2 ~ -2.4, shoulder
-     abducted, elbow above the shoulder) and the wrist bent down.  Moving the home-posture gripper
-     straight at the cap (position-only, or keeping the home tool axis) runs the wrist into
-     brick_geom_3 after ~10 % of the way.  A collision-free joint path (>= 2 cm clearance): move
-     j_arm2_2 first (lift the elbow), then j_arm2_4, then j_arm2_1 + j_arm2_3, then the wrist
-     j_arm2_5..7 (Blocking-Link style). -->
+     Reachability (scratch IK + collision checks, pelvis_z = 0, torso and base fixed, checked at the
+     corners and centre of the button range): right_tip reaches the cap top (z 0.80) and 1.5 cm
+     below it with the tool axis straight down, 1-3 cm clear of bricks and button base; the arm has
+     the elbow lifted (j_arm2_2 ~ -2.3..-2.6: shoulder abducted, elbow above the shoulder, ~1.26 m)
+     and the wrist bent down.  Moving the home-posture gripper straight at the cap (position-only,
+     or keeping the home tool axis) runs the wrist into brick_geom_3 after ~15 % of the way; so
+     does a straight joint-space interpolation home -> goal.  A collision-free joint path (1-2 cm
+     clearance) is: j_arm2_2 first (lift the elbow), then j_arm2_4, then j_arm2_3, j_arm2_1, then
+     the wrist j_arm2_5..7 (Blocking-Link style: elbow force first, then the wrist). -->
 <mujoco model="tpo_button">
   <compiler autolimits="true" angle="radian"/>
   <!-- 1 kHz.  Semi-implicit Euler: with the PD torques computed outside, "implicit" gives no extra

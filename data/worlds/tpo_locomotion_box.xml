@@ -5,13 +5,17 @@
      Heights (robot, base at the origin, home arms; computed from the model):
        highest robot point  = top of the Velodyne puck (visual geom velodyne_puck):
                               1.449 m at pelvis_z = 0, 1.249 at -0.20, 1.199 at -0.25, 1.149 at -0.30
-       highest COLLIDING point = top of head_box: 1.373 m at pelvis_z = 0, 1.123 at -0.25
+       highest COLLIDING point = top of head_collision (capsule): 1.428 m at pelvis_z = 0, 1.178 at
+                              -0.25 (before the robot model replaced head_box by this capsule it was
+                              1.373 / 1.123)
        arms in the home posture: highest point 1.207 m at pelvis_z = 0 (shoulder), 0.957 at -0.25
-       passage_bar_geom bottom: z 1.30  => 0.149 m below the robot top at nominal height (head_box
-                              0.073 m into the bar: it collides); passes with pelvis_z <= -0.15
-                              (visual top) / -0.08 (colliding top); at -0.20 the top clears by
-                              0.051 m, at -0.25 by 0.101 m.  Keep the arms at home (or lower)
-                              under the bar.
+       passage_bar_geom bottom: z 1.30  => 0.149 m below the robot top at nominal height
+                              (head_collision 0.128 m into the bar: the robot is stopped by it);
+                              passes with pelvis_z <= -0.15 (visual top) / -0.13 (colliding top);
+                              at -0.20 the top clears the bar by 0.051 m, at -0.25 by 0.101 m
+                              (verified driving through at 0.5 m/s: blocked at pelvis_z 0 and
+                              -0.10, no contact at -0.20 and -0.25).  Keep the arms at home (or
+                              lower) under the bar.
      Movable elements (top-level bodies; code may set model.body_pos, world frame, metres):
        passage     frame on the floor at the middle of the opening.  Default (2.5, 0, 0).  Two posts
                    (0.1 x 0.1 m, inner faces at y = +-0.80) and a crossbar passage_bar_geom

@@ -102,7 +102,12 @@
         <joint name="pelvis_z" type="slide" axis="0 0 1" pos="0 0 0" range="-0.3 0.1" armature="1" damping="50"/>
         <inertial pos="-0.0016320207 0.0026534004 0.079167428" mass="26.584529" fullinertia="0.39195477 1.0000709 1.0679989 0.024781259 0.017108607 0.0052627106"/>
         <site name="pelvis_site" pos="0 0 0" size="0.01"/>
-        <geom name="pelvis_chassis" class="centauro_body" type="box" size="0.29 0.17 0.075" pos="0 0 0.02" material="cl_dark"/>
+        <!-- Box-box contacts computed with a margin can report false deep penetrations (and
+             apply wrong forces), so boxes collide without margin; two capsules inside the
+             chassis carry the proximity margin for collision avoidance. -->
+        <geom name="pelvis_chassis" class="centauro_body" type="box" size="0.29 0.17 0.075" pos="0 0 0.02" material="cl_dark" margin="0" gap="0"/>
+        <geom name="pelvis_proximity_0" class="centauro_body" type="capsule" size="0.07 0.2" pos="0 0.09 0.02" quat="0.7071068 0 0.7071068 0" rgba="0 0 0 0" group="3"/>
+        <geom name="pelvis_proximity_1" class="centauro_body" type="capsule" size="0.07 0.2" pos="0 -0.09 0.02" quat="0.7071068 0 0.7071068 0" rgba="0 0 0 0" group="3"/>
         <geom name="pelvis_top" class="centauro_visual" type="box" size="0.22 0.15 0.02" pos="-0.04 0 0.105" material="cl_grey"/>
         <geom name="pelvis_side_l" class="centauro_visual" type="box" size="0.2 0.004 0.05" pos="0 0.172 0.02" material="cl_orange"/>
         <geom name="pelvis_side_r" class="centauro_visual" type="box" size="0.2 0.004 0.05" pos="0 -0.172 0.02" material="cl_orange"/>
@@ -273,7 +278,7 @@
                             <geom name="dagana_motor" class="centauro_visual" type="box" size="0.022 0.03 0.035" pos="0.04 0 0.03" material="cl_orange"/>
                             <geom name="dagana_ring" class="centauro_visual" type="cylinder" size="0.047 0.006" pos="0 0 0.008" material="cl_orange"/>
                             <geom name="dagana_bottom_jaw" class="centauro_jaw" type="box" size="0.007 0.0225 0.06" pos="-0.007 0 0.12" material="cl_grey"/>
-                            <geom name="dagana_bottom_root" class="centauro_right" type="box" size="0.012 0.0225 0.012" pos="-0.012 0 0.06" material="cl_dark"/>
+                            <geom name="dagana_bottom_root" class="centauro_right" type="box" size="0.012 0.0225 0.012" pos="-0.012 0 0.06" material="cl_dark" margin="0" gap="0"/>
                             <site name="right_ee" pos="0.025 0 0.12" size="0.008" rgba="0 1 0 0.5" group="3"/>
                             <site name="right_tip" pos="0 0 0.18" size="0.006" rgba="1 0 0 0.5" group="3"/>
                             <site name="right_ft_site" pos="0 0 0" size="0.006" rgba="0 0 1 0.5" group="3"/>
