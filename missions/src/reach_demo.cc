@@ -118,6 +118,9 @@ class ReachDemo final : public Mission {
   }
 
   nlohmann::json Run(const MissionOptions& options) override {
+    if (!options.operator_csv.empty())
+      throw std::invalid_argument("reach-demo has no operator: --operator " + options.operator_csv.string() +
+                                  " applies to the TPO missions");
     SimulatedRobot robot(options.world.empty() ? options.data_dir / "worlds/reach_demo.xml" : options.world,
                          options.data_dir / "robots/centauro_like/robot.yaml");
     Simulation& sim = robot.sim();

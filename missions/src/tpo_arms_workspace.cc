@@ -25,8 +25,8 @@ class ArmsWorkspace final : public Mission {
   std::string name() const override { return "tpo-arms-workspace"; }
   std::string description() const override {
     return "TelePhysicalOperation: two virtual forces on the two end-effectors reach three targets each, then "
-           "Mirroring Motion moves both arms with one input; success = every target reached within 3 cm "
-           "(5 cm for the mirrored pair), judged in the simulator.";
+           "Mirroring Motion moves both arms with one input; success = every target reached within 3 cm and the "
+           "mirrored arm following the mirrored motion, judged in the simulator.";
   }
 
   nlohmann::json Run(const MissionOptions& options) override {
