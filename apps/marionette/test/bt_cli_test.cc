@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -14,36 +16,14 @@ namespace {
 
 using nlohmann::json;
 
-struct Output {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-Output RunCli(const std::string& args) {
-  const auto err_path = std::filesystem::temp_directory_path() / "marionette_bt_cli_stderr.txt";
-  const std::string command = std::string(MARIONETTE_BINARY) + " " + args + " 2>" + err_path.string();
-  Output o;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) o.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_path);
-  o.err.assign(std::istreambuf_iterator<char>(in), {});
-  return o;
-}
+using marionette::testing::RunCli;
+using marionette::testing::WriteFile;
+using Output = marionette::testing::CliOutput;
 
 std::string Tree(const std::string& name) {
   return (std::filesystem::path(MARIONETTE_TEST_DATA_DIR) / "trees" / name).string();
 }
 
-std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 TEST(CliBtRun, PrintsStatusTicksAndTypedBlackboard) {
   const Output o = RunCli("bt run " + Tree("basics.xml"));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -11,32 +13,10 @@ namespace {
 
 using nlohmann::json;
 
-struct Output {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using marionette::testing::RunCli;
+using marionette::testing::WriteFile;
+using Output = marionette::testing::CliOutput;
 
-Output RunCli(const std::string& args) {
-  const auto err_path = std::filesystem::temp_directory_path() / "marionette_cli_stderr.txt";
-  const std::string command = std::string(MARIONETTE_BINARY) + " " + args + " 2>" + err_path.string();
-  Output o;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) o.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err_path);
-  o.err.assign(std::istreambuf_iterator<char>(in), {});
-  return o;
-}
-
-std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // Branching tree, a link reached only through fixed joints, all joint kinds.
 constexpr const char* kUrdf = R"(<robot name="cli_bot">
