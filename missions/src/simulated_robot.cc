@@ -75,9 +75,11 @@ SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::fi
     }
   }
   link_of_body_.assign(m->nbody, -1);
+  body_of_link_.assign(kinematics_.model.num_links(), -1);
   for (int b = 0; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
     if (name) link_of_body_[b] = kinematics_.model.FindLink(name);
+    if (link_of_body_[b] >= 0) body_of_link_[link_of_body_[b]] = b;
   }
   proximity_.reserve(256);
   io_->Read(&state_);

@@ -76,8 +76,7 @@ Eigen::Vector3d ControlPointPosition(const ControlPointParams& cp, const Simulat
   // Where the simulated robot really is (MuJoCo body pose): what an operator watching it sees.
   const mjModel* m = robot.sim().model();
   const mjData* d = robot.sim().data();
-  const std::string& link_name = robot.model().link(cp.link).name;
-  const int b = mj_name2id(m, mjOBJ_BODY, link_name.c_str());
+  const int b = robot.BodyOfLink(cp.link);
   if (b >= 0) {
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
     const Eigen::Map<const Eigen::Vector3d> p(d->xpos + 3 * b);

@@ -43,6 +43,8 @@ class SimulatedRobot {
   RobotCommand& command() { return command_; }
   double dt() const { return sim_.timestep(); }
 
+  // MuJoCo body of a model link (-1 for intermediate links of multi-joint bodies).
+  int BodyOfLink(int link) const { return link >= 0 && link < static_cast<int>(body_of_link_.size()) ? body_of_link_[link] : -1; }
   // Frame of an MJCF site on the robot; throws naming the site if absent or not on the robot.
   LinkFrame SiteFrame(const std::string& site) const;
   // Pose of a frame at the controller's current configuration.
@@ -77,6 +79,7 @@ class SimulatedRobot {
   std::vector<int> limit_qpos_, limit_dof_, limit_joint_;
   std::vector<double> velocity_limit_;
   std::vector<int> link_of_body_;             // per MuJoCo body: model link or -1
+  std::vector<int> body_of_link_;             // per model link: MuJoCo body or -1
   std::vector<ProximityPair> proximity_;
   long self_collision_constraints_ = 0;
 };
