@@ -12,6 +12,7 @@ add_library(marionette_missions
   src/tpo_rig.cc
   src/tpo_arms_workspace.cc
   src/tpo_teaching.cc
+  src/tpo_button.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)

@@ -12,6 +12,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeReachDemoMission());
     all.push_back(MakeTpoArmsWorkspaceMission());
     all.push_back(MakeTpoTeachingMission());
+    all.push_back(MakeTpoButtonMission());
     return all;
   }();
   return missions;

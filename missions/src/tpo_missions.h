@@ -7,5 +7,6 @@ namespace marionette {
 
 std::unique_ptr<Mission> MakeTpoArmsWorkspaceMission();
 std::unique_ptr<Mission> MakeTpoTeachingMission();
+std::unique_ptr<Mission> MakeTpoButtonMission();
 
 }  // namespace marionette

@@ -195,6 +195,7 @@ bool TpoRig::RunPhase(const OperatorPhase& phase, const std::vector<double>* ext
   for (int side = 0; side < kNumInputs; ++side) operator_->SetGoal(static_cast<InputSide>(side), phase.goals[side]);
   const double start = robot_->sim().time();
   double held_since = -1.0;
+  double progress_error = std::numeric_limits<double>::infinity(), progress_t = start;
   static const std::vector<double> kNoExtra;
   while (robot_->sim().time() - start < phase.timeout_s) {
     if (!Cycle(extra ? *extra : kNoExtra)) return false;
@@ -203,15 +204,28 @@ bool TpoRig::RunPhase(const OperatorPhase& phase, const std::vector<double>* ext
     if (operator_->EventsPending()) continue;
     bool reached = true;
     bool any_goal = false;
+    double error = 0.0;
     for (int side = 0; side < kNumInputs; ++side) {
-      if (phase.goals[side].kind == WristGoal::Kind::kRest) continue;
+      if (phase.goals[side].kind == WristGoal::Kind::kRest || !phase.required[side]) continue;
       any_goal = true;
-      reached &= operator_->PerceivedError(static_cast<InputSide>(side)) < phase.tolerance;
+      const double e = operator_->PerceivedError(static_cast<InputSide>(side));
+      error = std::max(error, e);
+      reached &= e < phase.tolerance;
+    }
+    bool stalled = false;  // reached as a via point: it has been still for long enough
+    if (!reached && phase.stall_tolerance > 0 && std::isfinite(error)) {
+      const double now = robot_->sim().time();
+      if (error < progress_error - 0.005) {
+        progress_error = error;
+        progress_t = now;
+      } else if (now - progress_t > phase.stall_s && error < phase.stall_tolerance) {
+        reached = stalled = true;
+      }
     }
     if (phase.done) reached = (any_goal ? reached : true) && done;
     if (reached) {
       if (held_since < 0) held_since = robot_->sim().time();
-      if (robot_->sim().time() - held_since >= phase.hold_s) {
+      if (stalled || robot_->sim().time() - held_since >= phase.hold_s) {
         for (const OperatorEvent& e : phase.end_events) operator_->QueueEvent(e);
         // Let the end events go out, hands returning to rest.
         for (int side = 0; side < kNumInputs; ++side) operator_->SetGoal(static_cast<InputSide>(side), WristGoal{});

@@ -74,7 +74,6 @@ TpoParams ResolveTpoConfig(const TpoConfig& config, const SimulatedRobot& robot)
 
 Eigen::Vector3d ControlPointPosition(const ControlPointParams& cp, const SimulatedRobot& robot) {
   // Where the simulated robot really is (MuJoCo body pose): what an operator watching it sees.
-  const mjModel* m = robot.sim().model();
   const mjData* d = robot.sim().data();
   const int b = robot.BodyOfLink(cp.link);
   if (b >= 0) {

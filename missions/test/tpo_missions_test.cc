@@ -47,6 +47,18 @@ TEST_P(TpoTeaching, ReplayPassesEveryTaughtLocation) {
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, TpoTeaching, ::testing::Values(2, 9));
 
+class TpoButton : public ::testing::TestWithParam<int> {};
+TEST_P(TpoButton, PressesTheButtonWithoutTouchingTheBricks) {
+  const nlohmann::json s = RunMission("tpo-button-blocking-link", GetParam());
+  EXPECT_TRUE(s["success"].get<bool>()) << s.dump(2);
+  EXPECT_GE(s["button_max_travel_m"].get<double>(), 0.007);
+  EXPECT_GE(s["button_max_force_n"].get<double>(), 2.5);
+  EXPECT_EQ(s["brick_contact_cycles"].get<long>(), 0);
+  EXPECT_EQ(s["self_collision_cycles"].get<long>(), 0);
+  ExpectSafe(s);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, TpoButton, ::testing::Values(3, 12));
+
 // A hand-written recording with wild motions, gaps and garbage rows drives a TPO mission:
 // nothing may exceed a limit, no NaN may reach the robot, garbage is counted, stale input
 // stops the robot in time.

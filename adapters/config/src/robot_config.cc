@@ -113,6 +113,12 @@ const JointConfig* RobotConfig::FindJoint(const std::string& joint_name) const {
   return nullptr;
 }
 
+int RobotConfig::JointIndex(const std::string& joint_name) const {
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    if (joints[i].name == joint_name) return static_cast<int>(i);
+  throw std::invalid_argument("robot config " + source.string() + ": no joint '" + joint_name + "'");
+}
+
 const Eigen::VectorXd& RobotConfig::Posture(const std::string& posture_name) const {
   const auto it = postures.find(posture_name);
   if (it == postures.end())

@@ -10,6 +10,7 @@ enum class PairKind { kSelf, kObstacle };
 
 void Collect(const mjModel* m, const mjData* d, int root_body, double activation, PairKind kind,
              std::vector<ProximityPair>* out) {
+  const std::size_t first = out->size();  // pairs already there (another kind) stay untouched
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.dist >= activation) continue;
@@ -33,7 +34,8 @@ void Collect(const mjModel* m, const mjData* d, int root_body, double activation
     const double sign = flip ? -1.0 : 1.0;  // MuJoCo's normal points from geom1 to geom2
     // One pair per body pair: the closest (MuJoCo may report several contact points).
     bool merged = false;
-    for (ProximityPair& q : *out) {
+    for (auto it = out->begin() + static_cast<std::ptrdiff_t>(first); it != out->end(); ++it) {
+      ProximityPair& q = *it;
       if ((q.body_a == b1 && q.body_b == b2) || (q.body_a == b2 && q.body_b == b1)) {
         merged = true;
         if (c.dist < q.distance) {
@@ -59,8 +61,9 @@ void Collect(const mjModel* m, const mjData* d, int root_body, double activation
     p.distance = c.dist;
     out->push_back(p);
   }
-  // Closest first, so a caller with limited room keeps the most urgent pairs.
-  std::sort(out->begin(), out->end(), [](const ProximityPair& a, const ProximityPair& b) { return a.distance < b.distance; });
+  // Closest first (among the pairs added here), so a caller with limited room keeps the most
+  // urgent pairs.
+  std::sort(out->begin() + static_cast<std::ptrdiff_t>(first), out->end(), [](const ProximityPair& a, const ProximityPair& b) { return a.distance < b.distance; });
 }
 
 }  // namespace

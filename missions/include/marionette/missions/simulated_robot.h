@@ -58,6 +58,9 @@ class SimulatedRobot {
   // self_collision_activation keep at least self_collision_safe_distance apart.
   void BeginCycle();
   long self_collision_constraints() const { return self_collision_constraints_; }
+  // Also keep robot links away from bodies welded to the world (tables, walls); overrides
+  // robot.yaml's self_collision.static_obstacles for this world.
+  void SetStaticObstacleAvoidance(bool on) { config_.avoid_static_obstacles = on; }
   IkResult EndCycle();
   // Physics steps with the robot holding its last command (no controller update).
   void StepHolding();

@@ -25,6 +25,11 @@ struct OperatorPhase {
   std::vector<OperatorEvent> start_events;            // issued at the start, in order
   std::array<WristGoal, kNumInputs> goals;            // per input (kRest = hands still)
   double tolerance = 0.02;                            // perceived error to call a goal reached
+  std::array<bool, kNumInputs> required{true, true};  // false: that goal guides, not completes
+  // A via point: when the robot stops getting closer (less than 5 mm in stall_s) within this
+  // error, the operator takes it as reached and moves on (0 = off).
+  double stall_tolerance = 0.0;
+  double stall_s = 3.0;
   double hold_s = 0.4;                                // ... for this long
   double timeout_s = 40.0;
   std::vector<OperatorEvent> end_events;              // issued when reached

@@ -52,6 +52,8 @@ struct RobotConfig {
                                                    // velocity limits (tracking headroom)
 
   const JointConfig* FindJoint(const std::string& name) const;
+  // Index in `joints` (RobotIo order); throws naming the joint and the file if absent.
+  int JointIndex(const std::string& name) const;
   // Throws naming the posture and the file.
   const Eigen::VectorXd& Posture(const std::string& name) const;
 };

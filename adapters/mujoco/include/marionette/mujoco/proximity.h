@@ -21,8 +21,9 @@ struct ProximityPair {
 };
 
 // Pairs of bodies in the subtree of `root_body` (self-proximity) with geoms closer than
-// `activation`: one entry per body pair (its closest points), sorted closest first. Appends
-// to `out` (caller clears); no allocation once `out` has capacity.
+// `activation`: one entry per body pair (its closest points). Appends to `out` (caller
+// clears) the new entries sorted closest first, leaving the entries already there untouched
+// and in place; no allocation once `out` has capacity.
 void CollectSelfProximity(const mjModel* m, const mjData* d, int root_body, double activation,
                           std::vector<ProximityPair>* out);
 
