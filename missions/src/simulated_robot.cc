@@ -169,6 +169,19 @@ double SimulatedRobot::JointLimitViolation(std::string* worst_joint) const {
   return worst;
 }
 
+int SimulatedRobot::TouchingContactsWith(int body) const {
+  const mjModel* m = sim_.model();
+  const mjData* d = sim_.data();
+  const int root = sim_.BodyId(config_.root_body);
+  int count = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    if (d->contact[i].dist >= 0) continue;  // proximity report, not a touch
+    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
+    if ((b1 == body && m->body_rootid[b2] == root) || (b2 == body && m->body_rootid[b1] == root)) ++count;
+  }
+  return count;
+}
+
 double SimulatedRobot::JointVelocityRatio(std::string* worst_joint) const {
   const mjModel* m = sim_.model();
   const mjData* d = sim_.data();

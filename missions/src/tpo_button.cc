@@ -33,12 +33,13 @@ class ButtonBlockingLink final : public Mission {
   }
 
   nlohmann::json Run(const MissionOptions& options) override {
-    TpoRig rig(options, options.data_dir / "worlds/tpo_button.xml", {"button_travel", "button_force", "brick_contacts", "tip_x", "tip_y", "tip_z", "elbow_x", "elbow_y", "elbow_z"});
+    TpoRig rig(options, options.data_dir / "worlds/tpo_button.xml",
+               {"button_travel", "button_force", "brick_contacts", "tip_x", "tip_y", "tip_z", "elbow_x", "elbow_y",
+                "elbow_z"});
     SimulatedRobot& robot = rig.robot();
     Simulation& sim = robot.sim();
     mjModel* m = sim.model();
     std::mt19937_64 rng(options.seed);
-    // Placement from the seed, inside the ranges the world documents.
     // The button moves within the range the world documents; the brick wall stays where it is
     // (the world's header: moving it breaks the reachability it was checked for).
     std::uniform_real_distribution<double> button_x(0.74, 0.78), button_y(-0.28, -0.20);
@@ -53,8 +54,6 @@ class ButtonBlockingLink final : public Mission {
     const int press_joint = sim.JointId("button_press");
     const int press_qpos = m->jnt_qposadr[press_joint];
     const int cap_geom = sim.GeomId("button_cap_geom");
-    const int bricks_body = bricks;
-    const int robot_root = sim.BodyId(robot.config().root_body);
     const Eigen::Vector3d cap_top = Eigen::Map<const Eigen::Vector3d>(sim.data()->geom_xpos + 3 * cap_geom) +
                                     Eigen::Vector3d(0, 0, m->geom_size[3 * cap_geom + 1]);
     const int touch = mj_name2id(m, mjOBJ_SENSOR, "button_touch");
@@ -67,14 +66,7 @@ class ButtonBlockingLink final : public Mission {
       const mjData* d = sim.data();
       max_travel = std::max(max_travel, -d->qpos[press_qpos]);
       max_force = std::max(max_force, d->sensordata[touch_adr]);
-      int touching = 0;
-      for (int i = 0; i < d->ncon; ++i) {
-        if (d->contact[i].dist >= 0) continue;
-        const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-        const bool robot_brick = (b1 == bricks_body && m->body_rootid[b2] == robot_root) ||
-                                 (b2 == bricks_body && m->body_rootid[b1] == robot_root);
-        if (robot_brick) ++touching;
-      }
+      const int touching = robot.TouchingContactsWith(bricks);
       if (touching) ++brick_contact_cycles;
       const Eigen::Vector3d tip = rig.PointOf("right_tip"), elbow = rig.PointOf("right_elbow");
       extra = {-d->qpos[press_qpos], d->sensordata[touch_adr], static_cast<double>(touching),

@@ -69,6 +69,9 @@ class SimulatedRobot {
   // the position-controlled joints and the base.
   // `worst_joint` (optional) receives the name of the joint that sets the value.
   double JointLimitViolation(std::string* worst_joint = nullptr) const;
+  // Contacts in which a robot geom touches (penetration >= 0; not proximity reports) a geom of
+  // MuJoCo body `body`.
+  int TouchingContactsWith(int body) const;
   double JointVelocityRatio(std::string* worst_joint = nullptr) const;
 
  private:
