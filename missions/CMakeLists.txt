@@ -13,6 +13,7 @@ add_library(marionette_missions
   src/tpo_arms_workspace.cc
   src/tpo_teaching.cc
   src/tpo_button.cc
+  src/tpo_locomotion_box.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -26,7 +27,7 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc
-                      LIBS marionette::missions LABELS integration)
+                      LIBS marionette::missions marionette::operator_input LABELS integration)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.
   marionette_add_test(NAME worlds_test SOURCES test/worlds_test.cc

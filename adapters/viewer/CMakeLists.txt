@@ -19,7 +19,7 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME window_viewer_test SOURCES test/window_viewer_test.cc
                       LIBS marionette::viewer mujoco::mujoco)
   marionette_add_test(NAME real_time_pacer_test SOURCES test/real_time_pacer_test.cc)
-  target_include_directories(real_time_pacer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(real_time_pacer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   # The same test with a virtual display, so the window really opens in CI.
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)

@@ -10,10 +10,11 @@ add_executable(marionette
   command_bench.cc
   command_view.cc
   command_bt.cc
+  command_tpo.cc
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions marionette::config marionette::bt_xml marionette::groot2
+                      marionette::missions marionette::operator_input marionette::config marionette::bt_xml marionette::groot2
                       nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)

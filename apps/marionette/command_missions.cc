@@ -29,7 +29,7 @@ int RunMissionsCommand(const std::vector<std::string>& argv) {
 int RunRunCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--out", "--seed", "--data", "--world", "--operator"}, {"--video", "--viewer"});
   if (args.help || args.positional.empty()) {
-    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator F.csv] [--world F] [--data DIR]
+    std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator F.csv|udp:PORT] [--world F] [--data DIR]
 
 Plays MISSION headless (faster than real time) and writes into DIR:
   summary.json     success (decided from the simulator state), timings, safety metrics and
@@ -47,6 +47,11 @@ Options:
               TPO missions: drive the robot from a recorded operator (CSV header
               t,source,x,y,z,qx,qy,qz,qw,event) instead of the simulated operator; bad rows
               are rejected and counted in summary.json (rejected_input_samples)
+  --operator udp:PORT | udp:ADDRESS:PORT
+              TPO missions: a live operator streaming the same rows over UDP (a phone, VR
+              app, tracker bridge, or `marionette tpo stream FILE.csv`); the mission runs in
+              real time, listening on ADDRESS (default 127.0.0.1; 0.0.0.0 for the network),
+              and ends 10 s after the stream goes silent
   --world F   use MJCF world F instead of the mission's own (it must hold the same named
               bodies, sites and cameras)
 Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
@@ -65,7 +70,7 @@ Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors
   options.video = args.Has("--video");
   options.viewer = args.Has("--viewer");
   options.world = args.Get("--world");
-  options.operator_csv = args.Get("--operator");
+  options.operator_input = args.Get("--operator");
   const nlohmann::json summary = mission.Run(options);
   std::cout << summary.dump(2) << "\n";
   std::cerr << mission.name() << ": " << (summary.value("success", false) ? "SUCCESS" : "FAILURE") << "; report: "

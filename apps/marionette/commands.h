@@ -14,5 +14,6 @@ int RunBenchCommand(const std::vector<std::string>& argv);
 int RunViewCommand(const std::vector<std::string>& argv);
 int RunBtCommand(const std::vector<std::string>& argv);       // bt run|validate|nodes|replay
 int RunBenchBtCommand(const std::vector<std::string>& argv);  // bench bt (argv after "bt")
+int RunTpoCommand(const std::vector<std::string>& argv);      // tpo stream
 
 }  // namespace marionette::cli

@@ -15,7 +15,7 @@ Intuitive human-robot interfaces for highly-redundant robots, in simulation and 
 
 Commands:
   missions                       list the simulated missions
-  run MISSION --out DIR [--seed S] [--video] [--viewer]
+  run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator FILE.csv|udp:PORT]
                                  play a mission headless; writes DIR/summary.json, CSV, plots,
                                  report.html (and video.mp4 with --video)
   model info FILE                joints, links and root of a URDF or MJCF robot (JSON)
@@ -26,6 +26,8 @@ Commands:
   bt run FILE.xml [--max-ticks N] [--tick-period-ms P]
                                  tick a BehaviorTree.CPP v4 tree; status, ticks, blackboard (JSON)
   bt validate FILE.xml | bt nodes | bt replay FILE.btlog
+  tpo stream FILE.csv [--to ADDRESS:PORT] [--speed S]
+                                 send an operator CSV over UDP in real time (live TPO input)
   bench tpo                      TPO sample-to-command latency (JSON)
   bench bt                       behavior-tree ns per leaf tick (JSON)
 
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return marionette::cli::RunBenchCommand(args);
     if (command == "view") return marionette::cli::RunViewCommand(args);
     if (command == "bt") return marionette::cli::RunBtCommand(args);
+    if (command == "tpo") return marionette::cli::RunTpoCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

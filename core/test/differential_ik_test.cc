@@ -245,6 +245,104 @@ TEST(WholeBodyController, DistanceConstraintStopsTheApproachAtTheSafeDistance) {
   EXPECT_NEAR(wall_x - state.q[0], 0.05, 2e-3);  // pressed up to the safe distance, not further
 }
 
+// The base servo of a mobile robot: odometry integrates the commanded world twist plus a creep
+// (a push on the robot the velocity servo does not reject).
+struct CreepingBase {
+  Eigen::Vector3d creep;
+  void Step(const RobotCommand& command, double dt, RobotState* state) const {
+    const double yaw = state->base_pose.z(), c = std::cos(yaw), s = std::sin(yaw);
+    const Eigen::Vector3d& t = command.base_twist;
+    state->base_pose += dt * (Eigen::Vector3d(c * t.x() - s * t.y(), s * t.x() + c * t.y(), t.z()) + creep);
+    state->q = command.q_ref;
+  }
+};
+
+class BaseHoldTest : public ::testing::Test {
+ protected:
+  BaseHoldTest() : model_(testing::PlanarBaseRobot()) {
+    const int n = model_.num_q();
+    params_.velocity_limit = Eigen::VectorXd::Constant(n, 1.0);
+    params_.acceleration_limit = Eigen::VectorXd::Constant(n, 50.0);
+    params_.driven.assign(n, 1);
+    params_.io_joint_q = {3, 4};
+    params_.base_q = {0, 1, 2};
+    state_.q = Eigen::Vector2d(0.3, -0.4);
+    state_.base_pose = Eigen::Vector3d(1.0, -2.0, 3.1);  // near +pi: the yaw error must wrap
+    command_.q_ref.resize(2);
+    command_.qdot_ref.resize(2);
+  }
+  // Runs `steps` cycles; the pelvis is driven at `v_x` (world x) when nonzero, else held by
+  // zero prescribed base velocities.
+  void Run(WholeBodyController* wb, const CreepingBase& base, int steps, double v_x) {
+    for (int k = 0; k < steps; ++k) {
+      wb->Update(state_);
+      for (int qi : {0, 1, 2}) wb->PrescribeJointVelocity(qi, qi == 0 ? v_x : 0.0);
+      wb->Solve(&command_);
+      base.Step(command_, params_.dt, &state_);
+    }
+  }
+  KinematicModel model_;
+  WholeBodyParams params_;
+  RobotState state_;
+  RobotCommand command_;
+};
+
+TEST_F(BaseHoldTest, StillBaseRejectsCreep) {
+  const CreepingBase base{Eigen::Vector3d(0.01, -0.01, 0.02)};
+  const Eigen::Vector3d start = state_.base_pose;
+  params_.base_hold_gain = 0.0;  // without the hold the base creeps 5 s x creep
+  {
+    WholeBodyController wb(model_, params_);
+    wb.Reset(state_);
+    Run(&wb, base, 5000, 0.0);
+    EXPECT_NEAR(state_.base_pose.x() - start.x(), 0.05, 1e-6);
+  }
+  state_.base_pose = start;
+  params_.base_hold_gain = 2.0;
+  WholeBodyController wb(model_, params_);
+  wb.Reset(state_);
+  Run(&wb, base, 5000, 0.0);
+  // Steady state: the correction cancels the creep at error = creep / gain.
+  const Eigen::Vector3d error = state_.base_pose - start;
+  EXPECT_NEAR(error.x(), 0.005, 5e-4);
+  EXPECT_NEAR(error.y(), -0.005, 5e-4);
+  EXPECT_NEAR(error.z(), 0.01, 1e-3);
+}
+
+TEST_F(BaseHoldTest, DrivenBaseFollowsItsIntegratedReference) {
+  const CreepingBase base{Eigen::Vector3d(0.0, 0.01, 0.0)};
+  WholeBodyController wb(model_, params_);
+  wb.Reset(state_);
+  const Eigen::Vector3d start = state_.base_pose;
+  Run(&wb, base, 2000, 0.2);  // 2 s at 0.2 m/s along x
+  EXPECT_NEAR(state_.base_pose.x() - start.x(), 0.4, 2e-3);
+  EXPECT_LT(std::abs(state_.base_pose.y() - start.y()), 0.006);
+}
+
+TEST_F(BaseHoldTest, ReferenceLeadIsBoundedAndHoldMeasuredReleasesIt) {
+  // The base is blocked (an obstacle): the odometry stays while the IK asks to move.
+  const CreepingBase base{Eigen::Vector3d::Zero()};
+  WholeBodyController wb(model_, params_);
+  wb.Reset(state_);
+  for (int k = 0; k < 1000; ++k) {
+    wb.Update(state_);
+    for (int qi : {0, 1, 2}) wb.PrescribeJointVelocity(qi, qi == 0 ? 0.3 : 0.0);
+    wb.Solve(&command_);  // odometry not updated: blocked
+  }
+  // Commanded x speed = IK velocity + gain x lead at most (no wind-up over the second).
+  const double c = std::cos(state_.base_pose.z()), s = std::sin(state_.base_pose.z());
+  const double vx_world = c * command_.base_twist.x() - s * command_.base_twist.y();
+  EXPECT_NEAR(vx_world, 0.3 + params_.base_hold_gain * params_.max_base_lead, 1e-6);
+  // A stop that holds where the base is: only the IK's (acceleration-limited) braking velocity
+  // is left, no correction towards the reference.
+  wb.Update(state_);
+  for (int qi : {0, 1, 2}) wb.PrescribeJointVelocity(qi, 0.0);
+  wb.HoldMeasured(0);
+  wb.Solve(&command_);
+  EXPECT_NEAR(c * command_.base_twist.x() - s * command_.base_twist.y(), wb.qdot()[0], 1e-9);
+  EXPECT_LT(wb.qdot()[0], 0.3);
+}
+
 TEST_F(DifferentialIkTest, NonFiniteTaskGivesZeroVelocity) {
   DifferentialIk ik(model_, {}, 2);
   CartesianTask task;

@@ -33,4 +33,27 @@ inline KinematicModel BranchingRobot() {
   return std::move(b).Build();
 }
 
+// A planar mobile base (x, y slides, yaw) carrying a 2-joint arm "arm1" -> "arm2" -> fixed "tool".
+inline KinematicModel PlanarBaseRobot() {
+  KinematicModelBuilder b;
+  for (const char* name : {"world", "base_x_link", "base_y_link", "pelvis", "arm1", "arm2", "tool"}) b.AddLink(name);
+  auto joint = [](const char* name, JointType type, Eigen::Vector3d xyz, Eigen::Vector3d axis, double lo, double hi) {
+    Joint j;
+    j.name = name;
+    j.type = type;
+    j.X_PJ.translation = xyz;
+    j.axis_J = axis;
+    j.limits = {lo, hi, 1.0, 50.0};
+    return j;
+  };
+  using V = Eigen::Vector3d;
+  b.AddJoint(joint("base_x", JointType::kPrismatic, V(0, 0, 0), V(1, 0, 0), -100, 100), "world", "base_x_link");
+  b.AddJoint(joint("base_y", JointType::kPrismatic, V(0, 0, 0), V(0, 1, 0), -100, 100), "base_x_link", "base_y_link");
+  b.AddJoint(joint("base_yaw", JointType::kContinuous, V(0, 0, 0), V(0, 0, 1), 0, 0), "base_y_link", "pelvis");
+  b.AddJoint(joint("arm_j1", JointType::kRevolute, V(0.2, 0, 1.0), V(0, 1, 0), -2.5, 2.5), "pelvis", "arm1");
+  b.AddJoint(joint("arm_j2", JointType::kRevolute, V(0.4, 0, 0), V(0, 1, 0), -2.5, 2.5), "arm1", "arm2");
+  b.AddJoint(joint("tool", JointType::kFixed, V(0.3, 0, 0), V(1, 0, 0), 0, 0), "arm2", "tool");
+  return std::move(b).Build();
+}
+
 }  // namespace marionette::testing

@@ -48,9 +48,12 @@
      (targets 8 mm inside the faces), lift pelvis_z to +0.06 (box rises 6.8 cm, no slip), back off
      0.3 m, yaw +90 deg, drive to base (place_area.x, place_area.y - 0.65), lower pelvis_z to 0,
      open, back off.  The box ends within 2 cm of the rectangle centre, flat on the table.
-     Grasp about 8 cm above the box centre: at the box centre height the right wrist (arm2_6) and
-     the left forearm (arm1_5) hang below the table top.  The base is a velocity servo, so an
-     unbalanced squeeze makes it creep (a few degrees of yaw): close the loop on the base pose. -->
+     Grasp about 8-10 cm above the box centre: at the box centre height the right wrist (arm2_6)
+     and the left forearm (arm1_5) hang below the table top.  The base is a velocity servo, so an
+     unbalanced squeeze makes it creep: the whole-body controller holds the base position.
+     The TPO mission (missions/src/tpo_locomotion_box.cc) raises the hands a further 0.16 m
+     after the lift (the forearms then clear the place table) and aims the carried box 4 cm past
+     the rectangle's centre (its near face then stays well inside the table edge). -->
 <mujoco model="tpo_locomotion_box">
   <compiler autolimits="true" angle="radian"/>
   <!-- 1 kHz.  Semi-implicit Euler: with the PD torques computed outside, "implicit" gives no extra

@@ -13,6 +13,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeTpoArmsWorkspaceMission());
     all.push_back(MakeTpoTeachingMission());
     all.push_back(MakeTpoButtonMission());
+    all.push_back(MakeTpoLocomotionBoxMission());
     return all;
   }();
   return missions;

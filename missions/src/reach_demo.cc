@@ -118,8 +118,8 @@ class ReachDemo final : public Mission {
   }
 
   nlohmann::json Run(const MissionOptions& options) override {
-    if (!options.operator_csv.empty())
-      throw std::invalid_argument("reach-demo has no operator: --operator " + options.operator_csv.string() +
+    if (!options.operator_input.empty())
+      throw std::invalid_argument("reach-demo has no operator: --operator " + options.operator_input +
                                   " applies to the TPO missions");
     SimulatedRobot robot(options.world.empty() ? options.data_dir / "worlds/reach_demo.xml" : options.world,
                          options.data_dir / "robots/centauro_like/robot.yaml");

@@ -28,6 +28,9 @@ const OperatorView* SimulatedOperator::DelayedView(int side, double now) const {
     if (t <= now - params_.reaction_delay_s) seen = &view;
     else break;
   }
+  // After a control-point switch the operator first has to see the new point.
+  if (seen && views.size() && wrist_[side].switched_at >= 0 && now - params_.reaction_delay_s < wrist_[side].switched_at)
+    return nullptr;
   return seen;
 }
 
@@ -68,6 +71,7 @@ bool SimulatedOperator::Poll(double now, std::vector<WristPoseSample>* samples, 
       Wrist& w = wrist_[Index(e.side)];
       w.rest_O += w.r;
       w.r.setZero();
+      if (e.type == OperatorEventType::kSetControlPoint) w.switched_at = now;
     }
     events->push_back(e);
     sent_events_.push_back(e);
@@ -80,8 +84,12 @@ bool SimulatedOperator::Poll(double now, std::vector<WristPoseSample>* samples, 
     next_sample_t_ += params_.sample_period_s;
     for (int s = 0; s < kNumInputs; ++s) {
       Wrist& w = wrist_[s];
+      // The wrist keeps still while the operator still has actions to do for it (switching a
+      // control point, toggling a feature): a person does one thing at a time.
+      bool acting = false;
+      for (const OperatorEvent& e : queued_) acting |= Index(e.side) == s;
       const OperatorView* view = DelayedView(s, t);
-      const Eigen::Vector3d target = view ? DesiredDisplacement(s, *view) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d target = acting ? w.r : view ? DesiredDisplacement(s, *view) : Eigen::Vector3d::Zero();
       // Limited wrist speed.
       Eigen::Vector3d step = target - w.r;
       const double max_step = params_.max_wrist_speed * params_.sample_period_s;

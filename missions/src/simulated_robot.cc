@@ -169,15 +169,24 @@ double SimulatedRobot::JointLimitViolation(std::string* worst_joint) const {
   return worst;
 }
 
-int SimulatedRobot::TouchingContactsWith(int body) const {
+int SimulatedRobot::TouchingContactsWith(int body, int robot_subtree) const {
   const mjModel* m = sim_.model();
   const mjData* d = sim_.data();
   const int root = sim_.BodyId(config_.root_body);
+  auto on_robot = [&](int b) {
+    if (m->body_rootid[b] != root) return false;
+    if (robot_subtree < 0) return true;
+    for (; b > 0; b = m->body_parentid[b])
+      if (b == robot_subtree) return true;
+    return false;
+  };
   int count = 0;
   for (int i = 0; i < d->ncon; ++i) {
-    if (d->contact[i].dist >= 0) continue;  // proximity report, not a touch
+    // Proximity reports (margin = gap) carry no force; soft contacts with a margin and no gap
+    // (the gripper jaws) push from dist < includemargin on.
+    if (d->contact[i].dist >= d->contact[i].includemargin) continue;
     const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-    if ((b1 == body && m->body_rootid[b2] == root) || (b2 == body && m->body_rootid[b1] == root)) ++count;
+    if ((b1 == body && on_robot(b2)) || (b2 == body && on_robot(b1))) ++count;
   }
   return count;
 }

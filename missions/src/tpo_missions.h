@@ -8,5 +8,6 @@ namespace marionette {
 std::unique_ptr<Mission> MakeTpoArmsWorkspaceMission();
 std::unique_ptr<Mission> MakeTpoTeachingMission();
 std::unique_ptr<Mission> MakeTpoButtonMission();
+std::unique_ptr<Mission> MakeTpoLocomotionBoxMission();
 
 }  // namespace marionette

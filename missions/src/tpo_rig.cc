@@ -1,10 +1,14 @@
 #include "marionette/missions/tpo_rig.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <thread>
 
 #include "marionette/config/tpo_config.h"
 #include "marionette/missions/tpo_setup.h"
 #include "marionette/operator_input/csv_pose_source.h"
+#include "marionette/operator_input/udp_pose_source.h"
+#include "marionette/viewer/real_time_pacer.h"
 
 namespace marionette {
 namespace {
@@ -26,18 +30,43 @@ std::vector<std::string> TpoColumns(const SimulatedRobot& robot, const std::vect
   return c;
 }
 
+// "udp:PORT" or "udp:ADDRESS:PORT" -> the UDP source's parameters; false for anything else.
+bool ParseUdpInput(const std::string& spec, UdpPoseSourceParams* params) {
+  if (spec.rfind("udp:", 0) != 0) return false;
+  const std::string rest = spec.substr(4);
+  const std::size_t colon = rest.rfind(':');
+  const std::string port = colon == std::string::npos ? rest : rest.substr(colon + 1);
+  if (colon != std::string::npos) params->bind_address = rest.substr(0, colon);
+  std::size_t used = 0;
+  int value = -1;
+  try {
+    value = std::stoi(port, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (port.empty() || used != port.size() || value < 1 || value > 65535)
+    throw std::invalid_argument("--operator " + spec + ": expected udp:PORT or udp:ADDRESS:PORT with PORT 1..65535");
+  params->port = value;
+  return true;
+}
+
 }  // namespace
 
 TpoRig::TpoRig(const MissionOptions& options, const std::filesystem::path& world, std::vector<std::string> extra_columns)
     : options_(options), extra_columns_(std::move(extra_columns)) {
   robot_ = std::make_unique<SimulatedRobot>(options.world.empty() ? world : options.world,
                                             options.data_dir / "robots/centauro_like/robot.yaml");
-  if (options.operator_csv.empty()) {
+  if (options.operator_input.empty()) {
     auto simulated = std::make_unique<SimulatedOperator>(OperatorModelParams{}, options.seed * 7919 + 17);
     operator_ = simulated.get();
     source_ = std::move(simulated);
+  } else if (UdpPoseSourceParams udp; ParseUdpInput(options.operator_input, &udp)) {
+    source_ = std::make_unique<UdpPoseSource>(udp);
+    live_ = true;
+    pacer_ = std::make_unique<RealTimePacer>();
+    pacer_->SetFactor(1.0);
   } else {
-    source_ = std::make_unique<CsvPoseSource>(options.operator_csv);
+    source_ = std::make_unique<CsvPoseSource>(options.operator_input);
   }
   left_ee_site_ = robot_->sim().SiteId(robot_->config().end_effectors.at("left").site);
   right_ee_site_ = robot_->sim().SiteId(robot_->config().end_effectors.at("right").site);
@@ -123,10 +152,17 @@ std::vector<double> TpoRig::TpoRow() const {
 
 bool TpoRig::Cycle(const std::vector<double>& extra) {
   const double now = robot_->sim().time();
+  if (live_) {
+    // A live operator: simulated time follows the wall clock.
+    const auto wall_now = RealTimePacer::Clock::now();
+    const auto due = pacer_->DueTime(now, wall_now);
+    if (due > wall_now) std::this_thread::sleep_until(due);
+  }
   // Operator input.
   samples_.clear();
   events_.clear();
   if (!source_->Poll(now, &samples_, &events_)) source_exhausted_ = true;
+  if (!samples_.empty() || !events_.empty()) last_input_time_ = now;
   robot_->BeginCycle();
   WholeBodyController& wb = robot_->controller();
   for (const OperatorEvent& e : events_) tpo_->HandleEvent(e, wb.data());
@@ -249,6 +285,9 @@ void TpoRig::RunRecording(double max_time_s, double settle_s, const std::functio
     if (each_cycle) each_cycle();
     if (!Cycle()) return;
     if (tpo_->mode() == TpoMode::kReplay) continue;
+    // A live stream never ends by itself: it is over once silent for live_idle_timeout_s.
+    if (live_ && last_input_time_ >= 0 && robot_->sim().time() - last_input_time_ > options_.live_idle_timeout_s)
+      return;
     if (source_exhausted_ && exhausted_at < 0) exhausted_at = robot_->sim().time();
     if (exhausted_at >= 0 && robot_->sim().time() - exhausted_at > settle_s) return;
   }
@@ -263,7 +302,7 @@ void TpoRig::Idle(double seconds) {
 }
 
 void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
-  (*summary)["operator"] = operator_ ? "simulated" : options_.operator_csv.string();
+  (*summary)["operator"] = operator_ ? "simulated" : options_.operator_input;
   (*summary)["rejected_input_samples"] = source_->rejected_samples();
   (*summary)["stale_input_events"] = tpo_->stale_events();
   (*summary)["max_stale_stop_time_s"] = max_stale_stop_time_s_;

@@ -1,19 +1,23 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <thread>
 
 #include "marionette/missions/mission.h"
+#include "marionette/operator_input/udp_pose_source.h"
 
 namespace marionette {
 namespace {
 
-nlohmann::json RunMission(const std::string& name, std::uint64_t seed, const std::filesystem::path& operator_csv = {}) {
+nlohmann::json RunMission(const std::string& name, std::uint64_t seed, const std::string& operator_input = {}) {
   MissionOptions options;
   options.data_dir = MARIONETTE_TEST_DATA_DIR;
   options.seed = seed;
-  options.operator_csv = operator_csv;
+  options.operator_input = operator_input;
   options.out_dir = std::filesystem::temp_directory_path() / ("marionette_" + name + "_" + std::to_string(seed));
   std::filesystem::remove_all(options.out_dir);
   return FindMission(name).Run(options);
@@ -59,11 +63,25 @@ TEST_P(TpoButton, PressesTheButtonWithoutTouchingTheBricks) {
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, TpoButton, ::testing::Values(3, 12));
 
+class TpoLocomotionBox : public ::testing::TestWithParam<int> {};
+TEST_P(TpoLocomotionBox, CarriesTheBoxUnderNothingAndPlacesItOnTheTarget) {
+  const nlohmann::json s = RunMission("tpo-locomotion-box", GetParam());
+  EXPECT_TRUE(s["success"].get<bool>()) << s.dump(2);
+  EXPECT_TRUE(s["box_inside_target"].get<bool>());
+  EXPECT_TRUE(s["box_on_table"].get<bool>());
+  EXPECT_EQ(s["passage_contact_cycles"].get<long>(), 0);
+  EXPECT_EQ(s["self_collision_cycles"].get<long>(), 0);
+  EXPECT_GE(s["control_point_switches"].get<int>(), 10);
+  ExpectSafe(s);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, TpoLocomotionBox, ::testing::Values(4, 11));
+
 // A hand-written recording with wild motions, gaps and garbage rows drives a TPO mission:
 // nothing may exceed a limit, no NaN may reach the robot, garbage is counted, stale input
 // stops the robot in time.
-TEST(TpoOperatorCsv, WildRecordingIsSafe) {
-  const auto path = std::filesystem::temp_directory_path() / "marionette_wild_operator.csv";
+class TpoOperatorCsv : public ::testing::TestWithParam<const char*> {};
+TEST_P(TpoOperatorCsv, WildRecordingIsSafe) {
+  const auto path = std::filesystem::temp_directory_path() / (std::string("marionette_wild_operator_") + GetParam() + ".csv");
   std::ofstream out(path);
   out << "t,source,x,y,z,qx,qy,qz,qw,event\n";
   out << "0.0,left,,,,,,,,activate\n0.0,right,,,,,,,,activate\n";
@@ -91,7 +109,7 @@ TEST(TpoOperatorCsv, WildRecordingIsSafe) {
   out << (t - 5.0) << ",left,0,0,0,0,0,0,1,\n";  // back in time
   ++garbage;
   out.close();
-  const nlohmann::json s = RunMission("tpo-arms-workspace", 1, path);
+  const nlohmann::json s = RunMission(GetParam(), 1, path.string());
   ExpectSafe(s);
   EXPECT_EQ(s["rejected_input_samples"].get<int>(), garbage);
   EXPECT_GE(s["stale_input_events"].get<int>(), 1);
@@ -99,6 +117,77 @@ TEST(TpoOperatorCsv, WildRecordingIsSafe) {
   EXPECT_GE(s["control_point_switches"].get<int>(), 3);
   EXPECT_EQ(s["rejected_operator_events"].get<int>(), 1);  // cp=no_such_point
   EXPECT_FALSE(s["success"].get<bool>());  // an open-loop recording does not do the task
+}
+INSTANTIATE_TEST_SUITE_P(Missions, TpoOperatorCsv,
+                         ::testing::Values("tpo-arms-workspace", "tpo-teaching", "tpo-button-blocking-link",
+                                           "tpo-locomotion-box"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+// A live operator over UDP (what a phone or VR app sends): the mission runs in real time,
+// follows the stream, rejects a garbage row, and ends once the stream is silent.
+TEST(TpoOperatorUdp, LiveStreamDrivesAMissionInRealTime) {
+  int port = 0;
+  {
+    UdpPoseSourceParams probe;
+    probe.port = 0;
+    port = UdpPoseSource(probe).bound_port();  // a free port (released again at once)
+  }
+  MissionOptions options;
+  options.data_dir = MARIONETTE_TEST_DATA_DIR;
+  options.operator_input = "udp:127.0.0.1:" + std::to_string(port);
+  options.live_idle_timeout_s = 1.0;
+  options.out_dir = std::filesystem::temp_directory_path() / "marionette_tpo_udp_live";
+  std::filesystem::remove_all(options.out_dir);
+  nlohmann::json summary;
+  std::thread mission([&] { summary = FindMission("tpo-arms-workspace").Run(options); });
+
+  UdpPoseSender sender("127.0.0.1", port);
+  const auto start = std::chrono::steady_clock::now();
+  auto clock = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  for (int k = 0; k < 300; ++k) {  // 3 s at 100 Hz: after 1 s the right wrist moves 15 cm forward
+    if (k == 100) {
+      const std::string t = std::to_string(clock());
+      ASSERT_TRUE(sender.Send(t + ",right,,,,,,,,cp=right_ee_cartesian\n" + t + ",right,,,,,,,,activate\n"));
+    }
+    WristPoseSample sample;
+    sample.t = clock();
+    sample.side = InputSide::kRight;
+    sample.X_OI.translation = Eigen::Vector3d(0.35 + std::clamp(0.3 * (sample.t - 1.2), 0.0, 0.15), -0.2, 1.15);
+    ASSERT_TRUE(sender.SendSample(sample)) << sender.last_error();
+    if (k == 150) ASSERT_TRUE(sender.Send(std::to_string(clock()) + ",right,nan,0,0,0,0,0,1,\n"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  mission.join();
+  ASSERT_FALSE(summary.is_null());
+  EXPECT_EQ(summary["operator"].get<std::string>(), options.operator_input);
+  EXPECT_EQ(summary["rejected_input_samples"].get<long>(), 1);
+  EXPECT_GE(summary["control_point_switches"].get<int>(), 1);
+  // Real time: simulated time kept up with the wall clock, and the mission ended about 1 s
+  // after the last sample.
+  const double sim_s = summary["sim_time_s"].get<double>();
+  EXPECT_GT(sim_s, 3.0);
+  EXPECT_LT(sim_s, 7.0);
+  EXPECT_GE(summary["wall_time_s"].get<double>(), 0.9 * sim_s);
+  ExpectSafe(summary);
+  // The pull moved the right end-effector forward (read back from the logged simulator state).
+  std::ifstream csv(options.out_dir / "timeseries.csv");
+  std::string header, first, line, last;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  while (std::getline(csv, line)) last = line;
+  auto column = [&](const std::string& row, const std::string& name) {
+    std::stringstream h(header), r(row);
+    std::string hc, rc;
+    while (std::getline(h, hc, ',') && std::getline(r, rc, ','))
+      if (hc == name) return std::stod(rc);
+    return std::nan("");
+  };
+  EXPECT_GT(column(last, "right_ee_x") - column(first, "right_ee_x"), 0.03);
 }
 
 }  // namespace

@@ -15,12 +15,12 @@
 #include <string>
 #include <thread>
 
-#include "real_time_pacer.h"
+#include "marionette/viewer/real_time_pacer.h"
 
 namespace marionette {
 namespace {
 
-using Clock = internal::RealTimePacer::Clock;
+using Clock = RealTimePacer::Clock;
 
 constexpr char kSceneCameraName[] = "scene_camera";
 constexpr auto kFramePeriod = std::chrono::microseconds(16667);  // at most 60 frames per second
@@ -112,7 +112,7 @@ struct WindowViewer::Impl {
   int scene_camera_id = -1;  // model camera `scene_camera`, -1 = none
   std::string context_api = "EGL";  // how the window's GL context was made
 
-  internal::RealTimePacer pacer;
+  RealTimePacer pacer;
   bool paused = false;
   bool step_once = false;  // right arrow while paused: let one Sync through
   bool closed = false;

@@ -1,13 +1,13 @@
 // Specification of RealTimePacer: when a simulation step is due in wall time, with an injected
 // clock (times are given, nothing sleeps).
 
-#include "real_time_pacer.h"
+#include "marionette/viewer/real_time_pacer.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 
-namespace marionette::internal {
+namespace marionette {
 namespace {
 
 using Clock = RealTimePacer::Clock;
@@ -91,4 +91,4 @@ TEST(RealTimePacer, RestartMakesTheNextStepDueAtOnce) {
 }
 
 }  // namespace
-}  // namespace marionette::internal
+}  // namespace marionette

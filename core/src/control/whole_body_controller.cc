@@ -26,6 +26,9 @@ WholeBodyController::WholeBodyController(const KinematicModel& model, WholeBodyP
   for (int qi : params_.base_q)
     if (qi >= n) throw std::invalid_argument("WholeBodyController: base joint index out of range");
   if (!(params_.dt > 0)) throw std::invalid_argument("WholeBodyController: dt must be > 0");
+  if (!(params_.base_hold_gain >= 0) || !std::isfinite(params_.base_hold_gain) || !(params_.max_base_lead >= 0) ||
+      !std::isfinite(params_.max_base_lead))
+    throw std::invalid_argument("WholeBodyController: base_hold_gain and max_base_lead must be finite and >= 0");
   params_.bounds.dt = params_.dt;
   q_ = model.NeutralConfiguration();
   q_ref_ = q_;
@@ -49,6 +52,7 @@ void WholeBodyController::Reset(const RobotState& state) {
   qdot_.setZero();
   qdot_previous_.setZero();
   Update(state);
+  base_ref_ = base_measured_;
 }
 
 void WholeBodyController::Update(const RobotState& state) {
@@ -61,6 +65,7 @@ void WholeBodyController::Update(const RobotState& state) {
     q_ref_[params_.base_q[0]] = state.base_pose[0];
     q_ref_[params_.base_q[1]] = state.base_pose[1];
     q_ref_[params_.base_q[2]] = state.base_pose[2];
+    if (state.base_pose.allFinite()) base_measured_ = state.base_pose;
   }
   base_yaw_ = params_.base_q[2] >= 0 ? state.base_pose[2] : 0.0;
   ForwardKinematics(model_, q_, &data_);
@@ -69,9 +74,15 @@ void WholeBodyController::Update(const RobotState& state) {
 }
 
 void WholeBodyController::HoldMeasured(int q_index) {
+  HoldBaseAxisMeasured(q_index);
   if (q_index < 0 || q_index >= model_.num_q() || !std::isfinite(q_measured_[q_index])) return;
   q_ref_[q_index] = q_measured_[q_index];
   q_[q_index] = q_measured_[q_index];
+}
+
+void WholeBodyController::HoldBaseAxisMeasured(int q_index) {
+  for (int k = 0; k < 3; ++k)
+    if (params_.base_q[k] >= 0 && params_.base_q[k] == q_index) base_ref_[k] = base_measured_[k];
 }
 
 bool WholeBodyController::AddDistanceConstraint(int link_a, const Eigen::Vector3d& p_a, int link_b,
@@ -143,9 +154,20 @@ IkResult WholeBodyController::Solve(RobotCommand* command) {
   }
   // Base: world-frame joint velocities to a twist in the base frame.
   if (params_.base_q[0] >= 0) {
-    const double vx = qdot_[params_.base_q[0]], vy = qdot_[params_.base_q[1]];
+    // Base position hold: the reference moves with the IK's base velocity, the odometry error
+    // (bounded by max_base_lead, yaw wrapped) is corrected on top.
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) {
+      const int qi = params_.base_q[k];
+      double error = base_ref_[k] - base_measured_[k];
+      if (k == 2) error = std::remainder(error, 2.0 * M_PI);
+      error = std::clamp(error, -params_.max_base_lead, params_.max_base_lead);
+      base_ref_[k] = base_measured_[k] + error + qdot_[qi] * params_.dt;  // where it should be next cycle
+      v[k] = std::clamp(qdot_[qi] + params_.base_hold_gain * error, -params_.velocity_limit[qi],
+                        params_.velocity_limit[qi]);
+    }
     const double c = std::cos(base_yaw_), s = std::sin(base_yaw_);
-    command->base_twist = Eigen::Vector3d(c * vx + s * vy, -s * vx + c * vy, qdot_[params_.base_q[2]]);
+    command->base_twist = Eigen::Vector3d(c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z());
   } else {
     command->base_twist.setZero();
   }

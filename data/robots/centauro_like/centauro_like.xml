@@ -24,7 +24,7 @@
       <default class="centauro_right"><geom contype="8" conaffinity="5" group="2" margin="0.15" gap="0.15"/></default>
       <default class="centauro_jaw">
         <geom contype="8" conaffinity="5" group="2" condim="4" friction="1.5 0.02 0.001"
-              solref="0.004 1" solimp="0.95 0.99 0.001 0.5 2" priority="1" margin="0.0005"/>
+              solref="0.004 1" solimp="0.95 0.99 0.001 0.5 2" priority="1" margin="0"/>
       </default>
     </default>
   </default>

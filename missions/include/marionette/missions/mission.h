@@ -20,7 +20,12 @@ struct MissionOptions {
   std::filesystem::path out_dir;
   std::filesystem::path data_dir;  // robots/, worlds/
   std::filesystem::path world;     // overrides the mission's world file when not empty
-  std::filesystem::path operator_csv;  // TPO missions: recorded operator instead of the simulated one
+  // TPO missions: who operates instead of the simulated person — an operator CSV recording
+  // (FILE.csv), or a live UDP stream "udp:PORT" / "udp:ADDRESS:PORT" (operator_input/
+  // udp_pose_source.h; the mission then runs in real time and ends once the stream has been
+  // silent for live_idle_timeout_s).
+  std::string operator_input;
+  double live_idle_timeout_s = 10.0;
   std::uint64_t seed = 1;
   bool video = false;
   bool viewer = false;             // show a window (needs a display), paced to real time

@@ -72,6 +72,8 @@ class SimulatedOperator final : public PoseSource {
     Eigen::Vector3d rest_O = Eigen::Vector3d::Zero();  // where the wrist was at the last reference
     Eigen::Vector3d r = Eigen::Vector3d::Zero();       // current displacement from rest
     double tremor_phase = 0.0;
+    // Views older than this are of the previous control point (switched since): not acted on.
+    double switched_at = -1.0;
   };
   const OperatorView* DelayedView(int side, double now) const;
   Eigen::Vector3d DesiredDisplacement(int side, const OperatorView& view) const;

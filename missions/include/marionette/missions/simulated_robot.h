@@ -69,9 +69,11 @@ class SimulatedRobot {
   // the position-controlled joints and the base.
   // `worst_joint` (optional) receives the name of the joint that sets the value.
   double JointLimitViolation(std::string* worst_joint = nullptr) const;
-  // Contacts in which a robot geom touches (penetration >= 0; not proximity reports) a geom of
-  // MuJoCo body `body`.
-  int TouchingContactsWith(int body) const;
+  // Contacts in which a robot geom touches (contact force possible: dist < includemargin; not
+  // proximity reports) a geom of
+  // MuJoCo body `body`; with `robot_subtree` >= 0 only robot geoms in that body's subtree (a
+  // hand) count.
+  int TouchingContactsWith(int body, int robot_subtree = -1) const;
   double JointVelocityRatio(std::string* worst_joint = nullptr) const;
 
  private:

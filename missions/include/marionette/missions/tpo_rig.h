@@ -19,6 +19,8 @@
 
 namespace marionette {
 
+class RealTimePacer;
+
 // One step of the operator's plan.
 struct OperatorPhase {
   std::string name;
@@ -56,7 +58,8 @@ class TpoRig {
   // Runs the phase with the simulated operator until its goals are held, `done` is true, or
   // timeout. Returns whether it completed. Without a simulated operator returns false at once.
   bool RunPhase(const OperatorPhase& phase, const std::vector<double>* extra = nullptr);
-  // Plays the CSV recording to its end (plus `settle_s`), for --operator runs.
+  // Plays the CSV recording to its end (plus `settle_s`), for --operator runs; a live UDP
+  // operator until the stream has been silent for options.live_idle_timeout_s (or max_time_s).
   void RunRecording(double max_time_s, double settle_s = 1.0, const std::function<void()>& each_cycle = {});
   // Cycles with hands at rest.
   void Idle(double seconds);
@@ -90,6 +93,9 @@ class TpoRig {
   std::vector<double> row_;
   std::vector<std::pair<std::string, double>> phase_log_;  // phase name, start time
   bool source_exhausted_ = false;
+  bool live_ = false;  // a live (UDP) operator: paced to the wall clock
+  std::unique_ptr<RealTimePacer> pacer_;  // live only
+  double last_input_time_ = -1.0;  // sim time of the last sample or event received
   double max_stale_stop_time_s_ = 0.0;
   std::array<double, kNumInputs> stale_start_{-1.0, -1.0};
   Eigen::Vector3d last_left_ee_ = Eigen::Vector3d::Zero(), last_right_ee_ = Eigen::Vector3d::Zero();

@@ -10,6 +10,10 @@
 //   2. The caller adds tasks to ik() using data() (poses at q).
 //   3. Solve(): joint velocity bounds (position, velocity, acceleration limits), IK, integration
 //      q_ref += q̇ dt, and the command: joint references, base twist in the base frame.
+// The planar base is a velocity servo on the robot (wheels, odometry), so its position is held
+// here: a base reference integrates the IK's base velocity, stays within max_base_lead of the
+// odometry, and the twist adds base_hold_gain · (reference − odometry). Pushes on the robot
+// (squeezing a box, a rope pulling an arm) then do not make a still base creep.
 // Joints not listed in `driven` (e.g. gripper, head when not used) are held (q̇ = 0).
 // Real-time: no allocation, no throw after construction.
 
@@ -38,6 +42,10 @@ struct WholeBodyParams {
   // Distance constraints: approach speed limited to sqrt(2 a d) with this a (m/s²).
   double max_approach_deceleration = 2.0;
   double max_separation_speed = 0.1;  // m/s, push-apart speed when inside the safe distance
+  // Base position hold (see above): gain (1/s, 0 = off) and the most the base reference may
+  // lead the odometry (m for x/y, rad for yaw).
+  double base_hold_gain = 5.0;
+  double max_base_lead = 0.05;
 };
 
 class WholeBodyController {
@@ -63,7 +71,8 @@ class WholeBodyController {
   // shrinks exponentially towards safe_distance, never below it.
   // link_b = -1 means a fixed obstacle. Returns false when the IK's row storage is full.
   // Step 2 (optional): makes a joint's reference its measured position (a stop that holds the
-  // joint where it is rather than where its reference had got to).
+  // joint where it is rather than where its reference had got to). For a base joint, the base
+  // position hold then holds the base where it is measured.
   void HoldMeasured(int q_index);
   bool AddDistanceConstraint(int link_a, const Eigen::Vector3d& p_a, int link_b, const Eigen::Vector3d& p_b,
                              const Eigen::Vector3d& n_ab, double distance, double safe_distance, double gain);
@@ -78,6 +87,8 @@ class WholeBodyController {
   const WholeBodyParams& params() const { return params_; }
 
  private:
+  void HoldBaseAxisMeasured(int q_index);
+
   const KinematicModel& model_;
   WholeBodyParams params_;
   DifferentialIk ik_;
@@ -89,6 +100,8 @@ class WholeBodyController {
   Eigen::MatrixXd J_a_, J_b_;           // 3 x num_q scratch
   Eigen::RowVectorXd distance_row_;     // num_q scratch
   double base_yaw_ = 0.0;
+  Eigen::Vector3d base_ref_ = Eigen::Vector3d::Zero();       // x, y, yaw: held base position
+  Eigen::Vector3d base_measured_ = Eigen::Vector3d::Zero();  // odometry of this cycle
 };
 
 }  // namespace marionette

@@ -10,7 +10,7 @@
 
 #include <chrono>
 
-namespace marionette::internal {
+namespace marionette {
 
 class RealTimePacer {
  public:
@@ -65,4 +65,4 @@ class RealTimePacer {
   Clock::time_point wall_anchor_{};
 };
 
-}  // namespace marionette::internal
+}  // namespace marionette
