@@ -18,6 +18,10 @@ add_library(marionette_core
   src/bt/factory.cc
   src/bt/tree.cc
   src/bt/tree_builder.cc
+  src/laser/spot_filter.cc
+  src/laser/spot_tracker.cc
+  src/laser/spot_depth.cc
+  src/laser/robot_body_filter.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -30,6 +34,8 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME kinematics_test SOURCES test/kinematics_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
+  # Laser spot 3D tracking: filter, gating, depth lookup, robot-body filter.
+  marionette_add_test(NAME laser_core_test SOURCES test/laser/laser_core_test.cc LIBS marionette::core)
   # Behavior-tree engine: values, blackboard, scripting, every node type and condition.
   marionette_add_test(NAME bt_test
                       SOURCES test/bt/bt_value_test.cc test/bt/bt_script_test.cc test/bt/bt_nodes_test.cc

@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "marionette/core/laser/robot_body_filter.h"
+#include "marionette/core/laser/spot_depth.h"
+#include "marionette/core/laser/spot_filter.h"
+#include "marionette/core/laser/spot_tracker.h"
+#include "../test_robots.h"
+
+namespace marionette {
+namespace {
+
+TEST(SpotFilter, CriticallyDampedStepHasNoOvershootAndTheAnalyticResponse) {
+  SpotFilter f({9.0, 1.0});
+  f.Reset(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d u(1.0, -2.0, 0.5);
+  double max_ratio = 0;
+  for (int k = 1; k <= 300; ++k) {  // 30 Hz camera, 10 s
+    f.Step(u, 1.0 / 30);
+    max_ratio = std::max(max_ratio, f.position().x() / u.x());
+    const double t = k / 30.0;
+    // ζ = 1: x(t) = u (1 − (1 + ωt) e^{−ωt}).
+    const double expected = 1.0 - (1.0 + 9.0 * t) * std::exp(-9.0 * t);
+    EXPECT_NEAR(f.position().x(), expected, 1e-4) << "t = " << t;
+  }
+  EXPECT_LE(max_ratio, 1.0 + 1e-9);
+  EXPECT_NEAR((f.position() - u).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(f.velocity().norm(), 0.0, 1e-6);
+}
+
+TEST(SpotFilter, IgnoresNonFiniteInputAndSettlesOverLongGaps) {
+  SpotFilter f;
+  f.Reset(Eigen::Vector3d(1, 1, 1));
+  f.Step(Eigen::Vector3d(NAN, 0, 0), 0.1);
+  EXPECT_EQ(f.position(), Eigen::Vector3d(1, 1, 1));
+  f.Step(Eigen::Vector3d(2, 2, 2), 1e9);
+  EXPECT_EQ(f.position(), Eigen::Vector3d(2, 2, 2));
+  EXPECT_THROW(SpotFilter({0.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(SpotFilter({9.0, -1.0}), std::invalid_argument);
+}
+
+SpotObservation Seen(double t, const Eigen::Vector3d& p) {
+  SpotObservation o;
+  o.colour_stamp_s = o.depth_stamp_s = t;
+  o.detected = o.has_point = true;
+  o.p_R = p;
+  return o;
+}
+
+TEST(SpotTracker, GatesStampsCropBoxAndRobotThenLosesTheSpot) {
+  SpotTrackerParams params;
+  params.crop_box_R = Eigen::AlignedBox3d(Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(3, 1, 2));
+  params.lost_timeout_s = 0.5;
+  SpotTracker tracker(params);
+  EXPECT_FALSE(tracker.Update(Seen(0.0, {1, 0, 1})).valid == false);
+  EXPECT_TRUE(tracker.estimate().fresh);
+  EXPECT_EQ(tracker.estimate().p_R, Eigen::Vector3d(1, 0, 1));  // acquired: starts at the spot
+
+  SpotObservation skewed = Seen(0.1, {1.2, 0, 1});
+  skewed.depth_stamp_s = 0.1 - 0.05;
+  EXPECT_EQ(tracker.Update(skewed).rejection, SpotRejection::kStampSkew);
+  EXPECT_EQ(tracker.Update(Seen(0.2, {5, 0, 1})).rejection, SpotRejection::kOutsideCropBox);
+  SpotObservation robot = Seen(0.3, {1.2, 0, 1});
+  robot.on_robot = true;
+  EXPECT_EQ(tracker.Update(robot).rejection, SpotRejection::kOnRobot);
+  EXPECT_TRUE(tracker.estimate().valid);  // held within the timeout
+  EXPECT_NEAR((tracker.estimate().p_R - Eigen::Vector3d(1, 0, 1)).norm(), 0.0, 1e-9);
+
+  SpotObservation none;
+  none.colour_stamp_s = none.depth_stamp_s = 0.51;
+  EXPECT_FALSE(tracker.Update(none).valid);  // 0.51 s since the last acceptance
+  EXPECT_EQ(tracker.estimate().rejection, SpotRejection::kNotDetected);
+
+  // Reacquired elsewhere: restarts there, no sweep from the old point.
+  EXPECT_TRUE(tracker.Update(Seen(0.6, {2, 0.5, 0.5})).valid);
+  EXPECT_EQ(tracker.estimate().p_R, Eigen::Vector3d(2, 0.5, 0.5));
+  // Then follows smoothly.
+  tracker.Update(Seen(0.6 + 1.0 / 30, {2.1, 0.5, 0.5}));
+  EXPECT_GT(tracker.estimate().p_R.x(), 2.0);
+  EXPECT_LT(tracker.estimate().p_R.x(), 2.1);
+  // Time going backwards (a replayed log): reset.
+  EXPECT_TRUE(tracker.Update(Seen(0.1, {1, 0, 1})).valid);
+  EXPECT_EQ(tracker.estimate().p_R, Eigen::Vector3d(1, 0, 1));
+}
+
+TEST(SpotDepth, MedianOfTheWindowIgnoresHolesAndBackground) {
+  const int w = 40, h = 30;
+  std::vector<float> depth(w * h, 2.5f);  // background at 2.5 m
+  for (int v = 10; v < 20; ++v)
+    for (int u = 10; u < 20; ++u) depth[v * w + u] = 1.0f;  // a board at 1 m
+  depth[15 * w + 15] = 0.0f;                                // hole at the spot
+  depth[15 * w + 16] = NAN;
+  const PinholeIntrinsics K{w, h, 50.0, 50.0, 19.5, 14.5};
+  const DepthImageView view{w, h, depth.data()};
+  // At the board's edge (u = 10): the window sees board and background; the median is the board.
+  auto p = SpotPointInCamera(K, view, 11.0, 15.0);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->z(), 1.0, 1e-6);
+  EXPECT_NEAR(p->x(), (11.0 - 19.5) / 50.0, 1e-6);
+  EXPECT_NEAR(p->y(), (15.0 - 14.5) / 50.0, 1e-6);
+  EXPECT_TRUE(SpotPointInCamera(K, view, 15.0, 15.0).has_value());  // the hole is filled
+  EXPECT_FALSE(SpotPointInCamera(K, view, -1.0, 3.0).has_value());
+  std::vector<float> empty(w * h, 0.0f);
+  EXPECT_FALSE(SpotPointInCamera(K, DepthImageView{w, h, empty.data()}, 5, 5).has_value());
+}
+
+TEST(RobotBodyFilter, PointsNearTheLinkCapsulesAreOnTheRobot) {
+  const KinematicModel model = testing::PlanarBaseRobot();
+  KinematicData data(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.num_q());
+  q[0] = 1.0;  // base x
+  ForwardKinematics(model, q, &data);
+  const int arm1 = model.LinkIndex("arm1");
+  // Upper arm: a capsule from the shoulder to 0.4 m along x, radius 5 cm.
+  RobotBodyFilter filter(model, {BodyCapsule{arm1, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.4, 0, 0), 0.05}}, 0.02);
+  // The shoulder is at base (1, 0) + (0.2, 0, 1.0).
+  EXPECT_TRUE(filter.OnRobot(data, Eigen::Vector3d(1.4, 0.0, 1.06)));   // 6 cm above the axis
+  EXPECT_FALSE(filter.OnRobot(data, Eigen::Vector3d(1.4, 0.0, 1.08)));  // 8 cm: outside 5 + 2
+  EXPECT_NEAR(filter.Distance(data, Eigen::Vector3d(1.2, 0.0, 1.3)), 0.25, 1e-9);
+  EXPECT_THROW(RobotBodyFilter(model, {BodyCapsule{99, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.1}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace marionette
