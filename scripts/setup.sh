@@ -18,6 +18,7 @@ PACKAGES=(
   libyaml-cpp-dev                       # configuration files
   nlohmann-json3-dev                    # JSON output
   libstb-dev                            # PNG writing
+  libopencv-dev                         # laser-spot perception: image I/O, HSV baseline
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev   # KDL cross-checks and baseline
   libgtest-dev libgmock-dev             # tests
   gnuplot-nox                           # plots in mission reports
