@@ -75,11 +75,14 @@ std::string ReadText(const fs::path& path) {
   return text.str();
 }
 
-// Paths of data/worlds/*.xml (strings: gtest cannot print a std::filesystem::path parameter).
+// Paths of the robot worlds data/worlds/*.xml, those that include a robot from data/robots
+// (strings: gtest cannot print a std::filesystem::path parameter). Worlds without a robot
+// (laser_lab.xml, a perception bench) are checked by their own tests.
 std::vector<std::string> WorldFiles() {
   std::vector<std::string> worlds;
   for (const auto& entry : fs::directory_iterator(kWorldsDir))
-    if (entry.path().extension() == ".xml") worlds.push_back(entry.path().string());
+    if (entry.path().extension() == ".xml" && ReadText(entry.path()).find("../robots/") != std::string::npos)
+      worlds.push_back(entry.path().string());
   std::sort(worlds.begin(), worlds.end());
   return worlds;
 }
