@@ -14,6 +14,8 @@ add_library(marionette_missions
   src/tpo_teaching.cc
   src/tpo_button.cc
   src/tpo_locomotion_box.cc
+  src/laser_dataset.cc
+  src/laser_evaluation.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -21,13 +23,14 @@ target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
          marionette::operator_input
-  PRIVATE marionette::render marionette::viewer)
+  PRIVATE marionette::render marionette::viewer marionette::laser_sim marionette::perception)
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc
                       LIBS marionette::missions marionette::operator_input LABELS integration)
+  marionette_add_test(NAME laser_dataset_test SOURCES test/laser_dataset_test.cc LIBS marionette::missions)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.
   marionette_add_test(NAME worlds_test SOURCES test/worlds_test.cc

@@ -6,6 +6,7 @@ add_library(marionette_laser_sim
   src/laser_pointer.cc
   src/laser_spot_drawing.cc
   src/depth_noise.cc
+  src/laser_scene_generator.cc
 )
 add_library(marionette::laser_sim ALIAS marionette_laser_sim)
 marionette_target_defaults(marionette_laser_sim)

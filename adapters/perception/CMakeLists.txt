@@ -5,6 +5,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(marionette_perception
   src/hsv_spot_detector.cc
   src/image_io.cc
+  src/image_augment.cc
 )
 add_library(marionette::perception ALIAS marionette_perception)
 marionette_target_defaults(marionette_perception)

@@ -28,6 +28,7 @@ Commands:
   bt validate FILE.xml | bt nodes | bt replay FILE.btlog
   tpo stream FILE.csv [--to ADDRESS:PORT] [--speed S]
                                  send an operator CSV over UDP in real time (live TPO input)
+  laser dataset|eval|detect      laser-spot datasets (COCO), detector evaluation, detection
   bench tpo                      TPO sample-to-command latency (JSON)
   bench bt                       behavior-tree ns per leaf tick (JSON)
 
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "view") return marionette::cli::RunViewCommand(args);
     if (command == "bt") return marionette::cli::RunBtCommand(args);
     if (command == "tpo") return marionette::cli::RunTpoCommand(args);
+    if (command == "laser") return marionette::cli::RunLaserCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

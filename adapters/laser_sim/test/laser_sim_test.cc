@@ -7,11 +7,13 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <set>
 #include <string>
 
 #include "marionette/core/laser/spot_depth.h"
 #include "marionette/laser_sim/depth_noise.h"
 #include "marionette/laser_sim/laser_pointer.h"
+#include "marionette/laser_sim/laser_scene_generator.h"
 #include "marionette/laser_sim/laser_spot_drawing.h"
 #include "marionette/render/offscreen_renderer.h"
 
@@ -181,6 +183,36 @@ TEST_F(LaserLab, SpotIsRecoveredIn3DFromANoisyRgbdFrame) {
     const Eigen::Vector3d p_W = frame.X_WC * *p_C;
     EXPECT_LT((p_W - hit->point_W).norm(), 0.01) << "spot at " << at.transpose();
   }
+}
+
+TEST(LaserSceneGenerator, VariedScenesWithAndWithoutSpotsReproducibleFromTheSeed) {
+  LaserSceneParams params;
+  params.width = 640;
+  params.height = 360;
+  params.images_per_scene = 3;
+  LaserSceneGenerator a(params, 7), b(params, 7);
+  int with_spot = 0, without = 0;
+  std::set<std::string> surfaces;
+  for (int i = 0; i < 12; ++i) {
+    const LaserSample s = a.Next();
+    const LaserSample t = b.Next();
+    ASSERT_EQ(s.frame.rgb, t.frame.rgb) << "image " << i;  // same seed, same images
+    ASSERT_EQ(s.frame.width(), 640);
+    if (s.has_spot) {
+      ++with_spot;
+      surfaces.insert(s.surface);
+      EXPECT_GE(s.pixel.x(), -0.5);
+      EXPECT_LE(s.pixel.x(), 639.5);
+      EXPECT_GT(s.distance_m, 0.1);
+      if (s.peak > 1.0)
+        EXPECT_GE(s.frame.Rgb(static_cast<int>(std::lround(s.pixel.x())), static_cast<int>(std::lround(s.pixel.y())), 0), 200);
+    } else {
+      ++without;
+    }
+  }
+  EXPECT_GE(with_spot, 4);
+  EXPECT_GE(without, 1);
+  EXPECT_FALSE(a.scene_xml().empty());
 }
 
 }  // namespace

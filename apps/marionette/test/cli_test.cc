@@ -126,4 +126,40 @@ TEST(CliModelInfo, ReadsOurMjcfRobot) {
   EXPECT_EQ(j["num_q"], 21);
 }
 
+
+TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
+  const auto dir = std::filesystem::temp_directory_path() / "marionette_cli_laser";
+  std::filesystem::remove_all(dir);
+  const Output made = RunCli("laser dataset --out " + dir.string() + " --count 4 --seed 2 --width 320 --height 180");
+  ASSERT_EQ(made.status, 0) << made.err;
+  EXPECT_EQ(json::parse(made.out)["images"], 4);
+  const auto images = dir / "images";
+  std::ofstream(images / "broken.png") << "not an image";
+  const auto out = dir / "detections.json";
+  const Output d = RunCli("laser detect --images " + images.string() + " --out " + out.string() + " --detector hsv");
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_NE(d.err.find("broken.png"), std::string::npos) << d.err;
+  std::ifstream in(out);
+  const json j = json::parse(in);
+  ASSERT_EQ(j.size(), 4u);
+  for (const auto& e : j) {
+    EXPECT_TRUE(e["detected"].is_boolean());
+    EXPECT_TRUE(e["u"].is_number());
+    EXPECT_GE(e["confidence"].get<double>(), 0.0);
+    EXPECT_LE(e["confidence"].get<double>(), 1.0);
+  }
+  const Output eval = RunCli("laser eval --dataset " + dir.string());
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_TRUE(json::parse(eval.out)["detectors"].contains("hsv"));
+  // An empty directory and an unknown detector are errors naming what is wrong.
+  const auto empty = dir / "empty";
+  std::filesystem::create_directories(empty);
+  const Output none = RunCli("laser detect --images " + empty.string() + " --out " + out.string());
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.err.find("no .png or .jpg"), std::string::npos) << none.err;
+  const Output bad = RunCli("laser detect --images " + images.string() + " --out " + out.string() + " --detector yolo");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--detector yolo"), std::string::npos) << bad.err;
+}
+
 }  // namespace

@@ -15,6 +15,7 @@
 //     sight) and in front of it.
 // Depth images are left alone (the depth sensor sees the surface, not the spot).
 
+#include <cstdint>
 #include <optional>
 #include <random>
 
@@ -46,6 +47,12 @@ struct DrawnSpot {
 std::optional<DrawnSpot> DrawLaserSpot(const mjModel* model, const mjData* data, const LaserHit& hit,
                                        const LaserPointerParams& pointer, const SpotAppearance& appearance,
                                        RgbdFrame* frame, std::mt19937_64* rng = nullptr);
+
+// The compositing step on its own (no scene): adds a spot of core intensity `peak` (1 = sensor
+// full scale) and core sigma `sigma_px` at sub-pixel `uv` to an RGB image (row 0 = top), with
+// the halo and clipping of `appearance`. Used by DrawLaserSpot and for 2D backgrounds.
+void CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px, double peak,
+                   const SpotAppearance& appearance);
 
 // Reflectance (0..1) and glossiness (0..1) of a geom's surface, from its material or rgba.
 struct SurfaceOptics {

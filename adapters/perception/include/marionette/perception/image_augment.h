@@ -1,0 +1,22 @@
+#pragma once
+// Image degradations for detector datasets, applied after rendering: what real cameras add.
+// And procedural 2D backgrounds (gradients, shapes, noise, red things, glints) so a detector
+// trained on them does not learn our renderer's look. OpenCV inside; deterministic for an rng.
+
+#include <random>
+
+#include "marionette/perception/image_io.h"
+
+namespace marionette {
+
+// Linear motion blur: a line kernel `length_px` long at `angle_rad` (camera shake, a moving
+// hand). length <= 1 leaves the image unchanged.
+void MotionBlur(RgbImage* image, double length_px, double angle_rad);
+// Sensor noise: Gaussian read noise (sigma, 0..255 levels) plus shot noise (∝ sqrt(level)).
+void AddSensorNoise(RgbImage* image, double read_sigma, double shot_scale, std::mt19937_64* rng);
+// JPEG compression artefacts: encode at `quality` (0..100) and decode.
+void JpegRoundTrip(RgbImage* image, int quality);
+// A random cluttered 2D background, width x height.
+RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng);
+
+}  // namespace marionette

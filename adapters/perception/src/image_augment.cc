@@ -1,0 +1,98 @@
+#include "marionette/perception/image_augment.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace marionette {
+namespace {
+
+cv::Mat Wrap(RgbImage* image) { return cv::Mat(image->height, image->width, CV_8UC3, image->rgb.data()); }
+
+}  // namespace
+
+void MotionBlur(RgbImage* image, double length, double angle) {
+  if (!image || image->rgb.empty() || !(length > 1.0)) return;
+  const int size = static_cast<int>(std::ceil(length)) | 1;
+  cv::Mat kernel = cv::Mat::zeros(size, size, CV_32F);
+  const cv::Point2f c(0.5f * (size - 1), 0.5f * (size - 1));
+  const cv::Point2f d(static_cast<float>(0.5 * length * std::cos(angle)), static_cast<float>(0.5 * length * std::sin(angle)));
+  cv::line(kernel, c - d, c + d, cv::Scalar(1.0), 1, cv::LINE_AA);
+  const double sum = cv::sum(kernel)[0];
+  if (sum <= 0) return;
+  kernel /= sum;
+  cv::Mat m = Wrap(image);
+  cv::Mat out;
+  cv::filter2D(m, out, -1, kernel, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+  out.copyTo(m);
+}
+
+void AddSensorNoise(RgbImage* image, double read_sigma, double shot_scale, std::mt19937_64* rng) {
+  if (!image || !rng) return;
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (std::uint8_t& c : image->rgb) {
+    const double sigma = std::sqrt(read_sigma * read_sigma + shot_scale * shot_scale * c);
+    c = static_cast<std::uint8_t>(std::clamp(c + sigma * n(*rng), 0.0, 255.0));
+  }
+}
+
+void JpegRoundTrip(RgbImage* image, int quality) {
+  if (!image || image->rgb.empty()) return;
+  std::vector<std::uint8_t> bytes;
+  cv::Mat m = Wrap(image);
+  cv::imencode(".jpg", m, bytes, {cv::IMWRITE_JPEG_QUALITY, std::clamp(quality, 1, 100)});
+  const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_COLOR);  // channel order is kept as given
+  if (back.size() == m.size()) back.copyTo(m);
+}
+
+RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng) {
+  auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); };
+  auto I = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*rng); };
+  auto colour = [&](double lo, double hi) { return cv::Scalar(U(lo, hi), U(lo, hi), U(lo, hi)); };
+  cv::Mat img(height, width, CV_8UC3);
+  // A smooth base: a linear gradient between two colours.
+  const cv::Scalar a = colour(20, 235), b = colour(20, 235);
+  const double gx = U(-1, 1), gy = U(-1, 1);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const double t = std::clamp(0.5 + 0.5 * (gx * (u / double(width) - 0.5) + gy * (v / double(height) - 0.5)) * 2, 0.0, 1.0);
+      cv::Vec3b& p = img.at<cv::Vec3b>(v, u);
+      for (int k = 0; k < 3; ++k) p[k] = cv::saturate_cast<std::uint8_t>(a[k] * (1 - t) + b[k] * t);
+    }
+  // Large blurred noise (texture, shading).
+  cv::Mat noise(std::max(2, height / I(8, 64)), std::max(2, width / I(8, 64)), CV_8UC3);
+  cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(255));
+  cv::resize(noise, noise, img.size(), 0, 0, cv::INTER_CUBIC);
+  cv::addWeighted(img, 1.0 - U(0.0, 0.5), noise, U(0.0, 0.4), 0, img);
+  // Shapes: rectangles, circles, lines; some red, some bright.
+  const int shapes = I(5, 40);
+  for (int i = 0; i < shapes; ++i) {
+    cv::Scalar c = colour(0, 255);
+    if (U(0, 1) < 0.2) c = cv::Scalar(U(150, 255), U(0, 60), U(0, 60));  // red things (RGB order)
+    const cv::Point p(I(0, width), I(0, height));
+    const int s = I(3, std::max(4, width / 4));
+    switch (I(0, 2)) {
+      case 0: cv::rectangle(img, p, p + cv::Point(I(-s, s), I(-s, s)), c, U(0, 1) < 0.7 ? cv::FILLED : I(1, 6)); break;
+      case 1: cv::circle(img, p, I(2, s / 2 + 2), c, U(0, 1) < 0.7 ? cv::FILLED : I(1, 6), cv::LINE_AA); break;
+      default: cv::line(img, p, p + cv::Point(I(-s, s), I(-s, s)), c, I(1, 8), cv::LINE_AA); break;
+    }
+  }
+  // Small bright distractors: LEDs (red, green, white) and specular glints.
+  const int dots = I(0, 6);
+  for (int i = 0; i < dots; ++i) {
+    const double r = U(0.8, 4.0);
+    const cv::Scalar c = U(0, 1) < 0.5 ? cv::Scalar(255, U(0, 90), U(0, 60)) : cv::Scalar(U(200, 255), U(200, 255), U(200, 255));
+    cv::circle(img, cv::Point(I(0, width), I(0, height)), static_cast<int>(std::ceil(r)), c, cv::FILLED, cv::LINE_AA);
+  }
+  const int blur = I(0, 3) * 2 + 1;
+  if (blur > 1) cv::GaussianBlur(img, img, cv::Size(blur, blur), 0);
+  RgbImage out;
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(img.data, img.data + img.total() * 3);
+  return out;
+}
+
+}  // namespace marionette

@@ -1,0 +1,115 @@
+// `marionette laser dataset|eval|detect`: laser-spot detector datasets, side-by-side
+// evaluation, and detection on a directory of images (wiring only).
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "marionette/missions/laser_dataset.h"
+#include "marionette/missions/laser_evaluation.h"
+#include "marionette/perception/hsv_spot_detector.h"
+#include "marionette/perception/image_io.h"
+
+namespace marionette::cli {
+namespace {
+
+constexpr const char* kUsage = R"(usage:
+  marionette laser dataset --out DIR --count N [--seed S] [--width W --height H]
+                           [--procedural F] [--no-spot F]
+      rendered laser scenes (whiteboard, wood, fabric, dark, glossy, walls, floor; lighting,
+      exposure, distances 0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds,
+      with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
+      DIR/annotations.json (COCO).
+  marionette laser eval --dataset DIR [--detector hsv] [--max-images N]
+      precision, recall, F1, false-positive rate on images without a spot, median/95 % pixel
+      error, ms per frame; by distance and surface; detectors side by side (JSON).
+  marionette laser detect --images DIR --out FILE.json [--detector hsv]
+      one entry per .png/.jpg in DIR: {"image", "detected", "u", "v", "confidence"}.
+)";
+
+std::unique_ptr<SpotDetector> MakeDetector(const std::string& name) {
+  if (name == "hsv") return std::make_unique<HsvSpotDetector>();
+  throw std::invalid_argument("--detector " + name + ": expected hsv");
+}
+
+int Dataset(const Args& args) {
+  LaserDatasetOptions o;
+  o.out_dir = args.Get("--out");
+  o.count = static_cast<int>(args.GetInt("--count", 0));
+  const long seed = args.GetInt("--seed", 1);
+  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.width = static_cast<int>(args.GetInt("--width", 1280));
+  o.height = static_cast<int>(args.GetInt("--height", 720));
+  o.procedural_fraction = args.GetDouble("--procedural", 0.3);
+  o.no_spot_fraction = args.GetDouble("--no-spot", 0.3);
+  const LaserDatasetSummary s = GenerateLaserDataset(o, [&](int i) {
+    if ((i + 1) % 100 == 0) std::cerr << "laser dataset: " << i + 1 << "/" << o.count << " images\n";
+  });
+  nlohmann::json j = {{"out", o.out_dir.string()}, {"images", s.images}, {"with_spot", s.with_spot},
+                      {"without_spot", s.without_spot}, {"per_surface", s.per_surface}, {"seconds", s.seconds}};
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+int Eval(const Args& args) {
+  if (!args.Has("--dataset")) throw std::invalid_argument("laser eval: --dataset DIR is required");
+  std::vector<std::unique_ptr<SpotDetector>> owned;
+  owned.push_back(MakeDetector(args.Get("--detector", "hsv")));
+  std::vector<SpotDetector*> detectors;
+  for (auto& d : owned) detectors.push_back(d.get());
+  LaserEvaluationOptions options;
+  options.max_images = static_cast<int>(args.GetInt("--max-images", 0));
+  std::cout << EvaluateSpotDetectors(args.Get("--dataset"), detectors, options).dump(2) << "\n";
+  return 0;
+}
+
+int Detect(const Args& args) {
+  if (!args.Has("--images") || !args.Has("--out")) throw std::invalid_argument("laser detect: --images DIR and --out FILE.json are required");
+  const auto images = ListImages(args.Get("--images"));
+  if (images.empty()) throw std::invalid_argument("laser detect: " + args.Get("--images") + ": no .png or .jpg images");
+  auto detector = MakeDetector(args.Get("--detector", "hsv"));
+  nlohmann::json out = nlohmann::json::array();
+  int skipped = 0;
+  for (const auto& path : images) {
+    RgbImage image;
+    try {
+      image = ReadRgbImage(path);
+    } catch (const std::exception& e) {
+      std::cerr << "laser detect: skipped " << e.what() << "\n";
+      ++skipped;
+      continue;
+    }
+    const SpotDetection d = detector->Detect(image.view());
+    out.push_back({{"image", path.filename().string()}, {"detected", d.detected}, {"u", d.u}, {"v", d.v},
+                   {"confidence", d.confidence}});
+  }
+  std::ofstream file(args.Get("--out"));
+  if (!file) throw std::runtime_error(args.Get("--out") + ": cannot write");
+  file << out.dump(2) << "\n";
+  std::cerr << "laser detect: " << out.size() << " images, " << skipped << " skipped -> " << args.Get("--out") << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int RunLaserCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot",
+                                 "--dataset", "--detector", "--max-images", "--images"},
+                          {});
+  if (args.help || args.positional.size() != 1) {
+    std::cout << kUsage;
+    return args.help ? 0 : 2;
+  }
+  const std::string& sub = args.positional[0];
+  if (sub == "dataset") return Dataset(args);
+  if (sub == "eval") return Eval(args);
+  if (sub == "detect") return Detect(args);
+  throw std::invalid_argument("laser: unknown subcommand '" + sub + "' (dataset, eval, detect)");
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,60 @@
+#pragma once
+// Laser-spot detector datasets: rendered laser scenes (laser_sim/laser_scene_generator.h) and
+// procedural 2D backgrounds with the same spot model, degraded like real camera images (motion
+// blur, sensor noise, JPEG), labelled in COCO JSON.
+//
+// Layout of a dataset directory:
+//   images/000000.jpg ...      the images
+//   annotations.json           COCO: images, annotations (one per visible spot, category
+//                              "laser_spot", bbox and keypoint "center" in COCO pixel
+//                              coordinates, i.e. x = u + 0.5), categories; each image entry
+//                              also has "has_spot", "center_uv" ([u, v], pixel centres at
+//                              integers, or null), "distance_m" (camera to spot or surface, or
+//                              null for 2D backgrounds), "surface" and "source"
+//                              ("rendered" | "procedural").
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace marionette {
+
+struct LaserDatasetOptions {
+  std::filesystem::path out_dir;
+  int count = 100;
+  std::uint64_t seed = 1;
+  int width = 1280, height = 720;
+  double procedural_fraction = 0.3;  // images on 2D procedural backgrounds
+  double no_spot_fraction = 0.3;     // images without a spot (>= 0.25 by the dataset's contract)
+};
+
+struct LaserDatasetSummary {
+  int images = 0, with_spot = 0, without_spot = 0;
+  std::map<std::string, int> per_surface;
+  double seconds = 0.0;
+};
+
+// Writes the dataset; `progress` (may be empty) is called after each image with its index.
+// Throws std::invalid_argument for bad options, std::runtime_error when files cannot be
+// written.
+LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& options,
+                                         const std::function<void(int)>& progress = {});
+
+// One labelled image of a dataset, read back.
+struct LaserLabel {
+  std::string file;  // path relative to the dataset directory
+  bool has_spot = false;
+  double u = 0, v = 0;         // pixel-centre convention
+  double distance_m = -1.0;    // -1: unknown
+  std::string surface;
+  std::string source;
+  int width = 0, height = 0;
+};
+// Reads annotations.json; throws std::runtime_error naming the file and the field when the
+// file is missing or malformed.
+std::vector<LaserLabel> ReadLaserDataset(const std::filesystem::path& dataset_dir);
+
+}  // namespace marionette

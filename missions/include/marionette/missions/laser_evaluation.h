@@ -1,0 +1,29 @@
+#pragma once
+// Evaluation of laser-spot detectors on a labelled dataset (laser_dataset.h), several detectors
+// side by side on the same images.
+//
+// A detection is correct when it is within match_radius_px (scaled by image width / 1280) of
+// the labelled centre. Per detector: precision, recall, F1, the false-positive rate on images
+// without a spot, median and 95th-percentile pixel error of the correct detections, ms per
+// frame (detection only, not decoding), and the same split by distance band and by surface.
+
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "marionette/core/laser/spot_detector.h"
+#include "marionette/missions/laser_dataset.h"
+
+namespace marionette {
+
+struct LaserEvaluationOptions {
+  double match_radius_px = 8.0;  // at 1280 px image width
+  int max_images = 0;            // 0 = all
+};
+
+// Throws std::runtime_error for unreadable images (naming the file).
+nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dataset_dir, const std::vector<SpotDetector*>& detectors,
+                                     const LaserEvaluationOptions& options = {});
+
+}  // namespace marionette
