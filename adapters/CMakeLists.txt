@@ -8,6 +8,7 @@ add_subdirectory(report)   # CSV, gnuplot plots, HTML report, ffmpeg video
 add_subdirectory(operator_input)  # TPO operator input: CSV playback, UDP stream
 add_subdirectory(laser_sim)  # MuJoCo: simulated laser pointer spot, D435-like depth noise
 add_subdirectory(perception)  # OpenCV: laser-spot detectors (HSV baseline), image I/O
+add_subdirectory(laser_nn)  # libtorch: SpotNet laser-spot detector and its training
 add_subdirectory(bt_xml)   # tinyxml2: BehaviorTree.CPP v4 XML trees, TreeNodesModel export
 add_subdirectory(groot2)   # ZeroMQ: Groot2 live monitor, .btlog transition logs
 if(MARIONETTE_WITH_KDL)

@@ -22,8 +22,8 @@ marionette_target_defaults(marionette_missions)
 target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
-         marionette::operator_input
-  PRIVATE marionette::render marionette::viewer marionette::laser_sim marionette::perception)
+         marionette::operator_input marionette::perception
+  PRIVATE marionette::render marionette::viewer marionette::laser_sim)
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc

@@ -4,11 +4,14 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
 #include "commands.h"
+#include "data_dir.h"
+#include "marionette/laser_nn/nn_spot_detector.h"
 #include "marionette/missions/laser_dataset.h"
 #include "marionette/missions/laser_evaluation.h"
 #include "marionette/perception/hsv_spot_detector.h"
@@ -24,16 +27,45 @@ constexpr const char* kUsage = R"(usage:
       exposure, distances 0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds,
       with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
       DIR/annotations.json (COCO).
-  marionette laser eval --dataset DIR [--detector hsv] [--max-images N]
+  marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N] [--seed S] [--threads T]
+      trains SpotNet (the NN detector) on CPU; default FILE: DATA/models/spotnet.pt (the weights
+      the detector loads).
+  marionette laser eval --dataset DIR [--detector nn|hsv|all] [--weights FILE] [--max-images N]
       precision, recall, F1, false-positive rate on images without a spot, median/95 % pixel
       error, ms per frame; by distance and surface; detectors side by side (JSON).
-  marionette laser detect --images DIR --out FILE.json [--detector hsv]
+  marionette laser detect --images DIR --out FILE.json [--detector nn|hsv] [--weights FILE]
       one entry per .png/.jpg in DIR: {"image", "detected", "u", "v", "confidence"}.
 )";
 
-std::unique_ptr<SpotDetector> MakeDetector(const std::string& name) {
+std::filesystem::path WeightsPath(const Args& args) {
+  if (args.Has("--weights")) return args.Get("--weights");
+  return ResolveDataDir(args.Get("--data")) / "models" / "spotnet.pt";
+}
+
+std::unique_ptr<SpotDetector> MakeDetector(const std::string& name, const Args& args) {
   if (name == "hsv") return std::make_unique<HsvSpotDetector>();
-  throw std::invalid_argument("--detector " + name + ": expected hsv");
+  if (name == "nn") return std::make_unique<NnSpotDetector>(WeightsPath(args));
+  throw std::invalid_argument("--detector " + name + ": expected nn or hsv");
+}
+
+int Train(const Args& args) {
+  SpotNetTrainingOptions o;
+  std::stringstream list(args.Get("--dataset"));
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) o.datasets.push_back(item);
+  o.out = WeightsPath(args);
+  if (args.Has("--out")) o.out = args.Get("--out");
+  const long epochs = args.GetInt("--epochs", 12);
+  if (epochs < 1) throw std::invalid_argument("--epochs must be >= 1");
+  o.epochs_a = o.epochs_b = static_cast<int>(epochs);
+  const long seed = args.GetInt("--seed", 1);
+  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.num_threads = static_cast<int>(args.GetInt("--threads", 2));
+  const std::string summary = TrainSpotNet(o, [](const std::string& line) { std::cerr << "laser train: " << line << "\n"; });
+  std::cout << summary << "\n";
+  std::cerr << "laser train: weights -> " << o.out.string() << "\n";
+  return 0;
 }
 
 int Dataset(const Args& args) {
@@ -59,7 +91,13 @@ int Dataset(const Args& args) {
 int Eval(const Args& args) {
   if (!args.Has("--dataset")) throw std::invalid_argument("laser eval: --dataset DIR is required");
   std::vector<std::unique_ptr<SpotDetector>> owned;
-  owned.push_back(MakeDetector(args.Get("--detector", "hsv")));
+  const std::string which = args.Get("--detector", "all");
+  if (which == "all") {
+    owned.push_back(MakeDetector("nn", args));
+    owned.push_back(MakeDetector("hsv", args));
+  } else {
+    owned.push_back(MakeDetector(which, args));
+  }
   std::vector<SpotDetector*> detectors;
   for (auto& d : owned) detectors.push_back(d.get());
   LaserEvaluationOptions options;
@@ -72,7 +110,7 @@ int Detect(const Args& args) {
   if (!args.Has("--images") || !args.Has("--out")) throw std::invalid_argument("laser detect: --images DIR and --out FILE.json are required");
   const auto images = ListImages(args.Get("--images"));
   if (images.empty()) throw std::invalid_argument("laser detect: " + args.Get("--images") + ": no .png or .jpg images");
-  auto detector = MakeDetector(args.Get("--detector", "hsv"));
+  auto detector = MakeDetector(args.Get("--detector", "nn"), args);
   nlohmann::json out = nlohmann::json::array();
   int skipped = 0;
   for (const auto& path : images) {
@@ -99,7 +137,8 @@ int Detect(const Args& args) {
 
 int RunLaserCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot",
-                                 "--dataset", "--detector", "--max-images", "--images"},
+                                 "--dataset", "--detector", "--max-images", "--images", "--weights", "--data",
+                                 "--epochs", "--threads"},
                           {});
   if (args.help || args.positional.size() != 1) {
     std::cout << kUsage;
@@ -107,9 +146,10 @@ int RunLaserCommand(const std::vector<std::string>& argv) {
   }
   const std::string& sub = args.positional[0];
   if (sub == "dataset") return Dataset(args);
+  if (sub == "train") return Train(args);
   if (sub == "eval") return Eval(args);
   if (sub == "detect") return Detect(args);
-  throw std::invalid_argument("laser: unknown subcommand '" + sub + "' (dataset, eval, detect)");
+  throw std::invalid_argument("laser: unknown subcommand '" + sub + "' (dataset, train, eval, detect)");
 }
 
 }  // namespace marionette::cli

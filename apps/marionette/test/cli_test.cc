@@ -148,7 +148,7 @@ TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
     EXPECT_GE(e["confidence"].get<double>(), 0.0);
     EXPECT_LE(e["confidence"].get<double>(), 1.0);
   }
-  const Output eval = RunCli("laser eval --dataset " + dir.string());
+  const Output eval = RunCli("laser eval --dataset " + dir.string() + " --detector hsv");
   ASSERT_EQ(eval.status, 0) << eval.err;
   EXPECT_TRUE(json::parse(eval.out)["detectors"].contains("hsv"));
   // An empty directory and an unknown detector are errors naming what is wrong.

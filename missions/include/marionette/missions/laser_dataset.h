@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "marionette/perception/laser_labels.h"
+
 namespace marionette {
 
 struct LaserDatasetOptions {
@@ -42,19 +44,5 @@ struct LaserDatasetSummary {
 // written.
 LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& options,
                                          const std::function<void(int)>& progress = {});
-
-// One labelled image of a dataset, read back.
-struct LaserLabel {
-  std::string file;  // path relative to the dataset directory
-  bool has_spot = false;
-  double u = 0, v = 0;         // pixel-centre convention
-  double distance_m = -1.0;    // -1: unknown
-  std::string surface;
-  std::string source;
-  int width = 0, height = 0;
-};
-// Reads annotations.json; throws std::runtime_error naming the file and the field when the
-// file is missing or malformed.
-std::vector<LaserLabel> ReadLaserDataset(const std::filesystem::path& dataset_dir);
 
 }  // namespace marionette

@@ -1,0 +1,82 @@
+// SpotNet plumbing: training writes weights the detector loads; the detector's contract on
+// any image size; clear errors for bad weight files. (Accuracy is measured by `marionette
+// laser eval` on datasets, see the README.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "marionette/laser_nn/nn_spot_detector.h"
+#include "marionette/laser_sim/laser_spot_drawing.h"
+#include "marionette/perception/image_augment.h"
+#include "marionette/perception/image_io.h"
+
+namespace marionette {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A tiny dataset on procedural backgrounds, written in the dataset layout.
+fs::path TinyDataset() {
+  const fs::path dir = fs::temp_directory_path() / "marionette_laser_nn_tiny";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "images");
+  std::mt19937_64 rng(4);
+  std::ofstream coco(dir / "annotations.json");
+  coco << "{\"images\": [";
+  for (int i = 0; i < 24; ++i) {
+    RgbImage image = ProceduralBackground(160, 96, &rng);
+    const bool spot = i % 3 != 0;
+    const double u = 20 + (i * 37) % 120, v = 10 + (i * 23) % 70;
+    if (spot) CompositeSpot(image.rgb.data(), 160, 96, Eigen::Vector2d(u, v), 1.2, 2.5, SpotAppearance{});
+    const std::string name = "images/" + std::to_string(i) + ".png";
+    WriteRgbImage(dir / name, image);
+    coco << (i ? "," : "") << "{\"id\": " << i << ", \"file_name\": \"" << name << "\", \"width\": 160, \"height\": 96, "
+         << "\"has_spot\": " << (spot ? "true" : "false") << ", \"center_uv\": "
+         << (spot ? "[" + std::to_string(u) + ", " + std::to_string(v) + "]" : std::string("null"))
+         << ", \"surface\": \"procedural\", \"source\": \"procedural\"}";
+  }
+  coco << "], \"annotations\": [], \"categories\": []}\n";
+  return dir;
+}
+
+TEST(SpotNet, TrainsSavesLoadsAndDetects) {
+  const fs::path data = TinyDataset();
+  SpotNetTrainingOptions o;
+  o.datasets = {data};
+  o.out = data / "spotnet.pt";
+  o.epochs_a = o.epochs_b = 2;
+  o.num_threads = 1;
+  int lines = 0;
+  const std::string summary = TrainSpotNet(o, [&](const std::string&) { ++lines; });
+  EXPECT_NE(summary.find("\"images\": 24"), std::string::npos) << summary;
+  EXPECT_GE(lines, 5);
+  ASSERT_TRUE(fs::exists(o.out));
+  NnSpotDetector detector(o.out);
+  EXPECT_EQ(detector.name(), "nn");
+  for (const auto& [w, h] : {std::pair{160, 96}, std::pair{333, 201}}) {  // any size
+    std::mt19937_64 rng(9);
+    RgbImage image = ProceduralBackground(w, h, &rng);
+    const SpotDetection d = detector.Detect(image.view());
+    EXPECT_GE(d.confidence, 0.0);
+    EXPECT_LE(d.confidence, 1.0);
+    EXPECT_EQ(d.detected, d.confidence >= detector.threshold());
+    EXPECT_TRUE(std::isfinite(d.u) && std::isfinite(d.v));
+  }
+}
+
+TEST(SpotNet, BadWeightFilesAreExplained) {
+  try {
+    NnSpotDetector detector(fs::temp_directory_path() / "marionette_no_weights.pt");
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("marionette_no_weights.pt"), std::string::npos);
+  }
+  const fs::path junk = fs::temp_directory_path() / "marionette_junk_weights.pt";
+  std::ofstream(junk) << "junk";
+  EXPECT_THROW(NnSpotDetector detector(junk), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace marionette
