@@ -12,10 +12,11 @@ add_executable(marionette
   command_bt.cc
   command_tpo.cc
   command_laser.cc
+  command_bench_laser.cc
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions marionette::perception marionette::laser_nn marionette::operator_input marionette::config marionette::bt_xml marionette::groot2
+                      marionette::missions marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2
                       nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)

@@ -15,6 +15,7 @@ int RunViewCommand(const std::vector<std::string>& argv);
 int RunBtCommand(const std::vector<std::string>& argv);       // bt run|validate|nodes|replay
 int RunBenchBtCommand(const std::vector<std::string>& argv);  // bench bt (argv after "bt")
 int RunTpoCommand(const std::vector<std::string>& argv);      // tpo stream
-int RunLaserCommand(const std::vector<std::string>& argv);    // laser dataset|eval|detect
+int RunLaserCommand(const std::vector<std::string>& argv);    // laser dataset|train|eval|detect
+int RunBenchLaserCommand(const std::vector<std::string>& argv);  // bench laser (argv after "laser")
 
 }  // namespace marionette::cli

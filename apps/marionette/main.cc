@@ -28,9 +28,11 @@ Commands:
   bt validate FILE.xml | bt nodes | bt replay FILE.btlog
   tpo stream FILE.csv [--to ADDRESS:PORT] [--speed S]
                                  send an operator CSV over UDP in real time (live TPO input)
-  laser dataset|eval|detect      laser-spot datasets (COCO), detector evaluation, detection
+  laser dataset|train|eval|detect
+                                 laser-spot datasets (COCO), SpotNet training, evaluation, detection
   bench tpo                      TPO sample-to-command latency (JSON)
   bench bt                       behavior-tree ns per leaf tick (JSON)
+  bench laser                    SpotNet vs HSV ms per 1280x720 frame on one core (JSON)
 
 Run `marionette COMMAND --help` for the options of each command.
 )";
