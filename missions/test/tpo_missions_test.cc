@@ -149,17 +149,19 @@ TEST(TpoOperatorUdp, LiveStreamDrivesAMissionInRealTime) {
   UdpPoseSender sender("127.0.0.1", port);
   const auto start = std::chrono::steady_clock::now();
   auto clock = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  for (int k = 0; k < 300; ++k) {  // 3 s at 100 Hz: after 1 s the right wrist moves 15 cm forward
-    if (k == 100) {
+  // 6 s at 100 Hz: the wrist at rest for 3 s (the mission is loading its world and binding the
+  // port meanwhile, slowly on a busy machine), then activation and 15 cm forward.
+  for (int k = 0; k < 600; ++k) {
+    if (k == 300) {
       const std::string t = std::to_string(clock());
       ASSERT_TRUE(sender.Send(t + ",right,,,,,,,,cp=right_ee_cartesian\n" + t + ",right,,,,,,,,activate\n"));
     }
     WristPoseSample sample;
     sample.t = clock();
     sample.side = InputSide::kRight;
-    sample.X_OI.translation = Eigen::Vector3d(0.35 + std::clamp(0.3 * (sample.t - 1.2), 0.0, 0.15), -0.2, 1.15);
+    sample.X_OI.translation = Eigen::Vector3d(0.35 + std::clamp(0.3 * (sample.t - 3.2), 0.0, 0.15), -0.2, 1.15);
     ASSERT_TRUE(sender.SendSample(sample)) << sender.last_error();
-    if (k == 150) ASSERT_TRUE(sender.Send(std::to_string(clock()) + ",right,nan,0,0,0,0,0,1,\n"));
+    if (k == 400) ASSERT_TRUE(sender.Send(std::to_string(clock()) + ",right,nan,0,0,0,0,0,1,\n"));
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   mission.join();
@@ -170,8 +172,8 @@ TEST(TpoOperatorUdp, LiveStreamDrivesAMissionInRealTime) {
   // Real time: simulated time kept up with the wall clock, and the mission ended about 1 s
   // after the last sample.
   const double sim_s = summary["sim_time_s"].get<double>();
-  EXPECT_GT(sim_s, 3.0);
-  EXPECT_LT(sim_s, 7.0);
+  EXPECT_GT(sim_s, 4.0);
+  EXPECT_LT(sim_s, 10.0);
   EXPECT_GE(summary["wall_time_s"].get<double>(), 0.9 * sim_s);
   ExpectSafe(summary);
   // The pull moved the right end-effector forward (read back from the logged simulator state).

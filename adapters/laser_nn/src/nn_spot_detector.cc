@@ -26,12 +26,21 @@ NnSpotDetector::NnSpotDetector(const std::filesystem::path& weights, const NnSpo
     root.read("verifier", b);
     impl_->proposal->load(a);
     impl_->verifier->load(b);
+    // The threshold calibrated at training time (older weights have none: 0.5).
+    threshold_ = 0.5;
+    try {
+      torch::Tensor t;
+      root.read("threshold", t);
+      threshold_ = t.item<double>();
+    } catch (const std::exception&) {
+    }
   } catch (const std::exception& e) {
     throw std::runtime_error(weights.string() + ": not SpotNet weights (" + std::string(e.what()).substr(0, 200) + ")");
   }
   impl_->proposal->eval();
   impl_->verifier->eval();
   if (params.num_threads > 0) torch::set_num_threads(params.num_threads);
+  if (params.threshold >= 0) threshold_ = params.threshold;
 }
 
 NnSpotDetector::~NnSpotDetector() = default;
@@ -39,26 +48,8 @@ NnSpotDetector::~NnSpotDetector() = default;
 SpotDetection NnSpotDetector::Detect(const RgbImageView& image) {
   if (!image.rgb || image.width < kCell || image.height < kCell) throw std::invalid_argument("nn detector: empty or tiny image");
   torch::NoGradGuard no_grad;
-  const torch::Tensor heat = torch::sigmoid(impl_->proposal->forward(CellFeatures(image).unsqueeze(0))).flatten();
-  const int gw = (image.width + kCell - 1) / kCell;
-  const int k = std::min<int>(params_.top_k, static_cast<int>(heat.numel()));
-  const auto top = heat.topk(k);
-  const torch::Tensor idx = std::get<1>(top);
-  std::vector<torch::Tensor> patches;
-  std::vector<std::pair<int, int>> centres;
-  for (int i = 0; i < k; ++i) {
-    const long cell = idx[i].item<long>();
-    int u, v;
-    CellCentre(image, static_cast<int>(cell % gw), static_cast<int>(cell / gw), &u, &v);
-    centres.emplace_back(u, v);
-    patches.push_back(Patch(image, u, v));
-  }
-  const torch::Tensor p = torch::sigmoid(impl_->verifier->forward(torch::stack(patches)));
-  const int best = static_cast<int>(p.argmax().item<long>());
-  SpotDetection d;
-  d.confidence = p[best].item<float>();
-  Centroid(image, centres[best].first, centres[best].second, &d.u, &d.v);
-  d.detected = d.confidence >= params_.threshold;
+  SpotDetection d = Run(impl_->proposal, impl_->verifier, image, params_.top_k);
+  d.detected = d.confidence >= threshold_;
   return d;
 }
 

@@ -111,4 +111,26 @@ void Centroid(const RgbImageView& img, int u0, int v0, double* cu, double* cv) {
   *cv = sw > 0 ? sv / sw : v0;
 }
 
+SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k) {
+  const torch::Tensor heat = torch::sigmoid(proposal->forward(CellFeatures(image).unsqueeze(0))).flatten();
+  const int gw = (image.width + kCell - 1) / kCell;
+  const int k = std::min<int>(top_k, static_cast<int>(heat.numel()));
+  const torch::Tensor idx = std::get<1>(heat.topk(k));
+  std::vector<torch::Tensor> patches;
+  std::vector<std::pair<int, int>> centres;
+  for (int i = 0; i < k; ++i) {
+    const long cell = idx[i].item<long>();
+    int u, v;
+    CellCentre(image, static_cast<int>(cell % gw), static_cast<int>(cell / gw), &u, &v);
+    centres.emplace_back(u, v);
+    patches.push_back(Patch(image, u, v));
+  }
+  const torch::Tensor p = torch::sigmoid(verifier->forward(torch::stack(patches)));
+  const int best = static_cast<int>(p.argmax().item<long>());
+  SpotDetection d;
+  d.confidence = p[best].item<float>();
+  Centroid(image, centres[best].first, centres[best].second, &d.u, &d.v);
+  return d;
+}
+
 }  // namespace marionette::spotnet

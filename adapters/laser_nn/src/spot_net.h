@@ -45,5 +45,8 @@ void CellCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 torch::Tensor Patch(const RgbImageView& image, int u, int v);
 // Sub-pixel centre: weighted centroid of spot-likeness above the window's minimum, 7x7.
 void Centroid(const RgbImageView& image, int u, int v, double* cu, double* cv);
+// The whole detector: proposals, the best `top_k` cells verified, centroid of the best. Sets
+// u, v, confidence (not `detected`). Call under torch::NoGradGuard with the nets in eval().
+SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k);
 
 }  // namespace marionette::spotnet

@@ -38,8 +38,14 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   std::vector<torch::Tensor> patches;
   std::vector<float> patch_labels;
   const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::pair<std::filesystem::path, LaserLabel>> held_out;  // for the threshold
+  long index = 0;
   for (const auto& dir : o.datasets) {
     for (const LaserLabel& label : ReadLaserDataset(dir)) {
+      if (index++ % 7 == 3) {
+        held_out.emplace_back(dir, label);
+        continue;
+      }
       const RgbImage image = ReadRgbImage(dir / label.file);
       const RgbImageView view = image.view();
       Example e;
@@ -158,15 +164,47 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
     say("stage B epoch " + std::to_string(epoch + 1) + "/" + std::to_string(o.epochs_b) + " loss " + std::to_string(loss_b));
   }
 
+  // Threshold calibration on the held-out images: the confidence below which ~98 % of the
+  // spot-free ones stay, at least 0.5.
+  proposal->eval();
+  verifier->eval();
+  std::vector<double> empty_conf;
+  std::vector<std::pair<double, bool>> spot_conf;  // confidence, within 8 px (at 1280 px width)
+  {
+    torch::NoGradGuard no_grad;
+    for (const auto& [dir, label] : held_out) {
+      const RgbImage image = ReadRgbImage(dir / label.file);
+      const SpotDetection d = Run(proposal, verifier, image.view(), 4);
+      if (label.has_spot)
+        spot_conf.emplace_back(d.confidence, std::hypot(d.u - label.u, d.v - label.v) <= 8.0 * image.width / 1280.0);
+      else
+        empty_conf.push_back(d.confidence);
+    }
+  }
+  std::sort(empty_conf.begin(), empty_conf.end());
+  double threshold = 0.5;
+  if (!empty_conf.empty())
+    threshold = std::max(0.5, std::min(0.999, empty_conf[std::min(empty_conf.size() - 1, empty_conf.size() * 98 / 100)] + 1e-4));
+  int hits = 0, false_alarms = 0;
+  for (const auto& [c, near] : spot_conf) hits += c >= threshold && near;
+  for (double c : empty_conf) false_alarms += c >= threshold;
+  const double recall = spot_conf.empty() ? 0.0 : static_cast<double>(hits) / spot_conf.size();
+  const double fpr = empty_conf.empty() ? 0.0 : static_cast<double>(false_alarms) / empty_conf.size();
+  say("held-out " + std::to_string(held_out.size()) + " images: threshold " + std::to_string(threshold) + ", recall " +
+      std::to_string(recall) + ", false-positive rate " + std::to_string(fpr));
+
   torch::serialize::OutputArchive root, a, b;
   proposal->save(a);
   verifier->save(b);
   root.write("proposal", a);
   root.write("verifier", b);
+  root.write("threshold", torch::tensor(threshold, torch::kFloat64));
   std::filesystem::create_directories(o.out.parent_path().empty() ? "." : o.out.parent_path());
   root.save_to(o.out.string());
   std::ostringstream s;
-  s << "{\"images\": " << examples.size() << ", \"patches\": " << n << ", \"loss_a\": " << loss_a << ", \"loss_b\": " << loss_b
+  s << "{\"images\": " << examples.size() << ", \"held_out\": " << held_out.size() << ", \"threshold\": " << threshold
+    << ", \"held_out_recall\": " << recall << ", \"held_out_false_positive_rate\": " << fpr << ", \"patches\": " << n
+    << ", \"loss_a\": " << loss_a << ", \"loss_b\": " << loss_b
     << ", \"seconds\": " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << "}";
   return s.str();
 }

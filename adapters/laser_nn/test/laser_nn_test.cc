@@ -50,11 +50,16 @@ TEST(SpotNet, TrainsSavesLoadsAndDetects) {
   o.num_threads = 1;
   int lines = 0;
   const std::string summary = TrainSpotNet(o, [&](const std::string&) { ++lines; });
-  EXPECT_NE(summary.find("\"images\": 24"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"images\": 21"), std::string::npos) << summary;  // 24, every 7th held out
+  EXPECT_NE(summary.find("\"held_out\": 3"), std::string::npos) << summary;
   EXPECT_GE(lines, 5);
   ASSERT_TRUE(fs::exists(o.out));
   NnSpotDetector detector(o.out);
   EXPECT_EQ(detector.name(), "nn");
+  EXPECT_GE(detector.threshold(), 0.5);  // calibrated, stored with the weights
+  NnSpotDetectorParams fixed;
+  fixed.threshold = 0.3;
+  EXPECT_EQ(NnSpotDetector(o.out, fixed).threshold(), 0.3);
   for (const auto& [w, h] : {std::pair{160, 96}, std::pair{333, 201}}) {  // any size
     std::mt19937_64 rng(9);
     RgbImage image = ProceduralBackground(w, h, &rng);

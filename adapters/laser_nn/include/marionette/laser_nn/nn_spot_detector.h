@@ -27,7 +27,9 @@
 namespace marionette {
 
 struct NnSpotDetectorParams {
-  double threshold = 0.5;
+  // < 0: the threshold calibrated at training time and stored with the weights (the confidence
+  // that keeps false positives on held-out spot-free images at about 2 %).
+  double threshold = -1.0;
   int top_k = 4;          // stage-B candidates per image
   int num_threads = 1;    // libtorch intra-op threads
 };
@@ -39,13 +41,14 @@ class NnSpotDetector final : public SpotDetector {
   explicit NnSpotDetector(const std::filesystem::path& weights, const NnSpotDetectorParams& params = {});
   ~NnSpotDetector() override;
   std::string name() const override { return "nn"; }
-  double threshold() const override { return params_.threshold; }
+  double threshold() const override { return threshold_; }
   SpotDetection Detect(const RgbImageView& image) override;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   NnSpotDetectorParams params_;
+  double threshold_ = 0.5;
 };
 
 struct SpotNetTrainingOptions {
@@ -56,8 +59,10 @@ struct SpotNetTrainingOptions {
   int num_threads = 2;
 };
 
-// Trains both stages; reproducible from the seed (same data, same threads). Reports progress
-// lines through `log`. Returns a JSON-ready summary string of final losses.
+// Trains both stages on every image but a held-out seventh, on which it then calibrates the
+// detection threshold (false positives on spot-free held-out images ≈ 2 %, never below 0.5) and
+// reports recall and false-positive rate. Reproducible from the seed (same data, same
+// threads). Progress lines go to `log`. Returns a JSON summary.
 std::string TrainSpotNet(const SpotNetTrainingOptions& options, const std::function<void(const std::string&)>& log = {});
 
 }  // namespace marionette
