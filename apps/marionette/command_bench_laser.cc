@@ -30,7 +30,7 @@ int RunBenchLaserCommand(const std::vector<std::string>& argv) {
   }
   const int n = static_cast<int>(args.GetInt("--images", 40));
   const int w = static_cast<int>(args.GetInt("--width", 1280)), h = static_cast<int>(args.GetInt("--height", 720));
-  if (n < 1 || w < 64 || h < 64) throw std::invalid_argument("bench laser: need --images >= 1 and images >= 64x64");
+  if (n < 1 || w < 128 || h < 96) throw std::invalid_argument("bench laser: need --images >= 1 and images >= 128x96");
   const std::filesystem::path weights =
       args.Has("--weights") ? std::filesystem::path(args.Get("--weights")) : ResolveDataDir(args.Get("--data")) / "models" / "spotnet.pt";
   std::mt19937_64 rng(12);

@@ -61,6 +61,9 @@ int RunTpoCommand(const std::vector<std::string>& argv) {
     samples.clear();
     events.clear();
     const bool more = csv.Poll(now, &samples, &events);
+    // Rows are stamped on the played-back clock, so a receiver sees the pace they are sent at.
+    for (WristPoseSample& s : samples) s.t /= speed;
+    for (OperatorEvent& e : events) e.t /= speed;
     if (!samples.empty() || !events.empty()) {
       if (!sender.SendRows(samples, events)) {
         ++send_failures;

@@ -309,7 +309,7 @@ TEST_F(BaseHoldTest, StillBaseRejectsCreep) {
   EXPECT_NEAR(error.z(), 0.01, 1e-3);
 }
 
-TEST_F(BaseHoldTest, DrivenBaseFollowsItsIntegratedReference) {
+TEST_F(BaseHoldTest, DrivenAxisFollowsTheIkAndStillAxesAreHeld) {
   const CreepingBase base{Eigen::Vector3d(0.0, 0.01, 0.0)};
   WholeBodyController wb(model_, params_);
   wb.Reset(state_);
@@ -319,7 +319,7 @@ TEST_F(BaseHoldTest, DrivenBaseFollowsItsIntegratedReference) {
   EXPECT_LT(std::abs(state_.base_pose.y() - start.y()), 0.006);
 }
 
-TEST_F(BaseHoldTest, ReferenceLeadIsBoundedAndHoldMeasuredReleasesIt) {
+TEST_F(BaseHoldTest, ABlockedMovingBaseIsNotPushedAndHoldMeasuredReleasesIt) {
   // The base is blocked (an obstacle): the odometry stays while the IK asks to move.
   const CreepingBase base{Eigen::Vector3d::Zero()};
   WholeBodyController wb(model_, params_);
@@ -329,10 +329,11 @@ TEST_F(BaseHoldTest, ReferenceLeadIsBoundedAndHoldMeasuredReleasesIt) {
     for (int qi : {0, 1, 2}) wb.PrescribeJointVelocity(qi, qi == 0 ? 0.3 : 0.0);
     wb.Solve(&command_);  // odometry not updated: blocked
   }
-  // Commanded x speed = IK velocity + gain x lead at most (no wind-up over the second).
+  // A moving axis is not held: the blocked base is asked for exactly the IK's velocity, no
+  // wind-up push on top of it.
   const double c = std::cos(state_.base_pose.z()), s = std::sin(state_.base_pose.z());
   const double vx_world = c * command_.base_twist.x() - s * command_.base_twist.y();
-  EXPECT_NEAR(vx_world, 0.3 + params_.base_hold_gain * params_.max_base_lead, 1e-6);
+  EXPECT_NEAR(vx_world, 0.3, 1e-6);
   // A stop that holds where the base is: only the IK's (acceleration-limited) braking velocity
   // is left, no correction towards the reference.
   wb.Update(state_);

@@ -24,6 +24,7 @@ constexpr double kSquatDepth = -0.25;   // m of pelvis_z under the passage
 constexpr double kStandOff = 0.85;      // m, base x behind the box centre before the grasp
 constexpr double kGraspHeight = 0.10;   // m above the box centre (the forearms stay above the table)
 constexpr double kLift = 0.09;          // m of pelvis rise that lifts the box
+constexpr double kBoxHalfHeight = 0.125; // m (box 0.25 m high)
 constexpr double kBoxHalfWidth = 0.20;  // m, box half size along y (grasp faces at box.y +- this)
 constexpr double kLeftHandHalf = 0.071; // m from the left end-effector point to the ball surface
 constexpr double kRightHandHalf = 0.04; // m from the right end-effector point to the gripper's outer face
@@ -86,12 +87,13 @@ class LocomotionBox final : public Mission {
       return true;
     };
 
+    rig.SetCycleHook([&] { track(); });  // every cycle: passage contacts, the box columns
     bool completed = true;
     if (rig.scripted()) {
       const double pelvis0 = rig.PointOf("squat").z();
       auto run = [&](OperatorPhase phase) {
         if (!completed) return;
-        if (!phase.done) phase.done = track;
+        if (!phase.done) phase.done = [] { return true; };
         completed &= rig.RunPhase(phase, &extra);
       };
       auto point_goal = [](const Eigen::Vector3d& target, const Eigen::Vector3d& mask) {
@@ -138,7 +140,7 @@ class LocomotionBox final : public Mission {
         if (until) {  // the goal only guides; the phase ends when the operator sees `until`
           p.required = {false, false};
           p.hold_s = 0.2;
-          p.done = [&, until] { return track() && until(); };
+          p.done = until;
         }
         p.end_events = {OperatorEvent{0, InputSide::kLeft, OperatorEventType::kDeactivate},
                         OperatorEvent{0, InputSide::kLeft, OperatorEventType::kMirror, "", false}};
@@ -184,7 +186,7 @@ class LocomotionBox final : public Mission {
         close.goals[0] = point_goal(inward(), Eigen::Vector3d(0, 1, 1));
         close.required = {false, false};
         close.hold_s = 0.05;
-        close.done = [&] { return track() && (touching(left_hand) || touching(right_hand)); };
+        close.done = [&] { return touching(left_hand) || touching(right_hand); };
         close.end_events = {OperatorEvent{0, InputSide::kLeft, OperatorEventType::kDeactivate},
                             OperatorEvent{0, InputSide::kLeft, OperatorEventType::kMirror, "", false}};
         run(close);
@@ -201,7 +203,7 @@ class LocomotionBox final : public Mission {
           other.goals[0].gain = 0.5;
           other.required = {false, false};
           other.hold_s = 0.3;
-          other.done = [&] { return track() && touching(left_hand) && touching(right_hand); };
+          other.done = [&] { return touching(left_hand) && touching(right_hand); };
           other.end_events = {OperatorEvent{0, InputSide::kLeft, OperatorEventType::kDeactivate}};
           run(other);
         }
@@ -236,7 +238,7 @@ class LocomotionBox final : public Mission {
       drive_to("drive to the place table", aim - box_from_base, 0.015);
       // 4. Lower the box onto the table with both hands (mirrored) until it sits there, open both
       // arms with mirroring (robot facing +y: its left is world -x), back off.
-      const double box_above_table = box_pos().z() - (place_centre.z() + 0.125);
+      const double box_above_table = box_pos().z() - (place_centre.z() + kBoxHalfHeight);
       auto box_landed = [&] {  // the box sits on the place table
         for (int i = 0; i < d->ncon; ++i) {
           const mjContact& c = d->contact[i];
@@ -254,21 +256,20 @@ class LocomotionBox final : public Mission {
       drive_to("back off from the table", Eigen::Vector2d(base_end.x(), base_end.y() - 0.3), 0.03);
       rig.Idle(1.0);
     } else {
-      rig.RunRecording(600.0, 2.0, [&] { track(); });
+      rig.RunRecording(600.0, 2.0);
       rig.Idle(1.0);
     }
 
     // Judged from the simulator: where the box is and whether it is at rest on the place table.
-    track();
     const Eigen::Vector3d b = box_pos();
     const Eigen::Vector3d offset = b - place_centre;
     double box_speed = 0.0;
     for (int i = 0; i < 6; ++i) box_speed = std::max(box_speed, std::abs(d->qvel[m->jnt_dofadr[box_joint] + i]));
     const int robot_box_contacts = robot.TouchingContactsWith(box_body);
     // Marker 0.46 x 0.28 m; the box footprint (robot facing +y) 0.40 x 0.25 m: centre within the
-    // slack, box flat on the table (z of its centre 0.125 above the top) and still.
+    // slack, box flat on the table (its centre kBoxHalfHeight above the top) and still.
     const bool inside = std::abs(offset.x()) <= 0.23 && std::abs(offset.y()) <= 0.14;
-    const bool on_table = std::abs(offset.z() - 0.125) < 0.01;
+    const bool on_table = std::abs(offset.z() - kBoxHalfHeight) < 0.01;
     const bool at_rest = box_speed < 0.01 && robot_box_contacts == 0;
     const bool success = completed && inside && on_table && at_rest && passage_contact_cycles == 0;
     nlohmann::json summary = rig.recorder().CommonSummary(name(), success);

@@ -14,6 +14,7 @@ namespace marionette {
 namespace {
 
 constexpr double kArrowMetresPerNewton = 0.8;
+constexpr double kLiveFirstRowWait_s = 60.0;  // a live run with no stream at all ends after this
 const std::array<float, 4> kYellow = {1.0f, 0.85f, 0.0f, 1.0f};      // teleoperation off
 const std::array<float, 4> kGreen = {0.1f, 0.85f, 0.2f, 1.0f};       // postural
 const std::array<float, 4> kLightBlue = {0.35f, 0.75f, 1.0f, 1.0f};  // Cartesian
@@ -64,7 +65,6 @@ TpoRig::TpoRig(const MissionOptions& options, const std::filesystem::path& world
     source_ = std::make_unique<UdpPoseSource>(udp);
     live_ = true;
     pacer_ = std::make_unique<RealTimePacer>();
-    pacer_->SetFactor(1.0);
   } else {
     source_ = std::make_unique<CsvPoseSource>(options.operator_input);
   }
@@ -205,6 +205,7 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
     if (m->body_rootid[b1] == root && m->body_rootid[b2] == root) self_contact = true;
   }
   if (self_contact) ++self_collision_cycles_;
+  if (cycle_hook_) cycle_hook_();
   ObserveForOperator();
   // End-effector motion from the simulator, for plots.
   const Eigen::Vector3d left = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * left_ee_site_);
@@ -285,9 +286,11 @@ void TpoRig::RunRecording(double max_time_s, double settle_s, const std::functio
     if (each_cycle) each_cycle();
     if (!Cycle()) return;
     if (tpo_->mode() == TpoMode::kReplay) continue;
-    // A live stream never ends by itself: it is over once silent for live_idle_timeout_s.
+    // A live stream never ends by itself: it is over once silent for live_idle_timeout_s (and
+    // when nothing has arrived within kLiveFirstRowWait_s).
     if (live_ && last_input_time_ >= 0 && robot_->sim().time() - last_input_time_ > options_.live_idle_timeout_s)
       return;
+    if (live_ && last_input_time_ < 0 && robot_->sim().time() > kLiveFirstRowWait_s) return;
     if (source_exhausted_ && exhausted_at < 0) exhausted_at = robot_->sim().time();
     if (exhausted_at >= 0 && robot_->sim().time() - exhausted_at > settle_s) return;
   }

@@ -114,15 +114,22 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   std::vector<std::size_t> order(examples.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   for (int epoch = 0; epoch < o.epochs_a; ++epoch) {
+    // Shuffled, then grouped by image size (stable), so a batch holds one size and no image of
+    // a mixed-size dataset is left out.
     std::shuffle(order.begin(), order.end(), rng);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const auto& fa = examples[a].features;
+      const auto& fb = examples[b].features;
+      return std::make_pair(fa.size(1), fa.size(2)) < std::make_pair(fb.size(1), fb.size(2));
+    });
     double sum = 0;
     int batches = 0;
-    for (std::size_t i = 0; i < order.size(); i += 8) {
+    for (std::size_t i = 0; i < order.size();) {
       std::vector<torch::Tensor> x, y;
-      for (std::size_t j = i; j < std::min(order.size(), i + 8); ++j) {
-        if (!x.empty() && examples[order[j]].features.sizes() != x.front().sizes()) continue;
-        x.push_back(examples[order[j]].features);
-        y.push_back(examples[order[j]].target);
+      for (; i < order.size() && x.size() < 8; ++i) {
+        if (!x.empty() && examples[order[i]].features.sizes() != x.front().sizes()) break;
+        x.push_back(examples[order[i]].features);
+        y.push_back(examples[order[i]].target);
       }
       const torch::Tensor logits = proposal->forward(torch::stack(x));
       const torch::Tensor loss = torch::binary_cross_entropy_with_logits(
@@ -142,6 +149,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   torch::optim::Adam opt_b(verifier->parameters(), torch::optim::AdamOptions(1e-3));
   const torch::Tensor all_patches = torch::stack(patches);
   const torch::Tensor all_labels = torch::tensor(patch_labels);
+  patches = {};  // the stacked copy is all that is needed now
   const long n = all_patches.size(0);
   double loss_b = 0;
   for (int epoch = 0; epoch < o.epochs_b; ++epoch) {

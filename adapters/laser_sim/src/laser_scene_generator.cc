@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <memory>
 #include <cstring>
 #include <cmath>
 #include <numbers>
@@ -197,14 +198,15 @@ struct LaserSceneGenerator::Impl {
       << "' xyaxes='0 -1 0 0 0 1' fovy='42.5'/></worldbody></mujoco>";
     xml = x.str();
     // MuJoCo 2.2 reads models from files or a VFS: use a VFS with one file.
-    mjVFS vfs;
-    mj_defaultVFS(&vfs);
-    if (mj_makeEmptyFileVFS(&vfs, "scene.xml", static_cast<int>(xml.size())) != 0)
+    // (mjVFS is ~2 MB in MuJoCo 2.2: on the heap, not the stack.)
+    auto vfs = std::make_unique<mjVFS>();
+    mj_defaultVFS(vfs.get());
+    if (mj_makeEmptyFileVFS(vfs.get(), "scene.xml", static_cast<int>(xml.size())) != 0)
       throw std::runtime_error("laser scene: cannot allocate the MuJoCo VFS file");
-    std::memcpy(vfs.filedata[vfs.nfile - 1], xml.data(), xml.size());
+    std::memcpy(vfs->filedata[vfs->nfile - 1], xml.data(), xml.size());
     char error[1000] = "";
-    model = mj_loadXML("scene.xml", &vfs, error, sizeof(error));
-    mj_deleteVFS(&vfs);
+    model = mj_loadXML("scene.xml", vfs.get(), error, sizeof(error));
+    mj_deleteVFS(vfs.get());
     if (!model) throw std::runtime_error(std::string("laser scene: generated MJCF rejected: ") + error);
     data = mj_makeData(model);
     mj_forward(model, data);

@@ -1,5 +1,6 @@
 #include "marionette/perception/hsv_spot_detector.h"
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -12,6 +13,7 @@ HsvSpotDetector::HsvSpotDetector(const HsvSpotDetectorParams& params) : params_(
   if (params.min_area_px < 1 || params.max_area_px < params.min_area_px)
     throw std::invalid_argument("hsv detector: need 1 <= min_area_px <= max_area_px");
   if (!(params.threshold >= 0 && params.threshold <= 1)) throw std::invalid_argument("hsv detector: threshold in [0, 1]");
+  if (params.num_threads > 0) cv::setNumThreads(params.num_threads);
 }
 
 SpotDetection HsvSpotDetector::Detect(const RgbImageView& image) {

@@ -23,6 +23,7 @@ std::vector<LaserLabel> ReadLaserDataset(const std::filesystem::path& dir) {
   for (std::size_t i = 0; i < coco["images"].size(); ++i) {
     const auto& e = coco["images"][i];
     const std::string where = path.string() + ": images[" + std::to_string(i) + "]";
+    try {
     if (!e.contains("file_name") || !e["file_name"].is_string()) throw std::runtime_error(where + ".file_name: expected a string");
     LaserLabel l;
     l.file = e["file_name"].get<std::string>();
@@ -39,6 +40,9 @@ std::vector<LaserLabel> ReadLaserDataset(const std::filesystem::path& dir) {
     l.width = e.value("width", 0);
     l.height = e.value("height", 0);
     labels.push_back(l);
+    } catch (const nlohmann::json::exception& error) {  // a field of the wrong type
+      throw std::runtime_error(where + ": " + error.what());
+    }
   }
   return labels;
 }

@@ -53,6 +53,7 @@ void WholeBodyController::Reset(const RobotState& state) {
   qdot_previous_.setZero();
   Update(state);
   base_ref_ = base_measured_;
+  base_correction_.setZero();
 }
 
 void WholeBodyController::Update(const RobotState& state) {
@@ -156,15 +157,26 @@ IkResult WholeBodyController::Solve(RobotCommand* command) {
   if (params_.base_q[0] >= 0) {
     // Base position hold: the reference moves with the IK's base velocity, the odometry error
     // (bounded by max_base_lead, yaw wrapped) is corrected on top.
+    // Only an axis the IK keeps still is held: a moving axis follows its odometry, so the hold
+    // never pushes a base that an obstacle (or a distance constraint) stops harder than the IK
+    // asks. The correction is rate-limited by the axis' acceleration limit.
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k) {
       const int qi = params_.base_q[k];
-      double error = base_ref_[k] - base_measured_[k];
-      if (k == 2) error = std::remainder(error, 2.0 * M_PI);
-      error = std::clamp(error, -params_.max_base_lead, params_.max_base_lead);
-      base_ref_[k] = base_measured_[k] + error + qdot_[qi] * params_.dt;  // where it should be next cycle
-      v[k] = std::clamp(qdot_[qi] + params_.base_hold_gain * error, -params_.velocity_limit[qi],
-                        params_.velocity_limit[qi]);
+      double correction = 0.0;
+      if (std::abs(qdot_[qi]) > 1e-9) {
+        base_ref_[k] = base_measured_[k] + qdot_[qi] * params_.dt;
+      } else {
+        double error = base_ref_[k] - base_measured_[k];
+        if (k == 2) error = std::remainder(error, 2.0 * M_PI);
+        error = std::clamp(error, -params_.max_base_lead, params_.max_base_lead);
+        base_ref_[k] = base_measured_[k] + error;
+        correction = params_.base_hold_gain * error;
+      }
+      const double step = params_.acceleration_limit[qi] * params_.dt;
+      correction = std::clamp(correction, base_correction_[k] - step, base_correction_[k] + step);
+      base_correction_[k] = correction;
+      v[k] = std::clamp(qdot_[qi] + correction, -params_.velocity_limit[qi], params_.velocity_limit[qi]);
     }
     const double c = std::cos(base_yaw_), s = std::sin(base_yaw_);
     command->base_twist = Eigen::Vector3d(c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z());

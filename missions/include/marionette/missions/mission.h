@@ -23,7 +23,7 @@ struct MissionOptions {
   // TPO missions: who operates instead of the simulated person — an operator CSV recording
   // (FILE.csv), or a live UDP stream "udp:PORT" / "udp:ADDRESS:PORT" (operator_input/
   // udp_pose_source.h; the mission then runs in real time and ends once the stream has been
-  // silent for live_idle_timeout_s).
+  // silent for live_idle_timeout_s, or after 60 s when nothing arrives at all).
   std::string operator_input;
   double live_idle_timeout_s = 10.0;
   std::uint64_t seed = 1;

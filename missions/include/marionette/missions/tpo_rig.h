@@ -63,6 +63,9 @@ class TpoRig {
   void RunRecording(double max_time_s, double settle_s = 1.0, const std::function<void()>& each_cycle = {});
   // Cycles with hands at rest.
   void Idle(double seconds);
+  // Called once per control cycle after physics, in every phase, idle or recording (missions
+  // track their metrics and extra columns here).
+  void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
 
   // Mission-side summary fields added to the common ones (TPO metrics, phases).
   void AddTpoSummary(nlohmann::json* summary) const;
@@ -95,6 +98,7 @@ class TpoRig {
   bool source_exhausted_ = false;
   bool live_ = false;  // a live (UDP) operator: paced to the wall clock
   std::unique_ptr<RealTimePacer> pacer_;  // live only
+  std::function<void()> cycle_hook_;
   double last_input_time_ = -1.0;  // sim time of the last sample or event received
   double max_stale_stop_time_s_ = 0.0;
   std::array<double, kNumInputs> stale_start_{-1.0, -1.0};

@@ -17,6 +17,9 @@ struct HsvSpotDetectorParams {
   int min_area_px = 1;
   int max_area_px = 900;     // larger red blobs are objects, not a spot (at 1280x720)
   double threshold = 0.35;   // confidence to call it a detection
+  // OpenCV worker threads (process-wide setting, applied at construction; 0 = leave as is).
+  // 1 matches the one-core benchmark contract.
+  int num_threads = 1;
 };
 
 class HsvSpotDetector final : public SpotDetector {

@@ -10,10 +10,12 @@
 //   2. The caller adds tasks to ik() using data() (poses at q).
 //   3. Solve(): joint velocity bounds (position, velocity, acceleration limits), IK, integration
 //      q_ref += q̇ dt, and the command: joint references, base twist in the base frame.
-// The planar base is a velocity servo on the robot (wheels, odometry), so its position is held
-// here: a base reference integrates the IK's base velocity, stays within max_base_lead of the
-// odometry, and the twist adds base_hold_gain · (reference − odometry). Pushes on the robot
-// (squeezing a box, a rope pulling an arm) then do not make a still base creep.
+// The planar base is a velocity servo on the robot (wheels, odometry), so the position of each
+// base axis the IK keeps still is held here: its reference stays where it was (within
+// max_base_lead of the odometry) and the twist adds base_hold_gain · (reference − odometry),
+// rate-limited by the axis' acceleration limit. Pushes on the robot (squeezing a box, a rope
+// pulling an arm) then do not make a still base creep; a moving axis follows its odometry, so
+// the hold never pushes against whatever stops the base.
 // Joints not listed in `driven` (e.g. gripper, head when not used) are held (q̇ = 0).
 // Real-time: no allocation, no throw after construction.
 
@@ -102,6 +104,7 @@ class WholeBodyController {
   double base_yaw_ = 0.0;
   Eigen::Vector3d base_ref_ = Eigen::Vector3d::Zero();       // x, y, yaw: held base position
   Eigen::Vector3d base_measured_ = Eigen::Vector3d::Zero();  // odometry of this cycle
+  Eigen::Vector3d base_correction_ = Eigen::Vector3d::Zero();  // last hold correction, m/s, rad/s
 };
 
 }  // namespace marionette
