@@ -33,23 +33,15 @@ int RunTpoCommand(const std::vector<std::string>& argv) {
     return args.help ? 0 : 2;
   }
   const std::string to = args.Get("--to", "127.0.0.1:5005");
-  const std::size_t colon = to.rfind(':');
-  long port = -1;
-  if (colon != std::string::npos) {
-    try {
-      std::size_t used = 0;
-      port = std::stol(to.substr(colon + 1), &used);
-      if (used != to.size() - colon - 1) port = -1;
-    } catch (const std::exception&) {
-      port = -1;
-    }
-  }
-  if (port < 1 || port > 65535) throw std::invalid_argument("--to " + to + ": expected ADDRESS:PORT with PORT 1..65535");
+  std::string address;
+  int port = 0;
+  if (!ParseAddressPort(to, &address, &port) || address.empty())
+    throw std::invalid_argument("--to " + to + ": expected ADDRESS:PORT with PORT 1..65535");
   const double speed = args.GetDouble("--speed", 1.0);
   if (!(speed > 0) || speed > 1000) throw std::invalid_argument("--speed must be in (0, 1000]");
 
   CsvPoseSource csv(args.positional[1]);
-  UdpPoseSender sender(to.substr(0, colon), static_cast<int>(port));
+  UdpPoseSender sender(address, port);
   std::vector<WristPoseSample> samples;
   std::vector<OperatorEvent> events;
   long sent_samples = 0, sent_events = 0, send_failures = 0;

@@ -34,20 +34,10 @@ std::vector<std::string> TpoColumns(const SimulatedRobot& robot, const std::vect
 // "udp:PORT" or "udp:ADDRESS:PORT" -> the UDP source's parameters; false for anything else.
 bool ParseUdpInput(const std::string& spec, UdpPoseSourceParams* params) {
   if (spec.rfind("udp:", 0) != 0) return false;
-  const std::string rest = spec.substr(4);
-  const std::size_t colon = rest.rfind(':');
-  const std::string port = colon == std::string::npos ? rest : rest.substr(colon + 1);
-  if (colon != std::string::npos) params->bind_address = rest.substr(0, colon);
-  std::size_t used = 0;
-  int value = -1;
-  try {
-    value = std::stoi(port, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (port.empty() || used != port.size() || value < 1 || value > 65535)
+  std::string address;
+  if (!ParseAddressPort(std::string_view(spec).substr(4), &address, &params->port))
     throw std::invalid_argument("--operator " + spec + ": expected udp:PORT or udp:ADDRESS:PORT with PORT 1..65535");
-  params->port = value;
+  if (!address.empty()) params->bind_address = address;
   return true;
 }
 

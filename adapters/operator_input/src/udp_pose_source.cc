@@ -249,4 +249,16 @@ bool UdpPoseSender::SendRows(const std::vector<WristPoseSample>& samples,
   return ok;
 }
 
+bool ParseAddressPort(std::string_view text, std::string* address, int* port) {
+  const std::size_t colon = text.rfind(':');
+  const std::string digits(colon == std::string_view::npos ? text : text.substr(colon + 1));
+  if (digits.empty() || digits.size() > 5 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return false;
+  const int value = std::stoi(digits);
+  if (value < 1 || value > 65535) return false;
+  *port = value;
+  *address = colon == std::string_view::npos ? std::string() : std::string(text.substr(0, colon));
+  return true;
+}
+
 }  // namespace marionette

@@ -168,3 +168,27 @@ TEST(UdpPoseSource, BadConfigurationThrowsNamingTheEndpoint) {
 
 }  // namespace
 }  // namespace marionette
+
+namespace marionette {
+namespace {
+
+TEST(ParseAddressPort, SplitsAddressAndPortAndRejectsBadPorts) {
+  std::string address = "unchanged";
+  int port = -7;
+  EXPECT_TRUE(ParseAddressPort("0.0.0.0:5005", &address, &port));
+  EXPECT_EQ(address, "0.0.0.0");
+  EXPECT_EQ(port, 5005);
+  EXPECT_TRUE(ParseAddressPort("6000", &address, &port));
+  EXPECT_EQ(address, "");
+  EXPECT_EQ(port, 6000);
+  for (const char* bad : {"", "host:", "host:0", "host:65536", "host:12a", "-5", "host:+80"}) {
+    address = "unchanged";
+    port = -7;
+    EXPECT_FALSE(ParseAddressPort(bad, &address, &port)) << bad;
+    EXPECT_EQ(address, "unchanged") << bad;
+    EXPECT_EQ(port, -7) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace marionette

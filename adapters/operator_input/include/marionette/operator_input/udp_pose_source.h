@@ -110,6 +110,11 @@ class UdpPoseSource final : public PoseSource {
 // out of 1..65535; the Send functions return false when the datagram could not be sent
 // (last_error() says why) and throw std::invalid_argument for a sample or event that cannot
 // be written (see WriteOperatorCsv).
+// Splits "ADDRESS:PORT" or "PORT" (the text after "udp:" in `--operator udp:...`, or
+// `--to ADDRESS:PORT`). Returns false, leaving the outputs unchanged, unless PORT is an
+// integer 1..65535; `address` is empty when the text has none.
+bool ParseAddressPort(std::string_view text, std::string* address, int* port);
+
 class UdpPoseSender {
  public:
   UdpPoseSender(const std::string& address, int port);
