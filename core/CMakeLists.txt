@@ -22,6 +22,10 @@ add_library(marionette_core
   src/laser/spot_tracker.cc
   src/laser/spot_depth.cc
   src/laser/robot_body_filter.cc
+  src/laser/spot_appearance.cc
+  src/geometry/camera_intrinsics.cc
+  src/locomanip/action_request.cc
+  src/locomanip/capability_controller.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -36,6 +40,10 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
   # Laser spot 3D tracking: filter, gating, depth lookup, robot-body filter.
   marionette_add_test(NAME laser_core_test SOURCES test/laser/laser_core_test.cc LIBS marionette::core)
+  # Laser-guided locomanipulation: action requests, capability controller, tree leaves.
+  marionette_add_test(NAME locomanip_test
+                      SOURCES test/locomanip/action_request_test.cc test/locomanip/capability_controller_test.cc
+                      LIBS marionette::core)
   # Behavior-tree engine: values, blackboard, scripting, every node type and condition.
   marionette_add_test(NAME bt_test
                       SOURCES test/bt/bt_value_test.cc test/bt/bt_script_test.cc test/bt/bt_nodes_test.cc

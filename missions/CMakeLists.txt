@@ -30,6 +30,10 @@ if(MARIONETTE_BUILD_TESTS)
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc
                       LIBS marionette::missions marionette::operator_input LABELS integration)
+  # The perception chain with the shipped SpotNet weights: rendered laser lab -> NN -> depth -> 3D.
+  marionette_add_test(NAME laser_perception_test SOURCES test/laser_perception_test.cc
+                      LIBS marionette::laser_nn marionette::laser_sim marionette::render marionette::perception marionette::mujoco
+                      LABELS integration)
   marionette_add_test(NAME laser_dataset_test SOURCES test/laser_dataset_test.cc LIBS marionette::missions)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.

@@ -5,6 +5,7 @@ find_package(Torch REQUIRED)
 add_library(marionette_laser_nn
   src/spot_net.cc
   src/nn_spot_detector.cc
+  src/spot_net_patches.cc
   src/spot_net_training.cc
 )
 add_library(marionette::laser_nn ALIAS marionette_laser_nn)
@@ -14,5 +15,5 @@ target_link_libraries(marionette_laser_nn PUBLIC marionette::core PRIVATE marion
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME laser_nn_test SOURCES test/laser_nn_test.cc
-                      LIBS marionette::laser_nn marionette::perception marionette::laser_sim)
+                      LIBS marionette::laser_nn marionette::perception)
 endif()

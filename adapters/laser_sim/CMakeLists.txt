@@ -11,7 +11,7 @@ add_library(marionette_laser_sim
 add_library(marionette::laser_sim ALIAS marionette_laser_sim)
 marionette_target_defaults(marionette_laser_sim)
 target_include_directories(marionette_laser_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(marionette_laser_sim PUBLIC marionette::render PRIVATE mujoco::mujoco)
+target_link_libraries(marionette_laser_sim PUBLIC marionette::core marionette::render PRIVATE mujoco::mujoco)
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME laser_sim_test SOURCES test/laser_sim_test.cc

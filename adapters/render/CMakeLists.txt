@@ -6,7 +6,6 @@ if(NOT TARGET Eigen3::Eigen)
 endif()
 
 add_library(marionette_render
-  src/camera_intrinsics.cc
   src/egl_context.cc
   src/mujoco_camera.cc
   src/offscreen_renderer.cc
@@ -16,7 +15,7 @@ marionette_target_defaults(marionette_render)
 target_include_directories(marionette_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Public headers expose Eigen and only forward declarations of MuJoCo's structs.
 target_link_libraries(marionette_render
-  PUBLIC Eigen3::Eigen
+  PUBLIC marionette::core Eigen3::Eigen
   PRIVATE mujoco::mujoco OpenGL::EGL OpenGL::OpenGL)
 
 if(MARIONETTE_BUILD_TESTS)

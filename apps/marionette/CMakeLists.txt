@@ -27,7 +27,7 @@ install(TARGETS marionette RUNTIME DESTINATION bin)
 
 if(MARIONETTE_BUILD_TESTS)
   # Runs the real binary: the command-line contract (JSON shapes, exit codes, error lines).
-  marionette_add_test(NAME cli_test SOURCES test/cli_test.cc LIBS nlohmann_json::nlohmann_json)
+  marionette_add_test(NAME cli_test SOURCES test/cli_test.cc LIBS nlohmann_json::nlohmann_json marionette::perception)
   target_compile_definitions(cli_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
   add_dependencies(cli_test marionette)
   marionette_add_test(NAME bt_cli_test SOURCES test/bt_cli_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -13,7 +13,7 @@
 #include "commands.h"
 #include "data_dir.h"
 #include "marionette/laser_nn/nn_spot_detector.h"
-#include "marionette/laser_sim/laser_spot_drawing.h"
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/perception/hsv_spot_detector.h"
 #include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"

@@ -27,9 +27,10 @@ constexpr const char* kUsage = R"(usage:
       exposure, distances 0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds,
       with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
       DIR/annotations.json (COCO).
-  marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N] [--seed S] [--threads T]
-      trains SpotNet (the NN detector) on CPU; default FILE: DATA/models/spotnet.pt (the weights
-      the detector loads).
+  marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N | --epochs-a A --epochs-b B]
+                         [--seed S] [--threads T]
+      trains SpotNet (the NN detector) on CPU (defaults: 12 proposal and 12 verifier epochs, 2
+      threads); default FILE: DATA/models/spotnet.pt (the weights the detector loads).
   marionette laser eval --dataset DIR [--detector nn|hsv|all] [--weights FILE] [--max-images N]
       precision, recall, F1, false-positive rate on images without a spot, median/95 % pixel
       error, ms per frame; by distance and surface; detectors side by side (JSON).
@@ -55,9 +56,10 @@ int Train(const Args& args) {
     if (!item.empty()) o.datasets.push_back(item);
   o.out = WeightsPath(args);
   if (args.Has("--out")) o.out = args.Get("--out");
-  const long epochs = args.GetInt("--epochs", 12);
-  if (epochs < 1) throw std::invalid_argument("--epochs must be >= 1");
-  o.epochs_a = o.epochs_b = static_cast<int>(epochs);
+  if (args.Has("--epochs")) o.epochs_a = o.epochs_b = static_cast<int>(args.GetInt("--epochs", 1));
+  o.epochs_a = static_cast<int>(args.GetInt("--epochs-a", o.epochs_a));
+  o.epochs_b = static_cast<int>(args.GetInt("--epochs-b", o.epochs_b));
+  if (o.epochs_a < 1 || o.epochs_b < 1) throw std::invalid_argument("--epochs, --epochs-a, --epochs-b must be >= 1");
   const long seed = args.GetInt("--seed", 1);
   if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
   o.seed = static_cast<std::uint64_t>(seed);
@@ -102,7 +104,10 @@ int Eval(const Args& args) {
   for (auto& d : owned) detectors.push_back(d.get());
   LaserEvaluationOptions options;
   options.max_images = static_cast<int>(args.GetInt("--max-images", 0));
-  std::cout << EvaluateSpotDetectors(args.Get("--dataset"), detectors, options).dump(2) << "\n";
+  const nlohmann::json result = EvaluateSpotDetectors(args.Get("--dataset"), detectors, options);
+  for (const auto& s : result["skipped"]) std::cerr << "laser eval: skipped " << s["reason"].get<std::string>() << "\n";
+  if (result["images"].get<int>() == 0) throw std::runtime_error("laser eval: " + args.Get("--dataset") + ": no image could be evaluated");
+  std::cout << result.dump(2) << "\n";
   return 0;
 }
 
@@ -122,7 +127,14 @@ int Detect(const Args& args) {
       ++skipped;
       continue;
     }
-    const SpotDetection d = detector->Detect(image.view());
+    SpotDetection d;
+    try {
+      d = detector->Detect(image.view());
+    } catch (const std::invalid_argument& e) {  // e.g. smaller than the detector can look at
+      std::cerr << "laser detect: skipped " << path.string() << ": " << image.width << "x" << image.height << " pixels: " << e.what() << "\n";
+      ++skipped;
+      continue;
+    }
     out.push_back({{"image", path.filename().string()}, {"detected", d.detected}, {"u", d.u}, {"v", d.v},
                    {"confidence", d.confidence}});
   }
@@ -138,7 +150,7 @@ int Detect(const Args& args) {
 int RunLaserCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot",
                                  "--dataset", "--detector", "--max-images", "--images", "--weights", "--data",
-                                 "--epochs", "--threads"},
+                                 "--epochs", "--epochs-a", "--epochs-b", "--threads"},
                           {});
   if (args.help || args.positional.size() != 1) {
     std::cout << kUsage;

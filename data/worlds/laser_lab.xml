@@ -11,7 +11,8 @@
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="1024"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>
+    <!-- exposed as an auto-exposure camera would: the whiteboard well below full scale -->
+    <headlight ambient="0.27 0.27 0.27" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
   </visual>
   <asset>
     <texture name="floor_tex" type="2d" builtin="checker" rgb1="0.55 0.55 0.52" rgb2="0.45 0.45 0.43" width="256" height="256"/>
@@ -25,7 +26,7 @@
     <material name="led" rgba="1 0.1 0.05 1" emission="1"/>
   </asset>
   <worldbody>
-    <light pos="0.5 0 3" dir="0 0 -1" diffuse="0.6 0.6 0.6"/>
+    <light pos="0.5 0 3" dir="0 0 -1" diffuse="0.5 0.5 0.5"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="floor_mat"/>
     <body name="tripod" pos="0 0 1.2">
       <geom name="tripod_head" type="box" size="0.02 0.045 0.015" rgba="0.1 0.1 0.1 1"/>

@@ -1,13 +1,16 @@
 #include "marionette/missions/laser_dataset.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/laser_sim/laser_scene_generator.h"
 #include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
@@ -16,6 +19,31 @@ namespace marionette {
 namespace {
 
 constexpr int kSpotCategory = 1;
+// As the scene generator: a spot raising no channel by this many levels is not a visible spot.
+constexpr int kMinVisibleContrast = 40;
+
+// How much the spot at (u, v) stands out: the largest channel excess of the disc within
+// 2 sigma (at least 2 px) over the median of a ring just outside it, levels.
+int LocalContrast(const RgbImage& image, double u, double v, double sigma) {
+  const double r_in = std::max(2.0, 2.0 * sigma), r_out = r_in + 6.0;
+  int best = 0;
+  for (int c = 0; c < 3; ++c) {
+    int peak = 0;
+    std::vector<int> ring;
+    for (int y = static_cast<int>(v - r_out); y <= static_cast<int>(v + r_out) + 1; ++y)
+      for (int x = static_cast<int>(u - r_out); x <= static_cast<int>(u + r_out) + 1; ++x) {
+        if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+        const double r = std::hypot(x - u, y - v);
+        const int value = image.rgb[(static_cast<std::size_t>(y) * image.width + x) * 3 + c];
+        if (r <= r_in) peak = std::max(peak, value);
+        else if (r > r_in + 2.0 && r <= r_out) ring.push_back(value);
+      }
+    if (ring.empty()) continue;
+    std::nth_element(ring.begin(), ring.begin() + ring.size() / 2, ring.end());
+    best = std::max(best, peak - ring[ring.size() / 2]);
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -47,16 +75,25 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       source = "procedural";
       image = ProceduralBackground(o.width, o.height, &rng);
       if (U(0, 1) >= o.no_spot_fraction) {
-        has_spot = true;
-        u = U(2, o.width - 3);
-        v = U(2, o.height - 3);
-        sigma = std::max(0.6, U(0.6, 3.0) * scale);
-        SpotAppearance appearance;
-        appearance.halo_scale = U(1.8, 3.2);
-        appearance.halo_fraction = U(0.1, 0.35);
-        CompositeSpot(image.rgb.data(), image.width, image.height, Eigen::Vector2d(u, v), sigma,
-                      std::exp(U(std::log(0.4), std::log(6.0))), appearance);
-        surface = "procedural";
+        // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleContrast) means the
+        // person tries again, up to a few times, else the image has no spot.
+        for (int attempt = 0; attempt < 4 && !has_spot; ++attempt) {
+          RgbImage drawn = image;
+          const double su = U(2, o.width - 3), sv = U(2, o.height - 3);
+          const double ssigma = std::max(0.6, std::exp(U(std::log(0.6), std::log(7.0))) * scale);
+          SpotAppearance appearance;
+          appearance.halo_scale = U(1.8, 3.2);
+          appearance.halo_fraction = U(0.1, 0.35);
+          appearance.halo_green = U(0.0, 0.2);
+          appearance.whitening = U(0.3, 1.0);
+          const int contrast = CompositeSpot(drawn.rgb.data(), drawn.width, drawn.height, Eigen::Vector2d(su, sv), ssigma,
+                                             std::exp(U(std::log(0.4), std::log(6.0))), appearance);
+          if (contrast < kMinVisibleContrast) continue;
+          image = std::move(drawn);
+          has_spot = true;
+          u = su, v = sv, sigma = ssigma;
+          surface = "procedural";
+        }
       }
     } else {
       source = "rendered";
@@ -72,10 +109,17 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       surface = s.surface;
     }
     // What a real camera adds.
-    if (U(0, 1) < 0.3) MotionBlur(&image, U(2.0, 7.0) * std::max(0.5, scale), U(0, M_PI));
+    if (U(0, 1) < 0.3) {
+      // Motion blur smears a small spot: kept only where the spot stays visible.
+      RgbImage blurred = image;
+      MotionBlur(&blurred, U(2.0, 7.0) * std::max(0.5, scale), U(0, M_PI));
+      if (!has_spot || LocalContrast(blurred, u, v, sigma) >= kMinVisibleContrast) image = std::move(blurred);
+    }
     AddSensorNoise(&image, U(0.5, 5.0), U(0.0, 0.5), &rng);
     char name[32];
-    std::snprintf(name, sizeof(name), "%06d.jpg", i);
+    // Mostly JPEG (compressed camera streams), a fifth lossless PNG (raw frames).
+    const bool png = U(0, 1) < 0.2;
+    std::snprintf(name, sizeof(name), png ? "%06d.png" : "%06d.jpg", i);
     WriteRgbImage(o.out_dir / "images" / name, image, static_cast<int>(U(55, 96)));
 
     nlohmann::json entry = {{"id", i},

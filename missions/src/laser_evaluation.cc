@@ -53,8 +53,26 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
     double seconds = 0;
   };
   std::vector<PerDetector> results(detectors.size());
+  nlohmann::json skipped = nlohmann::json::array();
+  int evaluated = 0;
   for (const LaserLabel& label : labels) {
-    const RgbImage image = ReadRgbImage(dir / label.file);
+    // An unreadable image, or one whose size is not the labelled one (its labels would not
+    // apply), is skipped and listed with the reason.
+    RgbImage image;
+    try {
+      image = ReadRgbImage(dir / label.file);
+    } catch (const std::exception& e) {
+      skipped.push_back({{"image", label.file}, {"reason", e.what()}});
+      continue;
+    }
+    if (label.width > 0 && label.height > 0 && (image.width != label.width || image.height != label.height)) {
+      skipped.push_back({{"image", label.file},
+                         {"reason", (dir / label.file).string() + ": " + std::to_string(image.width) + "x" +
+                                        std::to_string(image.height) + " pixels, annotations.json says " +
+                                        std::to_string(label.width) + "x" + std::to_string(label.height)}});
+      continue;
+    }
+    ++evaluated;
     const double radius = options.match_radius_px * image.width / 1280.0;
     for (std::size_t k = 0; k < detectors.size(); ++k) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -81,12 +99,13 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
       count(results[k].by_surface[label.has_spot ? label.surface : "no_spot"]);
     }
   }
-  nlohmann::json out = {{"dataset", dir.string()}, {"images", labels.size()}, {"match_radius_px_at_1280", options.match_radius_px}};
+  nlohmann::json out = {{"dataset", dir.string()},     {"images", evaluated},
+                         {"skipped", skipped},          {"match_radius_px_at_1280", options.match_radius_px}};
   nlohmann::json per = nlohmann::json::object();
   for (std::size_t k = 0; k < detectors.size(); ++k) {
     nlohmann::json j = results[k].all.Json();
     j["threshold"] = detectors[k]->threshold();
-    j["ms_per_frame"] = labels.empty() ? 0.0 : 1000.0 * results[k].seconds / labels.size();
+    j["ms_per_frame"] = evaluated == 0 ? 0.0 : 1000.0 * results[k].seconds / evaluated;
     for (auto& [band, t] : results[k].by_distance) j["by_distance"][band] = t.Json();
     for (auto& [surface, t] : results[k].by_surface) j["by_surface"][surface] = t.Json();
     per[detectors[k]->name()] = j;

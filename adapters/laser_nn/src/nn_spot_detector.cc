@@ -46,7 +46,7 @@ NnSpotDetector::NnSpotDetector(const std::filesystem::path& weights, const NnSpo
 NnSpotDetector::~NnSpotDetector() = default;
 
 SpotDetection NnSpotDetector::Detect(const RgbImageView& image) {
-  if (!image.rgb || image.width < kCell || image.height < kCell) throw std::invalid_argument("nn detector: empty or tiny image");
+  if (!image.rgb || image.width < kCell || image.height < kCell) throw std::invalid_argument("nn detector: empty image or smaller than 8x8 pixels");
   torch::NoGradGuard no_grad;
   SpotDetection d = Run(impl_->proposal, impl_->verifier, image, params_.top_k);
   d.detected = d.confidence >= threshold_;

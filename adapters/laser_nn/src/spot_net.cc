@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace marionette::spotnet {
 
@@ -22,10 +23,10 @@ torch::Tensor ProposalNetImpl::forward(torch::Tensor x) {
 }
 
 VerifierNetImpl::VerifierNetImpl() {
-  c1 = register_module("c1", nn::Conv2d(nn::Conv2dOptions(4, 16, 3).padding(1)));
-  c2 = register_module("c2", nn::Conv2d(nn::Conv2dOptions(16, 32, 3).padding(1)));
-  c3 = register_module("c3", nn::Conv2d(nn::Conv2dOptions(32, 32, 3).padding(1)));
-  f1 = register_module("f1", nn::Linear(32 * 4 * 4, 64));
+  c1 = register_module("c1", nn::Conv2d(nn::Conv2dOptions(8, 24, 3).padding(1)));
+  c2 = register_module("c2", nn::Conv2d(nn::Conv2dOptions(24, 48, 3).padding(1)));
+  c3 = register_module("c3", nn::Conv2d(nn::Conv2dOptions(48, 64, 3).padding(1)));
+  f1 = register_module("f1", nn::Linear(64 * 4 * 4, 64));
   f2 = register_module("f2", nn::Linear(64, 1));
 }
 
@@ -79,53 +80,135 @@ void CellCentre(const RgbImageView& img, int cx, int cy, int* bu, int* bv) {
     }
 }
 
-torch::Tensor Patch(const RgbImageView& img, int cu, int cv) {
-  torch::Tensor t = torch::zeros({4, kPatch, kPatch});
-  auto a = t.accessor<float, 3>();
-  for (int y = 0; y < kPatch; ++y) {
-    const int v = cv - kPatch / 2 + y;
+RawPatch CutPatch(const RgbImageView& img, int cu, int cv) {
+  RawPatch out{};
+  constexpr int kHalf = kRawPatch / 2;
+  for (int y = 0; y < kRawPatch; ++y) {
+    const int v = cv - kHalf + y;
     if (v < 0 || v >= img.height) continue;
-    for (int x = 0; x < kPatch; ++x) {
-      const int u = cu - kPatch / 2 + x;
-      if (u < 0 || u >= img.width) continue;
-      const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + u) * 3;
-      for (int c = 0; c < 3; ++c) a[c][y][x] = p[c] / 255.f;
-      a[3][y][x] = SpotLikeness(p) / 255.f;
+    const int x0 = std::max(0, kHalf - cu), x1 = std::min(kRawPatch, img.width - cu + kHalf);
+    if (x1 <= x0) continue;
+    std::memcpy(out.data() + (y * kRawPatch + x0) * 3, img.rgb + (static_cast<long>(v) * img.width + cu - kHalf + x0) * 3,
+                static_cast<std::size_t>(x1 - x0) * 3);
+  }
+  return out;
+}
+
+namespace {
+
+torch::Tensor WithLikeness(const torch::Tensor& x) {  // [N, 3, h, w] 0..255 -> [N, 4, h, w]
+  const torch::Tensor r = x.select(1, 0), g = x.select(1, 1), b = x.select(1, 2);
+  const torch::Tensor red = torch::relu(r - 0.5 * (g + b));
+  const torch::Tensor white = torch::min(r, torch::min(g, b)) * (r > 200.0).to(torch::kFloat32);
+  return torch::cat({x, (red + 0.5 * white).unsqueeze(1)}, 1);
+}
+
+}  // namespace
+
+torch::Tensor PatchInput(const torch::Tensor& raw_u8) {
+  const torch::Tensor x = raw_u8.permute({0, 3, 1, 2}).to(torch::kFloat32);  // [N, 3, 64, 64], 0..255
+  constexpr int kLo = (kRawPatch - kPatch) / 2;
+  const torch::Tensor fine = x.slice(2, kLo, kLo + kPatch).slice(3, kLo, kLo + kPatch);
+  const torch::Tensor coarse = torch::avg_pool2d(x, 2);
+  return torch::cat({WithLikeness(fine), WithLikeness(coarse)}, 1) / 255.0;
+}
+
+torch::Tensor PatchInput(const std::vector<RawPatch>& patches) {
+  torch::Tensor raw = torch::empty({static_cast<long>(patches.size()), kRawPatch, kRawPatch, 3}, torch::kUInt8);
+  for (std::size_t i = 0; i < patches.size(); ++i)
+    std::memcpy(raw.data_ptr<std::uint8_t>() + i * patches[i].size(), patches[i].data(), patches[i].size());
+  return PatchInput(raw);
+}
+
+namespace {
+
+// One pass of Centroid() with the window centred at (wu, wv), flood-filled from (u0, v0).
+bool SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, double* cu, double* cv) {
+  constexpr int kHalf = 32;
+  constexpr int kSide = 2 * kHalf + 1;
+  const int ua = std::max(0, wu - kHalf), ub = std::min(img.width - 1, wu + kHalf);
+  const int va = std::max(0, wv - kHalf), vb = std::min(img.height - 1, wv + kHalf);
+  if (u0 < ua || u0 > ub || v0 < va || v0 > vb) return false;
+  auto like = [&](int u, int v) { return SpotLikeness(img.rgb + (static_cast<long>(v) * img.width + u) * 3); };
+  std::vector<float> border;
+  for (int u = ua; u <= ub; ++u) border.push_back(like(u, va)), border.push_back(like(u, vb));
+  for (int v = va + 1; v < vb; ++v) border.push_back(like(ua, v)), border.push_back(like(ub, v));
+  std::nth_element(border.begin(), border.begin() + border.size() / 2, border.end());
+  const float background = border[border.size() / 2];
+  const float peak = like(u0, v0);
+  if (!(peak > background)) return false;
+  const float half = background + 0.5f * (peak - background);
+  std::vector<char> seen(kSide * kSide, 0);
+  auto mark = [&](int u, int v) -> char& { return seen[(v - wv + kHalf) * kSide + (u - wu + kHalf)]; };
+  std::vector<std::pair<int, int>> stack{{u0, v0}};
+  mark(u0, v0) = 1;
+  double sw = 0, su = 0, sv = 0;
+  while (!stack.empty()) {
+    const auto [u, v] = stack.back();
+    stack.pop_back();
+    const double w = like(u, v) - half;
+    sw += w, su += w * u, sv += w * v;
+    const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      const int nu = u + du[k], nv = v + dv[k];
+      if (nu < ua || nu > ub || nv < va || nv > vb) continue;
+      char& s = mark(nu, nv);
+      if (s || like(nu, nv) < half) continue;
+      s = 1;
+      stack.emplace_back(nu, nv);
     }
   }
-  return t;
+  if (!(sw > 0)) return false;
+  *cu = su / sw;
+  *cv = sv / sw;
+  return true;
 }
+
+}  // namespace
 
 void Centroid(const RgbImageView& img, int u0, int v0, double* cu, double* cv) {
-  float lo = 1e9f;
-  for (int v = std::max(0, v0 - 3); v <= std::min(img.height - 1, v0 + 3); ++v)
-    for (int u = std::max(0, u0 - 3); u <= std::min(img.width - 1, u0 + 3); ++u)
-      lo = std::min(lo, SpotLikeness(img.rgb + (static_cast<long>(v) * img.width + u) * 3));
-  double sw = 0, su = 0, sv = 0;
-  for (int v = std::max(0, v0 - 3); v <= std::min(img.height - 1, v0 + 3); ++v)
-    for (int u = std::max(0, u0 - 3); u <= std::min(img.width - 1, u0 + 3); ++u) {
-      const double w = SpotLikeness(img.rgb + (static_cast<long>(v) * img.width + u) * 3) - lo;
-      sw += w, su += w * u, sv += w * v;
-    }
-  *cu = sw > 0 ? su / sw : u0;
-  *cv = sw > 0 ? sv / sw : v0;
+  // The spot's pixels: those connected to (u0, v0) whose spot-likeness is above half-way from
+  // the window's background (median of its border) to (u0, v0)'s; the centroid of their excess.
+  // (u0, v0) may be on the red ring of a large clipped spot: a second pass with the window
+  // centred on the first centroid takes the whole spot.
+  *cu = u0;
+  *cv = v0;
+  double u1, v1;
+  if (!SpotCentroid(img, u0, v0, u0, v0, &u1, &v1)) return;
+  *cu = u1;
+  *cv = v1;
+  SpotCentroid(img, u0, v0, static_cast<int>(std::lround(u1)), static_cast<int>(std::lround(v1)), cu, cv);
 }
 
-SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k) {
-  const torch::Tensor heat = torch::sigmoid(proposal->forward(CellFeatures(image).unsqueeze(0))).flatten();
+std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k) {
+  const torch::Tensor heat = proposal->forward(CellFeatures(image).unsqueeze(0)).flatten();
   const int gw = (image.width + kCell - 1) / kCell;
-  const int k = std::min<int>(top_k, static_cast<int>(heat.numel()));
-  const torch::Tensor idx = std::get<1>(heat.topk(k));
-  std::vector<torch::Tensor> patches;
+  // The best cells, no two adjacent (a bright object lights several neighbouring cells; one
+  // proposal for it leaves room for the others).
+  const int pool = std::min<int>(8 * top_k, static_cast<int>(heat.numel()));
+  const torch::Tensor idx = std::get<1>(heat.topk(pool)).contiguous();
+  std::vector<long> picked;
+  for (int i = 0; i < pool && static_cast<int>(picked.size()) < top_k; ++i) {
+    const long cell = idx.data_ptr<long>()[i];
+    bool adjacent = false;
+    for (long p : picked) adjacent |= std::abs(p % gw - cell % gw) <= 1 && std::abs(p / gw - cell / gw) <= 1;
+    if (!adjacent) picked.push_back(cell);
+  }
   std::vector<std::pair<int, int>> centres;
-  for (int i = 0; i < k; ++i) {
-    const long cell = idx[i].item<long>();
+  for (long cell : picked) {
     int u, v;
     CellCentre(image, static_cast<int>(cell % gw), static_cast<int>(cell / gw), &u, &v);
     centres.emplace_back(u, v);
-    patches.push_back(Patch(image, u, v));
   }
-  const torch::Tensor p = torch::sigmoid(verifier->forward(torch::stack(patches)));
+  return centres;
+}
+
+SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k) {
+  const std::vector<std::pair<int, int>> centres = Proposals(proposal, image, top_k);
+  std::vector<RawPatch> patches;
+  patches.reserve(centres.size());
+  for (const auto& [u, v] : centres) patches.push_back(CutPatch(image, u, v));
+  const torch::Tensor p = torch::sigmoid(verifier->forward(PatchInput(patches)));
   const int best = static_cast<int>(p.argmax().item<long>());
   SpotDetection d;
   d.confidence = p[best].item<float>();

@@ -4,6 +4,8 @@
 
 #include <torch/torch.h>
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "marionette/core/laser/spot_detector.h"
@@ -11,7 +13,8 @@
 namespace marionette::spotnet {
 
 constexpr int kCell = 8;     // stage-A cell size, pixels
-constexpr int kPatch = 32;   // stage-B patch size, pixels
+constexpr int kPatch = 32;   // stage-B input size, pixels
+constexpr int kRawPatch = 64;  // stage-B cut: the full-resolution centre and a half-resolution context
 constexpr int kFeatures = 8;
 
 struct ProposalNetImpl : torch::nn::Module {
@@ -23,7 +26,7 @@ TORCH_MODULE(ProposalNet);
 
 struct VerifierNetImpl : torch::nn::Module {
   VerifierNetImpl();
-  torch::Tensor forward(torch::Tensor x);  // [N, 4, 32, 32] -> logits [N]
+  torch::Tensor forward(torch::Tensor x);  // [N, 8, 32, 32] -> logits [N]
   torch::nn::Conv2d c1{nullptr}, c2{nullptr}, c3{nullptr};
   torch::nn::Linear f1{nullptr}, f2{nullptr};
 };
@@ -41,10 +44,25 @@ inline float SpotLikeness(const std::uint8_t* p) {
 torch::Tensor CellFeatures(const RgbImageView& image);
 // The most spot-like pixel in cell (cx, cy).
 void CellCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
-// Stage-B input for a patch centred at (u, v): [4, 32, 32] (RGB and spot-likeness, / 255).
-torch::Tensor Patch(const RgbImageView& image, int u, int v);
-// Sub-pixel centre: weighted centroid of spot-likeness above the window's minimum, 7x7.
+
+// A 64x64 RGB patch of the image centred at (u, v) (pixel (32, 32) of the patch), black outside
+// the image. Stage B's raw input; kept as bytes so training can paste spots onto it.
+using RawPatch = std::array<std::uint8_t, kRawPatch * kRawPatch * 3>;
+RawPatch CutPatch(const RgbImageView& image, int u, int v);
+// Stage-B input from raw patches: [N, 8, 32, 32]: the centre 32x32 at full resolution and the
+// whole 64x64 at half resolution (context, and room for a near spot's large halo), each as RGB
+// and spot-likeness, / 255.
+torch::Tensor PatchInput(const std::vector<RawPatch>& patches);
+torch::Tensor PatchInput(const torch::Tensor& raw_u8);  // [N, 64, 64, 3] uint8
+
+// Sub-pixel centre: the excess-weighted centroid of the pixels connected to (u, v) whose
+// spot-likeness is above half-way from the local background to (u, v)'s, within 32 px (a clipped
+// core with its red ring is taken whole).
 void Centroid(const RgbImageView& image, int u, int v, double* cu, double* cv);
+
+// The best `top_k` stage-A cells, each as its most spot-like pixel (u, v), best first.
+std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k);
+
 // The whole detector: proposals, the best `top_k` cells verified, centroid of the best. Sets
 // u, v, confidence (not `detected`). Call under torch::NoGradGuard with the nets in eval().
 SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k);

@@ -1,4 +1,10 @@
 // Training SpotNet from laser datasets (nn_spot_detector.h).
+//   1. stage A (proposal) on the cell features of every training image;
+//   2. stage-B patches, mined with the trained stage A where the detector will look: the best
+//      proposals of every training image (positives at the spot, hard negatives elsewhere),
+//      plus matched spot/no-spot pairs and pasted distractors (spot_net_patches.h);
+//   3. stage B (verifier) on the patches, with the 8 flips/rotations;
+//   4. the threshold, calibrated on the held-out seventh of the images.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +15,7 @@
 #include "marionette/perception/image_io.h"
 #include "marionette/perception/laser_labels.h"
 #include "spot_net.h"
+#include "spot_net_patches.h"
 
 namespace marionette {
 
@@ -16,190 +23,275 @@ using namespace spotnet;
 
 namespace {
 
-struct Example {
-  torch::Tensor features;  // [8, gh, gw]
-  torch::Tensor target;    // [1, gh, gw]
+struct LabelledImage {
+  std::filesystem::path file;
+  LaserLabel label;
 };
+
+struct CellExample {
+  torch::Tensor features;  // [8, gh, gw] uint8 (features x 255: a fifth of the memory)
+  std::vector<std::pair<int, int>> positives;  // cells (cx, cy) with a spot
+};
+
+constexpr int kMineProposals = 16;  // stage-A proposals per training image mined for stage B
+constexpr int kHardNegatives = 10;  // of them, at most this many negatives per image
+constexpr double kPositiveRadiusPx = 4.0;
+constexpr int kCropCellsX = 40, kCropCellsY = 24;  // stage-A training crops (320x192 px)
+
+// Stage-A example of one training image: its own spot, if any, and (most images) a few more
+// pasted in.
+CellExample MakeCellExample(RgbImage image, const LaserLabel& label, std::mt19937_64& rng) {
+  std::vector<std::pair<double, double>> spots;
+  if (label.has_spot) spots.emplace_back(label.u, label.v);
+  if (std::uniform_real_distribution<double>(0, 1)(rng) < 0.6)
+    for (const auto& p : PasteSpots(&image, label.has_spot ? label.u : -1e9, label.has_spot ? label.v : -1e9, 60.0, &rng))
+      spots.push_back(p);
+  CellExample e;
+  e.features = (CellFeatures(image.view()) * 255.0).round().to(torch::kUInt8);
+  const int gh = static_cast<int>(e.features.size(1)), gw = static_cast<int>(e.features.size(2));
+  for (const auto& [u, v] : spots)
+    e.positives.emplace_back(std::clamp(static_cast<int>(std::lround(u)) / kCell, 0, gw - 1),
+                             std::clamp(static_cast<int>(std::lround(v)) / kCell, 0, gh - 1));
+  return e;
+}
+
+// Per-cell binary cross-entropy on crops: around each spot (at a random place in the crop) and
+// one at random per image and epoch. The spot's cell is the target; its 8 neighbours are left
+// out of the loss (a proposal next to the spot is not wrong, see Proposals()).
+double TrainProposal(ProposalNet& proposal, const std::vector<CellExample>& examples, int epochs, std::mt19937_64& rng,
+                     const std::function<void(const std::string&)>& say) {
+  torch::optim::Adam opt(proposal->parameters(), torch::optim::AdamOptions(2e-3));
+  const torch::Tensor pos_weight = torch::full({1}, 20.0);
+  struct Crop {
+    std::size_t example;
+    int x0, y0, w, h;
+  };
+  double loss_mean = 0;
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    if (epoch == (2 * epochs) / 3)
+      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(5e-4);
+    std::vector<Crop> crops;
+    for (std::size_t i = 0; i < examples.size(); ++i) {
+      const int gh = static_cast<int>(examples[i].features.size(1)), gw = static_cast<int>(examples[i].features.size(2));
+      const int w = std::min(gw, kCropCellsX), h = std::min(gh, kCropCellsY);
+      auto at = [&](int lo, int hi) { return hi > lo ? lo + static_cast<int>(rng() % (hi - lo + 1)) : lo; };
+      for (const auto& [cx, cy] : examples[i].positives)
+        crops.push_back({i, at(std::max(0, cx - w + 1), std::min(gw - w, cx)), at(std::max(0, cy - h + 1), std::min(gh - h, cy)), w, h});
+      crops.push_back({i, at(0, gw - w), at(0, gh - h), w, h});
+    }
+    // Shuffled, then grouped by crop size (stable): a batch holds one size.
+    std::shuffle(crops.begin(), crops.end(), rng);
+    std::stable_sort(crops.begin(), crops.end(),
+                     [](const Crop& a, const Crop& b) { return std::make_pair(a.w, a.h) < std::make_pair(b.w, b.h); });
+    double sum = 0;
+    int batches = 0;
+    for (std::size_t i = 0; i < crops.size();) {
+      std::vector<torch::Tensor> x, y, m;
+      for (; i < crops.size() && x.size() < 16; ++i) {
+        const Crop& c = crops[i];
+        if (!x.empty() && (c.w != x.front().size(2) || c.h != x.front().size(1))) break;
+        const CellExample& e = examples[c.example];
+        x.push_back(e.features.slice(1, c.y0, c.y0 + c.h).slice(2, c.x0, c.x0 + c.w));
+        torch::Tensor target = torch::zeros({1, c.h, c.w}), mask = torch::ones({1, c.h, c.w});
+        auto t = target.accessor<float, 3>();
+        auto k = mask.accessor<float, 3>();
+        for (const auto& [cx, cy] : e.positives)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int px = cx + dx - c.x0, py = cy + dy - c.y0;
+              if (px < 0 || py < 0 || px >= c.w || py >= c.h) continue;
+              if (dx == 0 && dy == 0) t[0][py][px] = 1.0f;
+              else k[0][py][px] = 0.0f;
+            }
+        for (const auto& [cx, cy] : e.positives)  // a spot's own cell always counts
+          if (cx >= c.x0 && cy >= c.y0 && cx < c.x0 + c.w && cy < c.y0 + c.h) k[0][cy - c.y0][cx - c.x0] = 1.0f;
+        y.push_back(target);
+        m.push_back(mask);
+      }
+      const torch::Tensor input = torch::stack(x).to(torch::kFloat32) / 255.0;
+      const torch::Tensor mask = torch::stack(m);
+      const torch::Tensor loss =
+          (torch::binary_cross_entropy_with_logits(proposal->forward(input), torch::stack(y), {}, pos_weight, at::Reduction::None) *
+           mask).sum() / mask.sum();
+      opt.zero_grad();
+      loss.backward();
+      opt.step();
+      sum += loss.item<double>();
+      ++batches;
+    }
+    loss_mean = sum / std::max(1, batches);
+    say("stage A epoch " + std::to_string(epoch + 1) + "/" + std::to_string(epochs) + " loss " + std::to_string(loss_mean));
+  }
+  return loss_mean;
+}
+
+// Patches of one training image, cut where the trained stage A looks, and synthetic ones on
+// its backgrounds.
+void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLabel& label, std::mt19937_64& rng,
+                 PatchSet* out) {
+  std::vector<std::pair<int, int>> centres;
+  {
+    torch::NoGradGuard no_grad;
+    centres = Proposals(proposal, view, kMineProposals);
+  }
+  std::vector<RawPatch> negatives;
+  bool positive = false;
+  for (const auto& [u, v] : centres) {
+    const double d = label.has_spot ? std::hypot(u - label.u, v - label.v) : 1e9;
+    if (d <= kPositiveRadiusPx) {
+      out->Add(CutPatch(view, u, v), 1.0f);
+      positive = true;
+    } else if (d > 3.0 * kPositiveRadiusPx && static_cast<int>(negatives.size()) < kHardNegatives) {
+      negatives.push_back(CutPatch(view, u, v));
+      out->Add(negatives.back(), 0.0f);
+    }
+  }
+  // The spot itself, even where stage A did not rank it (so stage B learns it anyway).
+  if (label.has_spot && !positive) {
+    int u, v;
+    CellCentre(view, std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell),
+               std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, (view.height - 1) / kCell), &u, &v);
+    if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx) out->Add(CutPatch(view, u, v), 1.0f);
+  }
+  // Backgrounds for synthetic patches: random places away from the spot, and hard negatives.
+  std::vector<RawPatch> backgrounds;
+  for (int i = 0; i < 6 && backgrounds.size() < 2; ++i) {
+    const int u = static_cast<int>(rng() % view.width), v = static_cast<int>(rng() % view.height);
+    if (label.has_spot && std::hypot(u - label.u, v - label.v) < 24) continue;
+    backgrounds.push_back(CutPatch(view, u, v));
+  }
+  for (std::size_t i = 0; i < negatives.size() && i < 2; ++i) backgrounds.push_back(negatives[i]);
+  for (const RawPatch& b : backgrounds) AddMatchedPair(b, &rng, out);
+  if (!backgrounds.empty()) AddDistractor(backgrounds[rng() % backgrounds.size()], &rng, out);
+  // White on white: two pairs and an LED on plain bright surfaces (no glints there: a matte
+  // board has none, and a clipped white core with a faint pink ring would be one).
+  for (int i = 0; i < 2; ++i) AddMatchedPair(BrightSurface(&rng), &rng, out);
+  AddDistractor(BrightSurface(&rng), &rng, out, /*glints=*/false);
+}
+
+double TrainVerifier(VerifierNet& verifier, const PatchSet& set, int epochs, std::mt19937_64& rng,
+                     const std::function<void(const std::string&)>& say) {
+  const long n = static_cast<long>(set.patches.size());
+  torch::Tensor raw = torch::empty({n, kRawPatch, kRawPatch, 3}, torch::kUInt8);
+  for (long i = 0; i < n; ++i)
+    std::memcpy(raw.data_ptr<std::uint8_t>() + i * static_cast<long>(sizeof(RawPatch)), set.patches[i].data(), sizeof(RawPatch));
+  const torch::Tensor labels = torch::tensor(set.labels);
+  torch::optim::Adam opt(verifier->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(1e-5));
+  double loss_mean = 0;
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    if (epoch == (2 * epochs) / 3)
+      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(3e-4);
+    const torch::Tensor perm = torch::randperm(n);
+    double sum = 0;
+    int batches = 0;
+    for (long i = 0; i < n; i += 128) {
+      const torch::Tensor idx = perm.slice(0, i, std::min(n, i + 128));
+      torch::Tensor x = PatchInput(raw.index_select(0, idx));
+      // A spot has no orientation: the 8 flips and rotations (centre pixel 16 stays near 16).
+      if (rng() % 2) x = x.flip({3});
+      if (rng() % 2) x = x.flip({2});
+      if (rng() % 2) x = x.transpose(2, 3);
+      const torch::Tensor loss = torch::binary_cross_entropy_with_logits(verifier->forward(x.contiguous()), labels.index_select(0, idx));
+      opt.zero_grad();
+      loss.backward();
+      opt.step();
+      sum += loss.item<double>();
+      ++batches;
+    }
+    loss_mean = sum / std::max(1, batches);
+    say("stage B epoch " + std::to_string(epoch + 1) + "/" + std::to_string(epochs) + " loss " + std::to_string(loss_mean));
+  }
+  return loss_mean;
+}
 
 }  // namespace
 
 std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<void(const std::string&)>& log) {
   if (o.datasets.empty()) throw std::invalid_argument("laser train: at least one --dataset DIR");
   if (o.out.empty()) throw std::invalid_argument("laser train: --out FILE is required");
+  if (o.epochs_a < 1 || o.epochs_b < 1) throw std::invalid_argument("laser train: epochs must be >= 1");
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.num_threads));
   std::mt19937_64 rng(o.seed);
-  auto say = [&](const std::string& s) {
-    if (log) log(s);
-  };
-  // Load every image once: stage-A examples and stage-B patches (positives at the spot, hard
-  // negatives where the proposal heuristics would look: the most spot-like cells elsewhere).
-  std::vector<Example> examples;
-  std::vector<torch::Tensor> patches;
-  std::vector<float> patch_labels;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::pair<std::filesystem::path, LaserLabel>> held_out;  // for the threshold
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto say = [&](const std::string& s) {
+    if (log) {
+      std::ostringstream line;
+      line.precision(0);
+      line << std::fixed << "[" << seconds() << " s] " << s;
+      log(line.str());
+    }
+  };
+  std::vector<LabelledImage> train, held_out;
   long index = 0;
-  for (const auto& dir : o.datasets) {
-    for (const LaserLabel& label : ReadLaserDataset(dir)) {
-      if (index++ % 7 == 3) {
-        held_out.emplace_back(dir, label);
-        continue;
-      }
-      const RgbImage image = ReadRgbImage(dir / label.file);
-      const RgbImageView view = image.view();
-      Example e;
-      e.features = CellFeatures(view);
-      const int gh = static_cast<int>(e.features.size(1)), gw = static_cast<int>(e.features.size(2));
-      e.target = torch::zeros({1, gh, gw});
-      int spot_cx = -100, spot_cy = -100;
-      if (label.has_spot) {
-        spot_cx = std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, gw - 1);
-        spot_cy = std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, gh - 1);
-        e.target[0][spot_cy][spot_cx] = 1.0f;
-        int u, v;
-        CellCentre(view, spot_cx, spot_cy, &u, &v);
-        patches.push_back(Patch(view, u, v));
-        patch_labels.push_back(1.0f);
-        // Also from the neighbouring cells (the proposal may pick one of them).
-        for (int k = 0; k < 2; ++k) {
-          const int cx = std::clamp(spot_cx + static_cast<int>(rng() % 3) - 1, 0, gw - 1);
-          const int cy = std::clamp(spot_cy + static_cast<int>(rng() % 3) - 1, 0, gh - 1);
-          CellCentre(view, cx, cy, &u, &v);
-          if (std::hypot(u - label.u, v - label.v) <= 4.0) {
-            patches.push_back(Patch(view, u, v));
-            patch_labels.push_back(1.0f);
-          }
-        }
-      }
-      // Hard negatives: cells with the highest redness/whiteness away from the spot; a few random.
-      const torch::Tensor score = (e.features[6] + 0.5 * e.features[7] + 0.3 * e.features[0]).flatten();
-      const auto top = score.topk(std::min<long>(12, score.numel()));
-      int negatives = 0;
-      for (int i = 0; i < 12 && negatives < 6; ++i) {
-        const long cell = std::get<1>(top)[i].item<long>();
-        const int cx = static_cast<int>(cell % gw), cy = static_cast<int>(cell / gw);
-        if (std::abs(cx - spot_cx) <= 2 && std::abs(cy - spot_cy) <= 2) continue;
-        int u, v;
-        CellCentre(view, cx, cy, &u, &v);
-        patches.push_back(Patch(view, u, v));
-        patch_labels.push_back(0.0f);
-        ++negatives;
-      }
-      for (int i = 0; i < 2; ++i) {
-        const int cx = static_cast<int>(rng() % gw), cy = static_cast<int>(rng() % gh);
-        if (std::abs(cx - spot_cx) <= 2 && std::abs(cy - spot_cy) <= 2) continue;
-        int u, v;
-        CellCentre(view, cx, cy, &u, &v);
-        patches.push_back(Patch(view, u, v));
-        patch_labels.push_back(0.0f);
-      }
-      examples.push_back(std::move(e));
-    }
-  }
-  if (examples.empty()) throw std::invalid_argument("laser train: the datasets hold no images");
-  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  {
-    std::ostringstream s;
-    s << "loaded " << examples.size() << " images, " << patches.size() << " patches in " << load_s << " s";
-    say(s.str());
-  }
+  for (const auto& dir : o.datasets)
+    for (const LaserLabel& label : ReadLaserDataset(dir)) (index++ % 7 == 3 ? held_out : train).push_back({dir / label.file, label});
+  if (train.empty()) throw std::invalid_argument("laser train: the datasets hold no images");
 
-  // Stage A: per-cell binary cross-entropy, positives weighted up (one cell per image). Images
-  // of one size are batched together.
+  // 1. Stage A.
+  std::vector<CellExample> examples;
+  examples.reserve(train.size());
+  for (const LabelledImage& item : train) examples.push_back(MakeCellExample(ReadRgbImage(item.file), item.label, rng));
+  say("loaded " + std::to_string(examples.size()) + " training images");
   ProposalNet proposal;
-  torch::optim::Adam opt_a(proposal->parameters(), torch::optim::AdamOptions(2e-3));
-  const torch::Tensor pos_weight = torch::full({1}, 50.0);
-  double loss_a = 0;
-  std::vector<std::size_t> order(examples.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  for (int epoch = 0; epoch < o.epochs_a; ++epoch) {
-    // Shuffled, then grouped by image size (stable), so a batch holds one size and no image of
-    // a mixed-size dataset is left out.
-    std::shuffle(order.begin(), order.end(), rng);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const auto& fa = examples[a].features;
-      const auto& fb = examples[b].features;
-      return std::make_pair(fa.size(1), fa.size(2)) < std::make_pair(fb.size(1), fb.size(2));
-    });
-    double sum = 0;
-    int batches = 0;
-    for (std::size_t i = 0; i < order.size();) {
-      std::vector<torch::Tensor> x, y;
-      for (; i < order.size() && x.size() < 8; ++i) {
-        if (!x.empty() && examples[order[i]].features.sizes() != x.front().sizes()) break;
-        x.push_back(examples[order[i]].features);
-        y.push_back(examples[order[i]].target);
-      }
-      const torch::Tensor logits = proposal->forward(torch::stack(x));
-      const torch::Tensor loss = torch::binary_cross_entropy_with_logits(
-          logits, torch::stack(y), {}, pos_weight, at::Reduction::Mean);
-      opt_a.zero_grad();
-      loss.backward();
-      opt_a.step();
-      sum += loss.item<double>();
-      ++batches;
-    }
-    loss_a = sum / std::max(1, batches);
-    say("stage A epoch " + std::to_string(epoch + 1) + "/" + std::to_string(o.epochs_a) + " loss " + std::to_string(loss_a));
-  }
-
-  // Stage B: spot vs distractor on 32x32 patches, with flips (a spot has no orientation).
-  VerifierNet verifier;
-  torch::optim::Adam opt_b(verifier->parameters(), torch::optim::AdamOptions(1e-3));
-  const torch::Tensor all_patches = torch::stack(patches);
-  const torch::Tensor all_labels = torch::tensor(patch_labels);
-  patches = {};  // the stacked copy is all that is needed now
-  const long n = all_patches.size(0);
-  double loss_b = 0;
-  for (int epoch = 0; epoch < o.epochs_b; ++epoch) {
-    const torch::Tensor perm = torch::randperm(n);
-    double sum = 0;
-    int batches = 0;
-    for (long i = 0; i < n; i += 64) {
-      const torch::Tensor idx = perm.slice(0, i, std::min(n, i + 64));
-      torch::Tensor x = all_patches.index_select(0, idx);
-      if (rng() % 2) x = x.flip({3});
-      if (rng() % 2) x = x.flip({2});
-      const torch::Tensor loss = torch::binary_cross_entropy_with_logits(verifier->forward(x), all_labels.index_select(0, idx));
-      opt_b.zero_grad();
-      loss.backward();
-      opt_b.step();
-      sum += loss.item<double>();
-      ++batches;
-    }
-    loss_b = sum / std::max(1, batches);
-    say("stage B epoch " + std::to_string(epoch + 1) + "/" + std::to_string(o.epochs_b) + " loss " + std::to_string(loss_b));
-  }
-
-  // Threshold calibration on the held-out images: the confidence below which ~98 % of the
-  // spot-free ones stay, at least 0.5.
+  const double loss_a = TrainProposal(proposal, examples, o.epochs_a, rng, say);
+  examples = {};
   proposal->eval();
+
+  // 2. Stage-B patches.
+  PatchSet patches;
+  for (const LabelledImage& item : train) {
+    const RgbImage image = ReadRgbImage(item.file);
+    MinePatches(proposal, image.view(), item.label, rng, &patches);
+  }
+  const long positives = std::count(patches.labels.begin(), patches.labels.end(), 1.0f);
+  say("mined " + std::to_string(patches.patches.size()) + " patches, " + std::to_string(positives) + " with a spot");
+
+  // 3. Stage B.
+  VerifierNet verifier;
+  const double loss_b = TrainVerifier(verifier, patches, o.epochs_b, rng, say);
+  const long n_patches = static_cast<long>(patches.patches.size());
+  patches = {};
   verifier->eval();
+
+  // 4. Threshold on the held-out images: the confidence that ~98.5 % of the spot-free ones stay
+  // below, at least 0.5. Also how often the spot is among stage A's proposals.
+  const NnSpotDetectorParams defaults;
   std::vector<double> empty_conf;
   std::vector<std::pair<double, bool>> spot_conf;  // confidence, within 8 px (at 1280 px width)
+  int proposed = 0;
   {
     torch::NoGradGuard no_grad;
-    for (const auto& [dir, label] : held_out) {
-      const RgbImage image = ReadRgbImage(dir / label.file);
-      const SpotDetection d = Run(proposal, verifier, image.view(), 4);
-      if (label.has_spot)
-        spot_conf.emplace_back(d.confidence, std::hypot(d.u - label.u, d.v - label.v) <= 8.0 * image.width / 1280.0);
-      else
+    for (const LabelledImage& item : held_out) {
+      const RgbImage image = ReadRgbImage(item.file);
+      const double radius = 8.0 * image.width / 1280.0;
+      const SpotDetection d = Run(proposal, verifier, image.view(), defaults.top_k);
+      if (item.label.has_spot) {
+        spot_conf.emplace_back(d.confidence, std::hypot(d.u - item.label.u, d.v - item.label.v) <= radius);
+        for (const auto& [u, v] : Proposals(proposal, image.view(), defaults.top_k))
+          if (std::hypot(u - item.label.u, v - item.label.v) <= radius) {
+            ++proposed;
+            break;
+          }
+      } else {
         empty_conf.push_back(d.confidence);
+      }
     }
   }
   std::sort(empty_conf.begin(), empty_conf.end());
   double threshold = 0.5;
   if (!empty_conf.empty())
-    threshold = std::max(0.5, std::min(0.999, empty_conf[std::min(empty_conf.size() - 1, empty_conf.size() * 98 / 100)] + 1e-4));
+    threshold = std::max(0.5, std::min(0.999, empty_conf[std::min(empty_conf.size() - 1, empty_conf.size() * 985 / 1000)] + 1e-4));
   int hits = 0, false_alarms = 0;
   for (const auto& [c, near] : spot_conf) hits += c >= threshold && near;
   for (double c : empty_conf) false_alarms += c >= threshold;
   const double recall = spot_conf.empty() ? 0.0 : static_cast<double>(hits) / spot_conf.size();
   const double fpr = empty_conf.empty() ? 0.0 : static_cast<double>(false_alarms) / empty_conf.size();
+  const double proposal_recall = spot_conf.empty() ? 0.0 : static_cast<double>(proposed) / spot_conf.size();
   say("held-out " + std::to_string(held_out.size()) + " images: threshold " + std::to_string(threshold) + ", recall " +
-      std::to_string(recall) + ", false-positive rate " + std::to_string(fpr));
+      std::to_string(recall) + ", false-positive rate " + std::to_string(fpr) + ", spot among the proposals " +
+      std::to_string(proposal_recall));
 
   torch::serialize::OutputArchive root, a, b;
   proposal->save(a);
@@ -210,10 +302,11 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   std::filesystem::create_directories(o.out.parent_path().empty() ? "." : o.out.parent_path());
   root.save_to(o.out.string());
   std::ostringstream s;
-  s << "{\"images\": " << examples.size() << ", \"held_out\": " << held_out.size() << ", \"threshold\": " << threshold
-    << ", \"held_out_recall\": " << recall << ", \"held_out_false_positive_rate\": " << fpr << ", \"patches\": " << n
-    << ", \"loss_a\": " << loss_a << ", \"loss_b\": " << loss_b
-    << ", \"seconds\": " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << "}";
+  s << "{\"images\": " << train.size() << ", \"held_out\": " << held_out.size() << ", \"threshold\": " << threshold
+    << ", \"held_out_recall\": " << recall << ", \"held_out_false_positive_rate\": " << fpr
+    << ", \"held_out_proposal_recall\": " << proposal_recall << ", \"patches\": " << n_patches
+    << ", \"patches_with_spot\": " << positives << ", \"loss_a\": " << loss_a << ", \"loss_b\": " << loss_b
+    << ", \"seconds\": " << seconds() << "}";
   return s.str();
 }
 

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "marionette/laser_nn/nn_spot_detector.h"
-#include "marionette/laser_sim/laser_spot_drawing.h"
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
 

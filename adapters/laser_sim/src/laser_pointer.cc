@@ -62,4 +62,13 @@ bool VisibleFrom(const mjModel* m, const mjData* d, const Eigen::Vector3d& camer
   return dist < 0 || dist >= length - tolerance_m;
 }
 
+Eigen::Isometry3d AimLaser(const Eigen::Vector3d& from, const Eigen::Vector3d& at) {
+  const Eigen::Vector3d z = (at - from).normalized();
+  const Eigen::Vector3d x = z.unitOrthogonal();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << x, z.cross(x), z;
+  X.translation() = from;
+  return X;
+}
+
 }  // namespace marionette

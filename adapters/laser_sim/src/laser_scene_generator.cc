@@ -20,9 +20,11 @@ namespace marionette {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// A spot whose core stays below this (fraction of full scale over the background) is too dim
-// for anyone to see: not labelled.
+// A spot whose core stays below this (fraction of full scale) or that raises no channel of any
+// pixel by this many levels over its background (a dim spot, or one on a surface already near
+// full scale) is too faint for anyone to see: it is not drawn and not labelled.
 constexpr double kMinVisiblePeak = 0.3;
+constexpr int kMinVisibleContrast = 40;
 const char* const kTargetKinds[] = {"whiteboard", "wood", "fabric", "dark", "glossy", "wall", "floor"};
 
 std::string Rgb(double r, double g, double b) {
@@ -296,12 +298,14 @@ struct LaserSceneGenerator::Impl {
         appearance.exposure = gain;
         appearance.halo_scale = U(1.8, 3.2);
         appearance.halo_fraction = U(0.1, 0.35);
+        appearance.halo_green = U(0.0, 0.2);
+        appearance.whitening = U(0.3, 1.0);
         // Drawn on a copy: a spot too dim to see (a weak pointer on a black surface) is not a
         // labelled spot; the person tries again.
         std::vector<std::uint8_t> before = sample.frame.rgb;
         const auto spot = DrawLaserSpot(model, data, *hit, pointer, appearance, &sample.frame, &rng);
         if (!spot) continue;
-        if (spot->peak < kMinVisiblePeak) {
+        if (spot->peak < kMinVisiblePeak || spot->contrast < kMinVisibleContrast) {
           sample.frame.rgb.swap(before);
           continue;
         }

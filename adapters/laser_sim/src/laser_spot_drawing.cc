@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "marionette/render/camera_intrinsics.h"
+#include "marionette/core/geometry/camera_intrinsics.h"
 
 namespace marionette {
 namespace {
@@ -26,31 +26,6 @@ SurfaceOptics SurfaceOf(const mjModel* m, int geom) {
   // A red laser is reflected by what reflects red: weight the red channel most.
   s.reflectance = std::clamp(0.7 * rgba[0] + 0.2 * rgba[1] + 0.1 * rgba[2], 0.02, 1.0);
   return s;
-}
-
-void CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma, double peak,
-                   const SpotAppearance& a) {
-  if (!rgb || width <= 0 || height <= 0 || !(sigma > 0) || !(peak > 0) || !uv.allFinite()) return;
-  // Additive light, clipped: a red core turning white where it clips, in a red halo.
-  const double halo_sigma = a.halo_scale * sigma;
-  const int reach = static_cast<int>(std::ceil(3.0 * halo_sigma)) + 1;
-  const int u0 = std::max(0, static_cast<int>(std::floor(uv.x())) - reach);
-  const int u1 = std::min(width - 1, static_cast<int>(std::ceil(uv.x())) + reach);
-  const int v0 = std::max(0, static_cast<int>(std::floor(uv.y())) - reach);
-  const int v1 = std::min(height - 1, static_cast<int>(std::ceil(uv.y())) + reach);
-  auto add = [](std::uint8_t* c, double light) { *c = static_cast<std::uint8_t>(std::clamp(*c + 255.0 * light, 0.0, 255.0)); };
-  for (int v = v0; v <= v1; ++v) {
-    for (int u = u0; u <= u1; ++u) {
-      const double r2 = (u - uv.x()) * (u - uv.x()) + (v - uv.y()) * (v - uv.y());
-      const double core = peak * std::exp(-0.5 * r2 / (sigma * sigma));
-      const double halo = a.halo_fraction * std::min(peak, 3.0) * std::exp(-0.5 * r2 / (halo_sigma * halo_sigma));
-      const double spill = a.whitening * std::max(0.0, core - 1.0) + 0.12 * core;
-      std::uint8_t* px = rgb + (static_cast<std::size_t>(v) * width + u) * 3;
-      add(px + 0, core + halo);
-      add(px + 1, spill + 0.04 * halo);
-      add(px + 2, spill * 0.9 + 0.03 * halo);
-    }
-  }
 }
 
 std::optional<DrawnSpot> DrawLaserSpot(const mjModel* m, const mjData* d, const LaserHit& hit,
@@ -86,8 +61,8 @@ std::optional<DrawnSpot> DrawLaserSpot(const mjModel* m, const mjData* d, const 
   const double blur = a.min_sigma_px * scale;
   const double resolved = std::min(1.0, std::pow(radius_px / 1.2 / blur, 2.0));
   const double peak = 3.0 * radiance * surface.reflectance * hit.incidence_cos * diffuse * a.exposure * flicker * resolved;
-  CompositeSpot(frame->rgb.data(), K.width, K.height, uv, sigma, peak, a);
   DrawnSpot out;
+  out.contrast = CompositeSpot(frame->rgb.data(), K.width, K.height, uv, sigma, peak, a);
   out.pixel = uv;
   out.depth_m = p_C.z();
   out.peak = peak;

@@ -27,15 +27,6 @@ struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
 
-// A pointer at `from` aimed at `at` (beam along +z of the emitter frame).
-Eigen::Isometry3d Aim(const Eigen::Vector3d& from, const Eigen::Vector3d& at) {
-  const Eigen::Vector3d z = (at - from).normalized();
-  const Eigen::Vector3d x = z.unitOrthogonal();
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() << x, z.cross(x), z;
-  X.translation() = from;
-  return X;
-}
 
 class LaserLab : public ::testing::Test {
  protected:
@@ -53,7 +44,7 @@ class LaserLab : public ::testing::Test {
 
 TEST_F(LaserLab, BeamHitsTheWhiteboardWithItsNormalAndSpotSize) {
   const Eigen::Vector3d from(0.2, 0.3, 1.0), at(1.0, 0.05, 1.15);
-  const auto hit = CastLaser(model_.get(), data_.get(), Aim(from, at));
+  const auto hit = CastLaser(model_.get(), data_.get(), AimLaser(from, at));
   ASSERT_TRUE(hit.has_value());
   EXPECT_NEAR((hit->point_W - at).norm(), 0.0, 1e-6);
   EXPECT_NEAR(hit->distance_m, (at - from).norm(), 1e-6);
@@ -62,7 +53,7 @@ TEST_F(LaserLab, BeamHitsTheWhiteboardWithItsNormalAndSpotSize) {
   EXPECT_STREQ(mj_id2name(model_.get(), mjOBJ_GEOM, hit->geom), "whiteboard_geom");
   EXPECT_NEAR(hit->spot_diameter_m, 0.003 + hit->distance_m * 1e-3, 1e-9);
   // Into the sky: no hit.
-  EXPECT_FALSE(CastLaser(model_.get(), data_.get(), Aim(from, from + Eigen::Vector3d(-1, 0, 5))).has_value());
+  EXPECT_FALSE(CastLaser(model_.get(), data_.get(), AimLaser(from, from + Eigen::Vector3d(-1, 0, 5))).has_value());
   // The back of the board is hidden from the camera.
   EXPECT_TRUE(VisibleFrom(model_.get(), data_.get(), Eigen::Vector3d(0.03, 0, 1.2), at));
   EXPECT_FALSE(VisibleFrom(model_.get(), data_.get(), Eigen::Vector3d(0.03, 0, 1.2), Eigen::Vector3d(1.1, 0, 1.1)));
@@ -73,7 +64,7 @@ TEST_F(LaserLab, DrawnSpotIsARedCoreWhereTheCameraSeesTheHit) {
   RgbdFrame frame;
   renderer.RenderCamera(data_.get(), "rgbd", 1280, 720, true, &frame);
   const RgbdFrame clean = frame;
-  const auto hit = CastLaser(model_.get(), data_.get(), Aim({0.2, 0.3, 1.0}, {1.0, -0.1, 1.05}));
+  const auto hit = CastLaser(model_.get(), data_.get(), AimLaser({0.2, 0.3, 1.0}, {1.0, -0.1, 1.05}));
   ASSERT_TRUE(hit.has_value());
   const auto spot = DrawLaserSpot(model_.get(), data_.get(), *hit, {}, {}, &frame);
   ASSERT_TRUE(spot.has_value());
@@ -94,8 +85,8 @@ TEST_F(LaserLab, FarSpotsAreSmallerAndDimmerOnDarkSurfaces) {
   OffscreenRenderer renderer(model_.get());
   RgbdFrame frame;
   renderer.RenderCamera(data_.get(), "rgbd", 1280, 720, false, &frame);
-  const auto white = CastLaser(model_.get(), data_.get(), Aim({0.2, 0.0, 1.1}, {1.0, 0.0, 1.1}));
-  const auto fabric = CastLaser(model_.get(), data_.get(), Aim({0.2, -0.3, 1.1}, {1.29, -0.85, 1.0}));
+  const auto white = CastLaser(model_.get(), data_.get(), AimLaser({0.2, 0.0, 1.1}, {1.0, 0.0, 1.1}));
+  const auto fabric = CastLaser(model_.get(), data_.get(), AimLaser({0.2, -0.3, 1.1}, {1.29, -0.85, 1.0}));
   ASSERT_TRUE(white && fabric);
   EXPECT_STREQ(mj_id2name(model_.get(), mjOBJ_GEOM, fabric->geom), "fabric_geom");
   SpotAppearance a;
@@ -107,7 +98,7 @@ TEST_F(LaserLab, FarSpotsAreSmallerAndDimmerOnDarkSurfaces) {
   // Move the board to 3 m: a smaller, dimmer spot.
   model_->body_pos[3 * mj_name2id(model_.get(), mjOBJ_BODY, "whiteboard")] = 3.01;
   mj_forward(model_.get(), data_.get());
-  const auto far = CastLaser(model_.get(), data_.get(), Aim({0.2, 0.0, 1.1}, {3.0, 0.0, 1.1}));
+  const auto far = CastLaser(model_.get(), data_.get(), AimLaser({0.2, 0.0, 1.1}, {3.0, 0.0, 1.1}));
   ASSERT_TRUE(far);
   const auto s_far = DrawLaserSpot(model_.get(), data_.get(), *far, {}, a, &frame);
   ASSERT_TRUE(s_far);
@@ -163,7 +154,7 @@ TEST_F(LaserLab, SpotIsRecoveredIn3DFromANoisyRgbdFrame) {
   for (const Eigen::Vector3d& at : {Eigen::Vector3d(1.0, 0.2, 1.3), Eigen::Vector3d(1.0, -0.35, 0.95)}) {
     RgbdFrame frame;
     renderer.RenderCamera(data_.get(), "rgbd", 1280, 720, true, &frame);
-    const auto hit = CastLaser(model_.get(), data_.get(), Aim({0.1, 0.5, 1.4}, at));
+    const auto hit = CastLaser(model_.get(), data_.get(), AimLaser({0.1, 0.5, 1.4}, at));
     ASSERT_TRUE(hit);
     const auto spot = DrawLaserSpot(model_.get(), data_.get(), *hit, {}, {}, &frame, &rng);
     ASSERT_TRUE(spot);
@@ -177,8 +168,7 @@ TEST_F(LaserLab, SpotIsRecoveredIn3DFromANoisyRgbdFrame) {
         if (score > best) best = score, best_u = u, best_v = v;
       }
     const CameraIntrinsics& K = frame.intrinsics;
-    const PinholeIntrinsics pin{K.width, K.height, K.fx, K.fy, K.cx, K.cy};
-    const auto p_C = SpotPointInCamera(pin, DepthImageView{1280, 720, frame.depth_m.data()}, best_u, best_v);
+    const auto p_C = SpotPointInCamera(K, DepthImageView{1280, 720, frame.depth_m.data()}, best_u, best_v);
     ASSERT_TRUE(p_C.has_value());
     const Eigen::Vector3d p_W = frame.X_WC * *p_C;
     EXPECT_LT((p_W - hit->point_W).norm(), 0.01) << "spot at " << at.transpose();

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include "marionette/perception/image_io.h"
+
 namespace {
 
 using nlohmann::json;
@@ -16,6 +18,8 @@ using nlohmann::json;
 using marionette::testing::RunCli;
 using marionette::testing::WriteFile;
 using Output = marionette::testing::CliOutput;
+using marionette::RgbImage;
+using marionette::WriteRgbImage;
 
 
 // Branching tree, a link reached only through fixed joints, all joint kinds.
@@ -148,9 +152,29 @@ TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
     EXPECT_GE(e["confidence"].get<double>(), 0.0);
     EXPECT_LE(e["confidence"].get<double>(), 1.0);
   }
+  // The network detector on the same directory plus an image too small to look at: skipped
+  // with a message naming it, the others detected.
+  RgbImage tiny;
+  tiny.width = tiny.height = 4;
+  tiny.rgb.assign(4 * 4 * 3, 200);
+  WriteRgbImage(images / "tiny.png", tiny);
+  const Output nn = RunCli("laser detect --images " + images.string() + " --out " + out.string() + " --detector nn");
+  ASSERT_EQ(nn.status, 0) << nn.err;
+  EXPECT_NE(nn.err.find("tiny.png"), std::string::npos) << nn.err;
+  EXPECT_NE(nn.err.find("broken.png"), std::string::npos) << nn.err;
+  EXPECT_EQ(json::parse(std::ifstream(out)).size(), 4u);
+  std::filesystem::remove(images / "tiny.png");
+  // Evaluation: an image whose size is not the labelled one is skipped and listed.
+  const std::string second = json::parse(std::ifstream(dir / "annotations.json"))["images"][1]["file_name"];
+  WriteRgbImage(dir / second, tiny);
   const Output eval = RunCli("laser eval --dataset " + dir.string() + " --detector hsv");
   ASSERT_EQ(eval.status, 0) << eval.err;
-  EXPECT_TRUE(json::parse(eval.out)["detectors"].contains("hsv"));
+  const json e = json::parse(eval.out);
+  EXPECT_TRUE(e["detectors"].contains("hsv"));
+  EXPECT_EQ(e["images"], 3);
+  ASSERT_EQ(e["skipped"].size(), 1u);
+  EXPECT_NE(e["skipped"][0]["reason"].get<std::string>().find("annotations.json says 320x180"), std::string::npos) << e;
+  EXPECT_NE(eval.err.find(std::filesystem::path(second).filename().string()), std::string::npos) << eval.err;
   // An empty directory and an unknown detector are errors naming what is wrong.
   const auto empty = dir / "empty";
   std::filesystem::create_directories(empty);

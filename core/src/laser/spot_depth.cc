@@ -6,7 +6,7 @@
 
 namespace marionette {
 
-std::optional<Eigen::Vector3d> SpotPointInCamera(const PinholeIntrinsics& K, const DepthImageView& depth, double u,
+std::optional<Eigen::Vector3d> SpotPointInCamera(const CameraIntrinsics& K, const DepthImageView& depth, double u,
                                                  double v, const SpotDepthParams& params) {
   if (!depth.depth_m || depth.width <= 0 || depth.height <= 0 || !std::isfinite(u) || !std::isfinite(v) ||
       !(K.fx > 0) || !(K.fy > 0))
@@ -33,7 +33,7 @@ std::optional<Eigen::Vector3d> SpotPointInCamera(const PinholeIntrinsics& K, con
       ++kept;
     }
   const double z = kept > 0 ? sum / kept : median;
-  return Eigen::Vector3d((u - K.cx) / K.fx * z, (v - K.cy) / K.fy * z, z);
+  return BackProjectPixel(K, u, v, z);
 }
 
 }  // namespace marionette

@@ -92,7 +92,7 @@ TEST(SpotDepth, MedianOfTheWindowIgnoresHolesAndBackground) {
     for (int u = 10; u < 20; ++u) depth[v * w + u] = 1.0f;  // a board at 1 m
   depth[15 * w + 15] = 0.0f;                                // hole at the spot
   depth[15 * w + 16] = NAN;
-  const PinholeIntrinsics K{w, h, 50.0, 50.0, 19.5, 14.5};
+  const CameraIntrinsics K{w, h, 50.0, 50.0, 19.5, 14.5};
   const DepthImageView view{w, h, depth.data()};
   // At the board's edge (u = 10): the window sees board and background; the median is the board.
   auto p = SpotPointInCamera(K, view, 11.0, 15.0);

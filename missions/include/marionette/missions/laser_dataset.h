@@ -4,7 +4,7 @@
 // blur, sensor noise, JPEG), labelled in COCO JSON.
 //
 // Layout of a dataset directory:
-//   images/000000.jpg ...      the images
+//   images/000000.jpg ...      the images (JPEG; about a fifth lossless PNG, as raw frames)
 //   annotations.json           COCO: images, annotations (one per visible spot, category
 //                              "laser_spot", bbox and keypoint "center" in COCO pixel
 //                              coordinates, i.e. x = u + 0.5), categories; each image entry

@@ -22,7 +22,9 @@ struct LaserEvaluationOptions {
   int max_images = 0;            // 0 = all
 };
 
-// Throws std::runtime_error for unreadable images (naming the file).
+// Images that cannot be read, or whose size is not the labelled one, are skipped and listed
+// under "skipped" with the reason (naming the file). Throws std::runtime_error for a missing
+// or malformed annotations.json.
 nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dataset_dir, const std::vector<SpotDetector*>& detectors,
                                      const LaserEvaluationOptions& options = {});
 

@@ -6,15 +6,18 @@
 //   A. proposal: the image is summarised per 8x8 cell by max- and mean-pooled colour plus the
 //      pooled maxima of redness (R − (G+B)/2) and of whiteness (min(R,G,B), the clipped core):
 //      a bright 2-pixel spot survives max pooling. A 4-layer fully convolutional net (16
-//      channels, one dilated layer for context) scores every cell: ~1/8 of the pixels, tiny
-//      filters.
-//   B. verification: around the best K cells, the most spot-like pixel is taken as the centre
-//      of a 32x32 full-resolution patch, and a small CNN (3 conv layers, 16-32 channels) says
-//      whether it is a laser spot or a distractor (LED, red object, glint) — it sees the core,
-//      the halo and their colours at full resolution.
-// The location is the weighted centroid of spot-likeness in a 7x7 window around the centre
-// (sub-pixel). Confidence = stage B's probability. Single-threaded by default (the benchmark
-// contract is one CPU core).
+//      channels, one dilated layer for context) scores every cell; the best `top_k` cells, no
+//      two adjacent, are proposed.
+//   B. verification: around each proposal's most spot-like pixel, a small CNN (3 conv layers,
+//      24-64 channels) looks at the 32x32 centre at full resolution and the 64x64 surroundings
+//      at half resolution (each as RGB + spot-likeness) and says whether it is a laser spot or a
+//      distractor (LED, red object, glint).
+// The location is the centroid of the spot's pixels around the best verified one (sub-pixel;
+// a clipped white core in its red ring is taken whole). Confidence = stage B's probability.
+// Single-threaded by default (the benchmark contract is one CPU core).
+// Training (TrainSpotNet) is described in spot_net_training.cc: pasted spots for stage A,
+// patches mined with the trained stage A, matched spot/no-spot pairs and pasted distractors for
+// stage B, a threshold calibrated on held-out images.
 
 #include <filesystem>
 #include <functional>
@@ -28,9 +31,9 @@ namespace marionette {
 
 struct NnSpotDetectorParams {
   // < 0: the threshold calibrated at training time and stored with the weights (the confidence
-  // that keeps false positives on held-out spot-free images at about 2 %).
+  // that 98.5 % of the held-out spot-free images stay below).
   double threshold = -1.0;
-  int top_k = 4;          // stage-B candidates per image
+  int top_k = 8;          // stage-B candidates per image
   int num_threads = 1;    // libtorch intra-op threads
 };
 
@@ -54,14 +57,14 @@ class NnSpotDetector final : public SpotDetector {
 struct SpotNetTrainingOptions {
   std::vector<std::filesystem::path> datasets;  // directories made by `marionette laser dataset`
   std::filesystem::path out;                    // weights file
-  int epochs_a = 12, epochs_b = 12;
+  int epochs_a = 12, epochs_b = 12;  // stage A (proposal), stage B (verifier)
   std::uint64_t seed = 1;
   int num_threads = 2;
 };
 
 // Trains both stages on every image but a held-out seventh, on which it then calibrates the
-// detection threshold (false positives on spot-free held-out images ≈ 2 %, never below 0.5) and
-// reports recall and false-positive rate. Reproducible from the seed (same data, same
+// detection threshold (the confidence 98.5 % of the spot-free held-out images stay below, never
+// below 0.5) and reports recall, false-positive rate and how often the spot is proposed. Reproducible from the seed (same data, same
 // threads). Progress lines go to `log`. Returns a JSON summary.
 std::string TrainSpotNet(const SpotNetTrainingOptions& options, const std::function<void(const std::string&)>& log = {});
 

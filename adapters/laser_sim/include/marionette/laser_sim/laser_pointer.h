@@ -39,6 +39,10 @@ struct LaserHit {
 std::optional<LaserHit> CastLaser(const mjModel* model, const mjData* data, const Eigen::Isometry3d& X_WE,
                                   const LaserPointerParams& params = {}, int exclude_body = -1);
 
+// The pose of a pointer held at `from` and aimed at `at` (beam along +z; x, y any
+// perpendicular pair). Precondition: from != at.
+Eigen::Isometry3d AimLaser(const Eigen::Vector3d& from, const Eigen::Vector3d& at);
+
 // Whether point_W is visible from camera position `camera_W` (nothing closer on the line of
 // sight than `tolerance_m` before it).
 bool VisibleFrom(const mjModel* model, const mjData* data, const Eigen::Vector3d& camera_W,

@@ -21,25 +21,18 @@
 
 #include <Eigen/Core>
 
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/laser_sim/laser_pointer.h"
 #include "marionette/render/rgbd_frame.h"
 
 namespace marionette {
-
-struct SpotAppearance {
-  double exposure = 1.0;        // camera exposure/gain multiplier (1 = the default look)
-  double min_sigma_px = 0.7;    // optical blur of the core, pixels (1280x720 scale)
-  double halo_scale = 2.5;      // halo sigma / core sigma
-  double halo_fraction = 0.25;  // halo peak / core peak
-  double whitening = 0.9;       // how much clipped red spills into green and blue
-  double brightness_jitter = 0.15;  // relative, per image (laser and auto-exposure flicker)
-};
 
 struct DrawnSpot {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // (u, v) of the spot centre, sub-pixel
   double depth_m = 0.0;                            // along the optical axis
   double peak = 0.0;                               // core intensity, 1 = sensor full scale
   double sigma_px = 0.0;
+  int contrast = 0;                                // largest channel increase, levels (spot_appearance.h)
 };
 
 // Draws the spot of `hit` into `frame->rgb` (frame->X_WC, intrinsics describe the camera) and
@@ -47,12 +40,6 @@ struct DrawnSpot {
 std::optional<DrawnSpot> DrawLaserSpot(const mjModel* model, const mjData* data, const LaserHit& hit,
                                        const LaserPointerParams& pointer, const SpotAppearance& appearance,
                                        RgbdFrame* frame, std::mt19937_64* rng = nullptr);
-
-// The compositing step on its own (no scene): adds a spot of core intensity `peak` (1 = sensor
-// full scale) and core sigma `sigma_px` at sub-pixel `uv` to an RGB image (row 0 = top), with
-// the halo and clipping of `appearance`. Used by DrawLaserSpot and for 2D backgrounds.
-void CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px, double peak,
-                   const SpotAppearance& appearance);
 
 // Reflectance (0..1) and glossiness (0..1) of a geom's surface, from its material or rgba.
 struct SurfaceOptics {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "marionette/render/camera_intrinsics.h"
+#include "marionette/core/geometry/camera_intrinsics.h"
 
 struct mjModel_;
 typedef struct mjModel_ mjModel;

@@ -28,7 +28,7 @@
 
 #include <Eigen/Core>
 
-#include "marionette/render/camera_intrinsics.h"
+#include "marionette/core/geometry/camera_intrinsics.h"
 #include "marionette/render/rgbd_frame.h"
 
 struct mjModel_;

@@ -12,7 +12,7 @@
 
 #include <Eigen/Geometry>
 
-#include "marionette/render/camera_intrinsics.h"
+#include "marionette/core/geometry/camera_intrinsics.h"
 
 namespace marionette {
 

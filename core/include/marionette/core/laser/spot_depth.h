@@ -12,13 +12,9 @@
 
 #include <Eigen/Core>
 
-namespace marionette {
+#include "marionette/core/geometry/camera_intrinsics.h"
 
-struct PinholeIntrinsics {
-  int width = 0, height = 0;      // pixels
-  double fx = 0, fy = 0;          // focal lengths, pixels
-  double cx = 0, cy = 0;          // principal point, pixels (pixel centres at integers)
-};
+namespace marionette {
 
 // A borrowed row-major depth image in metres (row 0 = top); 0 or non-finite = no depth.
 struct DepthImageView {
@@ -36,7 +32,7 @@ struct SpotDepthParams {
 
 // The point seen at (u, v) (sub-pixel allowed) in frame C, or nullopt when the pixel is outside
 // the image or too few depths are valid.
-std::optional<Eigen::Vector3d> SpotPointInCamera(const PinholeIntrinsics& intrinsics, const DepthImageView& depth,
+std::optional<Eigen::Vector3d> SpotPointInCamera(const CameraIntrinsics& intrinsics, const DepthImageView& depth,
                                                  double u, double v, const SpotDepthParams& params = {});
 
 }  // namespace marionette

@@ -1,4 +1,4 @@
-#include "marionette/render/camera_intrinsics.h"
+#include "marionette/core/geometry/camera_intrinsics.h"
 
 namespace marionette {
 

@@ -1,11 +1,12 @@
 #pragma once
-// Pinhole camera intrinsics of a rendered image, in pixels, and the projection they define.
+// Pinhole camera intrinsics of an image, in pixels, and the projection they define.
 //
 // Pixel convention (as OpenCV): u runs right along a row, v runs down the image (row 0 = top),
 // and integer (u, v) is the centre of pixel (column u, row v). A point p_C in the optical frame C
 // (x right, y down, z forward, metres) with p_C.z() > 0 lands at
 //   u = fx * x / z + cx,   v = fy * y / z + cy.
-// Square pixels (fx == fy) for every image the OffscreenRenderer makes.
+// Square pixels (fx == fy) for every image the renderer adapter makes. Shared by rendering,
+// the laser-spot depth lookup (laser/spot_depth.h) and the simulator's spot drawing.
 
 #include <Eigen/Core>
 

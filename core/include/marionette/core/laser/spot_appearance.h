@@ -1,0 +1,34 @@
+#pragma once
+// How a camera sees a red (650 nm) laser spot: the compositing model shared by the simulator
+// (laser_sim draws spots into rendered images), the dataset's 2D backgrounds and the detector's
+// training (spots pasted onto negative patches). Pure arithmetic on an RGB buffer.
+//
+// Additive light, clipped at full scale: a Gaussian core of intensity `peak` (1 = sensor full
+// scale) and sigma `sigma_px`, inside a wider, dimmer halo (lens glare, scattering in the
+// surface). Red dominates; where the core clips, light spills into green and blue (Bayer
+// cross-talk), so a bright core turns white or pinkish-white; a small green share in the halo
+// gives the orange-red some cameras show.
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace marionette {
+
+struct SpotAppearance {
+  double exposure = 1.0;            // camera exposure/gain multiplier (1 = the default look)
+  double min_sigma_px = 0.7;        // optical blur of the core, pixels (1280x720 scale)
+  double halo_scale = 2.5;          // halo sigma / core sigma
+  double halo_fraction = 0.25;      // halo peak / core peak
+  double whitening = 0.9;           // how much clipped red spills into green and blue
+  double halo_green = 0.04;         // green share of the halo (orange tint)
+  double brightness_jitter = 0.15;  // relative, per image (laser and auto-exposure flicker)
+};
+
+// Adds the spot at sub-pixel `uv` (u = column, v = row, row 0 at the top) to an interleaved
+// 8-bit RGB image. Returns the largest increase of any channel of any pixel, in levels (0..255):
+// the spot's visible contrast against this background (0 when nothing was drawn).
+int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px, double peak,
+                  const SpotAppearance& appearance);
+
+}  // namespace marionette

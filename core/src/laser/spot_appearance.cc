@@ -1,0 +1,39 @@
+#include "marionette/core/laser/spot_appearance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace marionette {
+
+int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma, double peak,
+                  const SpotAppearance& a) {
+  if (!rgb || width <= 0 || height <= 0 || !(sigma > 0) || !(peak > 0) || !uv.allFinite()) return 0;
+  const double halo_sigma = std::max(1.0, a.halo_scale) * sigma;
+  const int reach = static_cast<int>(std::ceil(3.0 * halo_sigma)) + 1;
+  const int u0 = std::max(0, static_cast<int>(std::floor(uv.x())) - reach);
+  const int u1 = std::min(width - 1, static_cast<int>(std::ceil(uv.x())) + reach);
+  const int v0 = std::max(0, static_cast<int>(std::floor(uv.y())) - reach);
+  const int v1 = std::min(height - 1, static_cast<int>(std::ceil(uv.y())) + reach);
+  int contrast = 0;
+  auto add = [&contrast](std::uint8_t* c, double light) {
+    const int before = *c;
+    *c = static_cast<std::uint8_t>(std::clamp(before + 255.0 * light, 0.0, 255.0));
+    contrast = std::max(contrast, *c - before);
+  };
+  for (int v = v0; v <= v1; ++v) {
+    for (int u = u0; u <= u1; ++u) {
+      const double r2 = (u - uv.x()) * (u - uv.x()) + (v - uv.y()) * (v - uv.y());
+      const double core = peak * std::exp(-0.5 * r2 / (sigma * sigma));
+      const double halo = a.halo_fraction * std::min(peak, 3.0) * std::exp(-0.5 * r2 / (halo_sigma * halo_sigma));
+      const double spill = a.whitening * std::max(0.0, core - 1.0) + 0.12 * core;
+      std::uint8_t* px = rgb + (static_cast<std::size_t>(v) * width + u) * 3;
+      add(px + 0, core + halo);
+      add(px + 1, spill + a.halo_green * halo);
+      add(px + 2, spill * 0.9 + 0.03 * halo);
+    }
+  }
+  return contrast;
+}
+
+}  // namespace marionette
