@@ -26,6 +26,7 @@ add_library(marionette_core
   src/geometry/camera_intrinsics.cc
   src/locomanip/action_request.cc
   src/locomanip/capability_controller.cc
+  src/locomanip/action_nodes.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -43,6 +44,7 @@ if(MARIONETTE_BUILD_TESTS)
   # Laser-guided locomanipulation: action requests, capability controller, tree leaves.
   marionette_add_test(NAME locomanip_test
                       SOURCES test/locomanip/action_request_test.cc test/locomanip/capability_controller_test.cc
+                              test/locomanip/action_nodes_test.cc
                       LIBS marionette::core)
   # Behavior-tree engine: values, blackboard, scripting, every node type and condition.
   marionette_add_test(NAME bt_test

@@ -283,7 +283,16 @@ void CapabilityController::UpdateGripper(Slot& slot, int side, const RobotSnapsh
   if (done) slot.status = RequestStatus::kSucceeded;
 }
 
+bool CapabilityController::GoalInBase(std::string_view frame, Eigen::Vector3d* p_B) const {
+  const int id = frames_->Find(frame);
+  Eigen::Isometry3d X_WF;
+  if (id < 0 || !frames_->PoseInWorld(id, &X_WF) || !X_WF.matrix().allFinite()) return false;
+  *p_B = last_X_WB_.inverse() * X_WF.translation();
+  return p_B->allFinite();
+}
+
 void CapabilityController::Update(const RobotSnapshot& robot) {
+  if (robot.X_WB.matrix().allFinite()) last_X_WB_ = robot.X_WB;
   const bool robot_ok = robot.X_WB.matrix().allFinite() && robot.X_BE[0].matrix().allFinite() &&
                         robot.X_BE[1].matrix().allFinite() && robot.X_BC.matrix().allFinite() &&
                         std::isfinite(robot.squat_height_B);

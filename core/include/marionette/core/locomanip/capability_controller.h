@@ -122,6 +122,9 @@ class CapabilityController {
   double LinearError(Capability c) const { return slots_[static_cast<int>(c)].linear_error; }
   double AngularError(Capability c) const { return slots_[static_cast<int>(c)].angular_error; }
   const CapabilityControllerParams& params() const { return params_; }
+  // Where a goal frame is in the base frame, with the base pose of the last Update (for the
+  // trees' conditions). False for an unknown or unavailable frame. May look the name up.
+  bool GoalInBase(std::string_view frame, Eigen::Vector3d* p_B) const;
 
  private:
   struct Slot {
@@ -164,6 +167,7 @@ class CapabilityController {
   std::array<Finished, 64> finished_{};  // ring of recently ended requests
   int finished_next_ = 0;
   int next_id_ = 1;
+  Eigen::Isometry3d last_X_WB_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace marionette::locomanip
