@@ -13,15 +13,11 @@ using bt::PortsList;
 
 // "min;max" as two numbers with min <= max.
 bool ParseRange(const std::string& text, double* lo, double* hi) {
-  const std::size_t sep = text.find_first_of(";,");
-  if (sep == std::string::npos) return false;
-  char* end = nullptr;
-  const std::string a = text.substr(0, sep), b = text.substr(sep + 1);
-  *lo = std::strtod(a.c_str(), &end);
-  if (end == a.c_str()) return false;
-  *hi = std::strtod(b.c_str(), &end);
-  if (end == b.c_str()) return false;
-  return std::isfinite(*lo) && std::isfinite(*hi) && *lo <= *hi;
+  const auto v = ParseNumberList(text);
+  if (!v || v->size() != 2 || (*v)[0] > (*v)[1]) return false;
+  *lo = (*v)[0];
+  *hi = (*v)[1];
+  return true;
 }
 
 class CapabilityAction final : public bt::StatefulActionNode {

@@ -5,9 +5,7 @@
 #include <vector>
 
 namespace marionette::locomanip {
-namespace {
-
-std::optional<std::vector<double>> ParseNumbers(std::string_view text) {
+std::optional<std::vector<double>> ParseNumberList(std::string_view text) {
   std::vector<double> out;
   std::string item;
   auto flush = [&]() -> bool {
@@ -31,8 +29,6 @@ std::optional<std::vector<double>> ParseNumbers(std::string_view text) {
   if (!flush()) return std::nullopt;
   return out;
 }
-
-}  // namespace
 
 const char* ToString(Capability c) {
   switch (c) {
@@ -73,7 +69,7 @@ std::optional<AxisMode> ParseAxisMode(std::string_view t) {
 }
 
 std::optional<Eigen::Quaterniond> ParseOrientation(std::string_view text) {
-  const auto v = ParseNumbers(text);
+  const auto v = ParseNumberList(text);
   if (!v) return std::nullopt;
   if (v->size() == 3) {
     const Eigen::Quaterniond q = Eigen::AngleAxisd((*v)[2], Eigen::Vector3d::UnitZ()) *
@@ -91,7 +87,7 @@ std::optional<Eigen::Quaterniond> ParseOrientation(std::string_view text) {
 }
 
 std::optional<Eigen::Vector3d> ParseVector3(std::string_view text) {
-  const auto v = ParseNumbers(text);
+  const auto v = ParseNumberList(text);
   if (!v || v->size() != 3) return std::nullopt;
   return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
 }

@@ -39,6 +39,9 @@ TEST(ActionRequest, OrientationFromEulerOrQuaternion) {
     EXPECT_FALSE(ParseOrientation(bad)) << bad;
   EXPECT_EQ(ParseVector3("-0.1; 0; 0.25"), Eigen::Vector3d(-0.1, 0, 0.25));
   EXPECT_FALSE(ParseVector3("1;2"));
+  ASSERT_TRUE(ParseNumberList("0.3, 0.9"));
+  EXPECT_EQ(*ParseNumberList("0.3, 0.9"), (std::vector<double>{0.3, 0.9}));
+  for (const char* bad : {"", ";", "1;", "x", "1e999"}) EXPECT_FALSE(ParseNumberList(bad)) << bad;
 }
 
 TEST(ActionRequest, ValidationNamesWhatIsWrong) {

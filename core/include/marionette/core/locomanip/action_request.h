@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -49,6 +50,8 @@ std::optional<AxisMode> ParseAxisMode(std::string_view text);
 std::optional<Eigen::Quaterniond> ParseOrientation(std::string_view text);
 // "x;y;z" metres.
 std::optional<Eigen::Vector3d> ParseVector3(std::string_view text);
+// "a;b;..." (or ','): finite numbers, at least one; nullopt for an empty item or anything else.
+std::optional<std::vector<double>> ParseNumberList(std::string_view text);
 
 struct ActionRequest {
   Capability capability = Capability::kLeftArm;
