@@ -19,8 +19,6 @@ namespace marionette {
 namespace {
 
 constexpr int kSpotCategory = 1;
-// As the scene generator: a spot raising no channel by this many levels is not a visible spot.
-constexpr int kMinVisibleContrast = 40;
 
 // How much the spot at (u, v) stands out: the largest channel excess of the disc within
 // 2 sigma (at least 2 px) over the median of a ring just outside it, levels.
@@ -75,20 +73,16 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       source = "procedural";
       image = ProceduralBackground(o.width, o.height, &rng);
       if (U(0, 1) >= o.no_spot_fraction) {
-        // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleContrast) means the
+        // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleSpotContrast) means the
         // person tries again, up to a few times, else the image has no spot.
         for (int attempt = 0; attempt < 4 && !has_spot; ++attempt) {
           RgbImage drawn = image;
           const double su = U(2, o.width - 3), sv = U(2, o.height - 3);
           const double ssigma = std::max(0.6, std::exp(U(std::log(0.6), std::log(7.0))) * scale);
-          SpotAppearance appearance;
-          appearance.halo_scale = U(1.8, 3.2);
-          appearance.halo_fraction = U(0.1, 0.35);
-          appearance.halo_green = U(0.0, 0.2);
-          appearance.whitening = U(0.3, 1.0);
+          const SpotAppearance appearance = RandomSpotAppearance(rng);
           const int contrast = CompositeSpot(drawn.rgb.data(), drawn.width, drawn.height, Eigen::Vector2d(su, sv), ssigma,
                                              std::exp(U(std::log(0.4), std::log(6.0))), appearance);
-          if (contrast < kMinVisibleContrast) continue;
+          if (contrast < kMinVisibleSpotContrast) continue;
           image = std::move(drawn);
           has_spot = true;
           u = su, v = sv, sigma = ssigma;
@@ -113,7 +107,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       // Motion blur smears a small spot: kept only where the spot stays visible.
       RgbImage blurred = image;
       MotionBlur(&blurred, U(2.0, 7.0) * std::max(0.5, scale), U(0, M_PI));
-      if (!has_spot || LocalContrast(blurred, u, v, sigma) >= kMinVisibleContrast) image = std::move(blurred);
+      if (!has_spot || LocalContrast(blurred, u, v, sigma) >= kMinVisibleSpotContrast) image = std::move(blurred);
     }
     AddSensorNoise(&image, U(0.5, 5.0), U(0.0, 0.5), &rng);
     char name[32];

@@ -10,8 +10,6 @@
 namespace marionette::spotnet {
 namespace {
 
-// As the dataset generator: a spot raising no channel by this many levels is not visible.
-constexpr int kMinVisibleContrast = 40;
 
 double U(std::mt19937_64* rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); }
 
@@ -99,19 +97,6 @@ void Degrade(RawPatch* patch, std::uint64_t seed) {
   FromImage(image, patch);
 }
 
-namespace {
-
-SpotAppearance RandomAppearance(std::mt19937_64* rng) {
-  SpotAppearance a;
-  a.halo_scale = U(rng, 1.8, 3.2);
-  a.halo_fraction = U(rng, 0.1, 0.35);
-  a.halo_green = U(rng, 0.0, 0.2);
-  a.whitening = U(rng, 0.3, 1.0);
-  return a;
-}
-
-}  // namespace
-
 std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_u, double clear_v, double keep_clear_px,
                                                   std::mt19937_64* rng) {
   std::vector<std::pair<double, double>> spots;
@@ -126,8 +111,8 @@ std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_
     RgbImage drawn = *image;  // a spot too faint on this background is not drawn
     const double sigma = std::max(0.6, std::exp(U(rng, std::log(0.6), std::log(7.0))) * scale);
     const double peak = std::exp(U(rng, std::log(0.3), std::log(6.0)));
-    if (CompositeSpot(drawn.rgb.data(), drawn.width, drawn.height, Eigen::Vector2d(u, v), sigma, peak, RandomAppearance(rng)) <
-        kMinVisibleContrast)
+    if (CompositeSpot(drawn.rgb.data(), drawn.width, drawn.height, Eigen::Vector2d(u, v), sigma, peak, RandomSpotAppearance(*rng)) <
+        kMinVisibleSpotContrast)
       continue;
     *image = std::move(drawn);
     spots.emplace_back(u, v);
@@ -142,11 +127,11 @@ std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_
 bool AddMatchedPair(const RawPatch& background, std::mt19937_64* rng, PatchSet* out) {
   for (int attempt = 0; attempt < 3; ++attempt) {
     RawPatch spot = background;
-    const SpotAppearance a = RandomAppearance(rng);
+    const SpotAppearance a = RandomSpotAppearance(*rng);
     const double sigma = std::exp(U(rng, std::log(0.6), std::log(7.0)));  // far to 0.3 m away
     const double peak = std::exp(U(rng, std::log(0.3), std::log(6.0)));
     const Eigen::Vector2d uv(kRawPatch / 2 + U(rng, -0.7, 0.7), kRawPatch / 2 + U(rng, -0.7, 0.7));
-    if (CompositeSpot(spot.data(), kRawPatch, kRawPatch, uv, sigma, peak, a) < kMinVisibleContrast) continue;
+    if (CompositeSpot(spot.data(), kRawPatch, kRawPatch, uv, sigma, peak, a) < kMinVisibleSpotContrast) continue;
     RawPatch plain = background;
     const std::uint64_t seed = (*rng)();
     Degrade(&spot, seed);

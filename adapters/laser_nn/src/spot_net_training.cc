@@ -38,6 +38,19 @@ constexpr int kHardNegatives = 10;  // of them, at most this many negatives per 
 constexpr double kPositiveRadiusPx = 4.0;
 constexpr int kCropCellsX = 40, kCropCellsY = 24;  // stage-A training crops (320x192 px)
 
+// One optimiser step on `loss`; returns its value.
+double Step(torch::optim::Optimizer& opt, const torch::Tensor& loss) {
+  opt.zero_grad();
+  loss.backward();
+  opt.step();
+  return loss.item<double>();
+}
+
+std::string EpochLine(char stage, int epoch, int epochs, double loss) {
+  return std::string("stage ") + stage + " epoch " + std::to_string(epoch + 1) + "/" + std::to_string(epochs) + " loss " +
+         std::to_string(loss);
+}
+
 // Stage-A example of one training image: its own spot, if any, and (most images) a few more
 // pasted in.
 CellExample MakeCellExample(RgbImage image, const LaserLabel& label, std::mt19937_64& rng) {
@@ -113,14 +126,11 @@ double TrainProposal(ProposalNet& proposal, const std::vector<CellExample>& exam
       const torch::Tensor loss =
           (torch::binary_cross_entropy_with_logits(proposal->forward(input), torch::stack(y), {}, pos_weight, at::Reduction::None) *
            mask).sum() / mask.sum();
-      opt.zero_grad();
-      loss.backward();
-      opt.step();
-      sum += loss.item<double>();
+      sum += Step(opt, loss);
       ++batches;
     }
     loss_mean = sum / std::max(1, batches);
-    say("stage A epoch " + std::to_string(epoch + 1) + "/" + std::to_string(epochs) + " loss " + std::to_string(loss_mean));
+    say(EpochLine('A', epoch, epochs, loss_mean));
   }
   return loss_mean;
 }
@@ -192,14 +202,11 @@ double TrainVerifier(VerifierNet& verifier, const PatchSet& set, int epochs, std
       if (rng() % 2) x = x.flip({2});
       if (rng() % 2) x = x.transpose(2, 3);
       const torch::Tensor loss = torch::binary_cross_entropy_with_logits(verifier->forward(x.contiguous()), labels.index_select(0, idx));
-      opt.zero_grad();
-      loss.backward();
-      opt.step();
-      sum += loss.item<double>();
+      sum += Step(opt, loss);
       ++batches;
     }
     loss_mean = sum / std::max(1, batches);
-    say("stage B epoch " + std::to_string(epoch + 1) + "/" + std::to_string(epochs) + " loss " + std::to_string(loss_mean));
+    say(EpochLine('B', epoch, epochs, loss_mean));
   }
   return loss_mean;
 }

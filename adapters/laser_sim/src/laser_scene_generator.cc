@@ -20,11 +20,10 @@ namespace marionette {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// A spot whose core stays below this (fraction of full scale) or that raises no channel of any
-// pixel by this many levels over its background (a dim spot, or one on a surface already near
-// full scale) is too faint for anyone to see: it is not drawn and not labelled.
+// A spot whose core stays below this (fraction of full scale), or below kMinVisibleSpotContrast
+// (a dim spot, or one on a surface already near full scale), is too faint for anyone to see: it
+// is not drawn and not labelled.
 constexpr double kMinVisiblePeak = 0.3;
-constexpr int kMinVisibleContrast = 40;
 const char* const kTargetKinds[] = {"whiteboard", "wood", "fabric", "dark", "glossy", "wall", "floor"};
 
 std::string Rgb(double r, double g, double b) {
@@ -294,18 +293,14 @@ struct LaserSceneGenerator::Impl {
         pointer.power_mw = std::exp(U(std::log(0.4), std::log(5.0)));
         const auto hit = CastLaser(model, data, X_WE, pointer);
         if (!hit) continue;
-        SpotAppearance appearance;
+        SpotAppearance appearance = RandomSpotAppearance(rng);
         appearance.exposure = gain;
-        appearance.halo_scale = U(1.8, 3.2);
-        appearance.halo_fraction = U(0.1, 0.35);
-        appearance.halo_green = U(0.0, 0.2);
-        appearance.whitening = U(0.3, 1.0);
         // Drawn on a copy: a spot too dim to see (a weak pointer on a black surface) is not a
         // labelled spot; the person tries again.
         std::vector<std::uint8_t> before = sample.frame.rgb;
         const auto spot = DrawLaserSpot(model, data, *hit, pointer, appearance, &sample.frame, &rng);
         if (!spot) continue;
-        if (spot->peak < kMinVisiblePeak || spot->contrast < kMinVisibleContrast) {
+        if (spot->peak < kMinVisiblePeak || spot->contrast < kMinVisibleSpotContrast) {
           sample.frame.rgb.swap(before);
           continue;
         }

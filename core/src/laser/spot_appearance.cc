@@ -6,6 +6,16 @@
 
 namespace marionette {
 
+SpotAppearance RandomSpotAppearance(std::mt19937_64& rng) {
+  auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  SpotAppearance a;
+  a.halo_scale = U(1.8, 3.2);
+  a.halo_fraction = U(0.1, 0.35);
+  a.halo_green = U(0.0, 0.2);
+  a.whitening = U(0.3, 1.0);
+  return a;
+}
+
 int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma, double peak,
                   const SpotAppearance& a) {
   if (!rgb || width <= 0 || height <= 0 || !(sigma > 0) || !(peak > 0) || !uv.allFinite()) return 0;

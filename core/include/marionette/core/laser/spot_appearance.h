@@ -10,6 +10,7 @@
 // gives the orange-red some cameras show.
 
 #include <cstdint>
+#include <random>
 
 #include <Eigen/Core>
 
@@ -24,6 +25,16 @@ struct SpotAppearance {
   double halo_green = 0.04;         // green share of the halo (orange tint)
   double brightness_jitter = 0.15;  // relative, per image (laser and auto-exposure flicker)
 };
+
+// A spot that raises no channel of any pixel by at least this many levels over its background
+// is too faint for anyone to see: the simulator, the datasets and the training neither draw
+// nor label it (CompositeSpot's return value is compared with it).
+inline constexpr int kMinVisibleSpotContrast = 40;
+
+// The look of a random pointer/camera pair, as datasets and training draw it: halo size and
+// strength, orange tint, clipping spill (four uniform draws from `rng`, in that order); exposure,
+// blur and jitter keep their defaults.
+SpotAppearance RandomSpotAppearance(std::mt19937_64& rng);
 
 // Adds the spot at sub-pixel `uv` (u = column, v = row, row 0 at the top) to an interleaved
 // 8-bit RGB image. Returns the largest increase of any channel of any pixel, in levels (0..255):
