@@ -23,10 +23,12 @@ add_library(marionette_core
   src/laser/spot_depth.cc
   src/laser/robot_body_filter.cc
   src/laser/spot_appearance.cc
+  src/laser/spot_pipeline.cc
   src/geometry/camera_intrinsics.cc
   src/locomanip/action_request.cc
   src/locomanip/capability_controller.cc
   src/locomanip/action_nodes.cc
+  src/locomanip/whole_body_mapping.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)

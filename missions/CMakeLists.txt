@@ -16,6 +16,9 @@ add_library(marionette_missions
   src/tpo_locomotion_box.cc
   src/laser_dataset.cc
   src/laser_evaluation.cc
+  src/pointing_operator.cc
+  src/laser_rig.cc
+  src/laser_waypoints.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -23,7 +26,7 @@ target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
          marionette::operator_input marionette::perception
-  PRIVATE marionette::render marionette::viewer marionette::laser_sim)
+  PRIVATE marionette::render marionette::viewer marionette::laser_sim marionette::laser_nn marionette::bt_xml)
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc

@@ -1,6 +1,7 @@
 #include <stdexcept>
 
 #include "marionette/missions/mission.h"
+#include "laser_missions.h"
 #include "reach_demo.h"
 #include "tpo_missions.h"
 
@@ -14,6 +15,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeTpoTeachingMission());
     all.push_back(MakeTpoButtonMission());
     all.push_back(MakeTpoLocomotionBoxMission());
+    all.push_back(MakeLaserWaypointsMission());
     return all;
   }();
   return missions;

@@ -1,5 +1,7 @@
 #include "marionette/missions/simulated_robot.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -105,6 +107,57 @@ LinkFrame SimulatedRobot::SiteFrame(const std::string& site) const {
 
 RigidTransform SimulatedRobot::FramePoseNow(const LinkFrame& frame) const {
   return FramePose(controller_->data(), frame.link, frame.X_LP);
+}
+
+void SimulatedRobot::MeasuredConfiguration(Eigen::VectorXd* q) const {
+  *q = controller_->q();
+  const std::vector<int>& io_q = controller_->params().io_joint_q;
+  for (std::size_t i = 0; i < io_q.size() && static_cast<Eigen::Index>(i) < state_.q.size(); ++i)
+    (*q)[io_q[i]] = state_.q[static_cast<Eigen::Index>(i)];
+  const std::array<int, 3>& base = controller_->params().base_q;
+  for (int k = 0; k < 3; ++k)
+    if (base[k] >= 0) (*q)[base[k]] = state_.base_pose[k];
+}
+
+std::vector<BodyCapsule> SimulatedRobot::BodyCapsules() const {
+  const mjModel* m = sim_.model();
+  const int root = sim_.BodyId(config_.root_body);
+  std::vector<BodyCapsule> capsules;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    if (m->body_rootid[body] != root || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)) continue;
+    const int link = link_of_body_[body];
+    if (link < 0) continue;
+    const Eigen::Vector3d pos(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+    const mjtNum* qg = m->geom_quat + 4 * g;
+    const Eigen::Matrix3d R = Eigen::Quaterniond(qg[0], qg[1], qg[2], qg[3]).normalized().toRotationMatrix();
+    const mjtNum* size = m->geom_size + 3 * g;
+    BodyCapsule c;
+    c.link = link;
+    c.a_L = c.b_L = pos;
+    switch (m->geom_type[g]) {
+      case mjGEOM_SPHERE: c.radius = size[0]; break;
+      case mjGEOM_CAPSULE:
+      case mjGEOM_CYLINDER:
+        c.radius = size[0];  // a cylinder's flat ends lie inside the capsule's caps
+        c.a_L = pos - size[1] * R.col(2);
+        c.b_L = pos + size[1] * R.col(2);
+        break;
+      case mjGEOM_BOX: {
+        int longest = 0;
+        for (int k = 1; k < 3; ++k)
+          if (size[k] > size[longest]) longest = k;
+        // The cross-section's corners lie on the radius; the segment spans the whole length.
+        c.radius = std::hypot(size[(longest + 1) % 3], size[(longest + 2) % 3]);
+        c.a_L = pos - size[longest] * R.col(longest);
+        c.b_L = pos + size[longest] * R.col(longest);
+        break;
+      }
+      default: c.radius = m->geom_rbound[g]; break;
+    }
+    capsules.push_back(c);
+  }
+  return capsules;
 }
 
 void SimulatedRobot::SetJointPositions(const Eigen::VectorXd& q) {

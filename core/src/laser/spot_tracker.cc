@@ -1,5 +1,6 @@
 #include "marionette/core/laser/spot_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,8 +20,9 @@ const char* ToString(SpotRejection r) {
 }
 
 SpotTracker::SpotTracker(const SpotTrackerParams& params) : params_(params), filter_(params.filter) {
-  if (!(params.max_stamp_skew_s >= 0) || !(params.lost_timeout_s > 0))
-    throw std::invalid_argument("spot tracker: max_stamp_skew_s must be >= 0 and lost_timeout_s > 0");
+  if (!(params.max_stamp_skew_s >= 0) || !(params.lost_timeout_s > 0) || !(params.max_hidden_hold_s >= 0))
+    throw std::invalid_argument(
+        "spot tracker: max_stamp_skew_s must be >= 0, lost_timeout_s > 0 and max_hidden_hold_s >= 0");
   if (params.crop_box_R.isEmpty()) throw std::invalid_argument("spot tracker: the crop box is empty (min > max)");
 }
 
@@ -51,6 +53,7 @@ const SpotEstimate& SpotTracker::Update(const SpotObservation& o) {
 
   estimate_.rejection = why;
   estimate_.fresh = why == SpotRejection::kNone;
+  estimate_.hidden = false;
   if (estimate_.fresh) {
     if (!estimate_.valid) filter_.Reset(o.p_R);  // (re)acquired: start at the spot
     else filter_.Step(o.p_R, dt);
@@ -58,10 +61,16 @@ const SpotEstimate& SpotTracker::Update(const SpotObservation& o) {
     estimate_.raw_p_R = o.p_R;
     estimate_.last_seen_s = t;
   } else if (estimate_.valid) {
-    if (t - estimate_.last_seen_s > params_.lost_timeout_s) {
+    estimate_.hidden = o.hidden_by_robot;
+    const double timeout = o.hidden_by_robot ? std::max(params_.lost_timeout_s, params_.max_hidden_hold_s)
+                                             : params_.lost_timeout_s;
+    if (t - estimate_.last_seen_s > timeout) {
+      estimate_.hidden = false;
       estimate_.valid = false;
     } else {
-      filter_.Step(filter_.position(), dt);  // hold: no new target, the motion dies out
+      // Hold: the spot is where it was last measured; a filter that was still catching up with
+      // a moving spot settles there instead of stopping short.
+      filter_.Step(estimate_.raw_p_R, dt);
     }
   }
   estimate_.p_R = filter_.position();

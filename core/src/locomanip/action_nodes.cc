@@ -107,7 +107,7 @@ class IsGoalInArmXYRange final : public GoalCondition {
 
  private:
   NodeStatus Tick() override {
-    double x0, x1, y0, y1;
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
     Range("x_range", &x0, &x1);
     Range("y_range", &y0, &y1);
     Eigen::Vector3d p;
@@ -125,7 +125,7 @@ class IsGoalInArmZRange final : public GoalCondition {
 
  private:
   NodeStatus Tick() override {
-    double z0, z1;
+    double z0 = 0, z1 = 0;
     Range("z_range", &z0, &z1);
     Eigen::Vector3d p;
     return Goal(&p) && p.z() >= z0 && p.z() <= z1 ? NodeStatus::kSuccess : NodeStatus::kFailure;
@@ -162,7 +162,7 @@ class UserRequesting final : public bt::ConditionNode {
   NodeStatus Tick() override {
     const auto want = GetInput<std::string>("request");
     if (!want) throw bt::NodeExecutionError(*this, "request: " + want.error());
-    const auto have = config().blackboard->Get<std::string>("user_request");
+    const auto have = config().blackboard->Get<std::string>("@user_request");
     return have && *have == *want ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
 };

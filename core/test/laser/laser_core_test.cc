@@ -85,6 +85,37 @@ TEST(SpotTracker, GatesStampsCropBoxAndRobotThenLosesTheSpot) {
   EXPECT_EQ(tracker.estimate().p_R, Eigen::Vector3d(1, 0, 1));
 }
 
+TEST(SpotTracker, HoldSettlesOnTheLastMeasurementAndLastsWhileTheRobotHidesTheSpot) {
+  SpotTrackerParams params;
+  params.lost_timeout_s = 0.5;
+  params.max_hidden_hold_s = 3.0;
+  SpotTracker tracker(params);
+  double t = 0;
+  tracker.Update(Seen(t, {1, 0, 1}));
+  // The spot jumps 20 cm; one frame later it is hidden: the filter had not caught up yet.
+  t += 1.0 / 30;
+  tracker.Update(Seen(t, {1, 0.2, 1}));
+  EXPECT_LT(tracker.estimate().p_R.y(), 0.15);
+  SpotObservation hidden;
+  hidden.hidden_by_robot = true;
+  for (int k = 0; k < 60; ++k) {  // 2 s hidden: longer than lost_timeout_s, held all along
+    t += 1.0 / 30;
+    hidden.colour_stamp_s = hidden.depth_stamp_s = t;
+    ASSERT_TRUE(tracker.Update(hidden).valid) << "t " << t;
+    EXPECT_TRUE(tracker.estimate().hidden);
+  }
+  EXPECT_NEAR(tracker.estimate().p_R.y(), 0.2, 1e-3);  // settled on the last measurement
+  EXPECT_NEAR(tracker.estimate().v_R.norm(), 0.0, 1e-2);
+  // Not hidden any more and not seen: the ordinary timeout applies (already exceeded).
+  SpotObservation none;
+  none.colour_stamp_s = none.depth_stamp_s = t + 1.0 / 30;
+  EXPECT_FALSE(tracker.Update(none).valid);
+  // Hidden for longer than max_hidden_hold_s: lost too.
+  tracker.Update(Seen(10.0, {1, 0, 1}));
+  hidden.colour_stamp_s = hidden.depth_stamp_s = 13.1;  // 3.1 s > max_hidden_hold_s
+  EXPECT_FALSE(tracker.Update(hidden).valid);
+}
+
 TEST(SpotDepth, MedianOfTheWindowIgnoresHolesAndBackground) {
   const int w = 40, h = 30;
   std::vector<float> depth(w * h, 2.5f);  // background at 2.5 m
@@ -119,6 +150,13 @@ TEST(RobotBodyFilter, PointsNearTheLinkCapsulesAreOnTheRobot) {
   EXPECT_TRUE(filter.OnRobot(data, Eigen::Vector3d(1.4, 0.0, 1.06)));   // 6 cm above the axis
   EXPECT_FALSE(filter.OnRobot(data, Eigen::Vector3d(1.4, 0.0, 1.08)));  // 8 cm: outside 5 + 2
   EXPECT_NEAR(filter.Distance(data, Eigen::Vector3d(1.2, 0.0, 1.3)), 0.25, 1e-9);
+  // Line of sight: from a camera above the base to points behind and beside the upper arm.
+  const Eigen::Vector3d camera(1.0, 0.0, 1.5);
+  EXPECT_TRUE(filter.HidesPoint(data, camera, Eigen::Vector3d(1.6, 0.0, 0.5)));    // the arm in between
+  EXPECT_FALSE(filter.HidesPoint(data, camera, Eigen::Vector3d(1.6, 0.5, 0.5)));   // passes beside it
+  EXPECT_FALSE(filter.HidesPoint(data, camera, Eigen::Vector3d(1.3, 0.0, 1.2)));   // in front of it
+  // A point on the capsule's own surface is not hidden by it (the last centimetre is free).
+  EXPECT_FALSE(filter.HidesPoint(data, Eigen::Vector3d(1.4, 0.0, 1.5), Eigen::Vector3d(1.4, 0.0, 1.05)));
   EXPECT_THROW(RobotBodyFilter(model, {BodyCapsule{99, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.1}}), std::invalid_argument);
 }
 

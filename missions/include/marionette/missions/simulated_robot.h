@@ -13,6 +13,7 @@
 #include <string>
 
 #include "marionette/config/robot_config.h"
+#include "marionette/core/laser/robot_body_filter.h"
 #include "marionette/core/control/whole_body_controller.h"
 #include "marionette/mujoco/mujoco_kinematics.h"
 #include "marionette/mujoco/mujoco_robot_io.h"
@@ -49,6 +50,14 @@ class SimulatedRobot {
   LinkFrame SiteFrame(const std::string& site) const;
   // Pose of a frame at the controller's current configuration.
   RigidTransform FramePoseNow(const LinkFrame& frame) const;
+
+  // The model configuration as measured this cycle: RobotIo joints from state(), base from
+  // odometry, joints RobotIo does not report from the controller's references. Sized num_q.
+  void MeasuredConfiguration(Eigen::VectorXd* q) const;
+  // Capsules (spheres, segments) covering the robot's collision geoms, on model links: the
+  // robot's own body for RobotBodyFilter. Boxes get the capsule along their longest axis that
+  // contains them, meshes and ellipsoids their bounding sphere.
+  std::vector<BodyCapsule> BodyCapsules() const;
 
   // Places the robot in a joint configuration (RobotIo joint order) and resets the controller.
   void SetJointPositions(const Eigen::VectorXd& q);

@@ -28,6 +28,12 @@ class RobotBodyFilter {
 
   // Whether p_R (robot root frame, as the FK of `data`) is on the robot.
   bool OnRobot(const KinematicData& data, const Eigen::Vector3d& p_R) const;
+  // Whether the robot's body hides `to_R` from `from_R` (e.g. the arm in front of the spot, seen
+  // from the head camera): the segment between them passes through a capsule. The last
+  // `end_clearance_m` before `to_R` do not count (the surface the point lies on, or a hand
+  // touching it, is not an occluder of the point itself).
+  bool HidesPoint(const KinematicData& data, const Eigen::Vector3d& from_R, const Eigen::Vector3d& to_R,
+                  double end_clearance_m = 0.01) const;
   // Distance from p_R to the nearest capsule surface (negative inside); +inf without capsules.
   double Distance(const KinematicData& data, const Eigen::Vector3d& p_R) const;
 

@@ -10,9 +10,11 @@
 //   - the point is finite and inside the crop box (the workspace the robot should react to),
 //   - it is not on the robot,
 // and then updates the second-order filter (spot_filter.h). Without an accepted detection the
-// estimate holds its last position (velocity decays) until lost_timeout_s has passed since the
+// estimate holds — it settles on the last accepted measurement — until lost_timeout_s has passed since the
 // last accepted one; then the spot is lost and `valid` is false until the next acceptance,
-// which restarts the filter at the new point (no sweep from the old one).
+// which restarts the filter at the new point (no sweep from the old one). While the robot's own
+// body hides the estimate from the camera (an arm that reached the spot stands in front of it),
+// the hold lasts up to max_hidden_hold_s instead: the spot is not gone, the robot covers it.
 // No allocation, no throw after construction.
 
 #include <Eigen/Geometry>
@@ -25,6 +27,10 @@ struct SpotTrackerParams {
   SpotFilterParams filter;
   double max_stamp_skew_s = 0.02;  // colour vs depth timestamp gate
   double lost_timeout_s = 0.5;     // no accepted detection for this long: lost
+  // ... unless the robot's own body hides the estimate from the camera (SpotObservation::
+  // hidden_by_robot: the arm reaching the spot stands in front of it); then it is held this long.
+  // Short: with the laser switched off behind the arm the robot goes on for at most this long.
+  double max_hidden_hold_s = 1.5;
   // Workspace crop box in the robot frame (default: everything).
   Eigen::AlignedBox3d crop_box_R{Eigen::Vector3d::Constant(-1e9), Eigen::Vector3d::Constant(1e9)};
 };
@@ -36,6 +42,8 @@ struct SpotObservation {
   bool has_point = false;                     // a 3D point could be computed from depth
   Eigen::Vector3d p_R = Eigen::Vector3d::Zero();
   bool on_robot = false;                      // the point lies on the robot's body
+  // The robot's body is between the camera and the current estimate (no detection expected).
+  bool hidden_by_robot = false;
 };
 
 enum class SpotRejection { kNone, kNotDetected, kNoDepth, kStampSkew, kOutsideCropBox, kOnRobot, kNonFinite };
@@ -48,6 +56,7 @@ struct SpotEstimate {
   Eigen::Vector3d v_R = Eigen::Vector3d::Zero();  // filtered velocity
   Eigen::Vector3d raw_p_R = Eigen::Vector3d::Zero();  // last accepted measurement
   double last_seen_s = -1.0;                      // colour stamp of the last acceptance
+  bool hidden = false;                            // held because the robot's body hides it
   SpotRejection rejection = SpotRejection::kNone;  // why this observation was not used
 };
 

@@ -17,7 +17,7 @@
 //   IsGoalInArmZRange  goal_frame, z_range "min;max"
 //   IsGoalInFront      goal_frame, offset (rad), yaw_error (rad): |atan2(y, x) − offset| <= yaw_error
 // FAILURE also when the goal is unavailable (spot lost).
-//   UserRequesting     request: SUCCESS when the blackboard entry `user_request` (text, written
+//   UserRequesting     request: SUCCESS when the root blackboard entry `user_request` (text, written
 //                      by the operator side: scripted, keyboard or network) equals `request`.
 
 #include "marionette/core/bt/factory.h"

@@ -1,0 +1,10 @@
+#pragma once
+#include <memory>
+
+#include "marionette/missions/mission.h"
+
+namespace marionette {
+
+std::unique_ptr<Mission> MakeLaserWaypointsMission();
+
+}  // namespace marionette
