@@ -19,6 +19,7 @@ add_library(marionette_missions
   src/pointing_operator.cc
   src/laser_rig.cc
   src/laser_waypoints.cc
+  src/laser_path.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)

@@ -18,6 +18,7 @@
 #include "marionette/core/bt/clock.h"
 #include "marionette/core/bt/factory.h"
 #include "marionette/core/bt/tree.h"
+#include "marionette/core/locomanip/action_nodes.h"
 #include "marionette/groot2/bt_json.h"
 #include "marionette/groot2/groot2_publisher.h"
 #include "marionette/groot2/transition_log.h"
@@ -35,7 +36,11 @@ ReactiveFallback, Parallel, ParallelAll, IfThenElse, WhileDoElse, Switch2..6, Tr
 ForceSuccess, ForceFailure, Repeat, RetryUntilSuccessful, KeepRunningUntilFailure, Timeout, Delay,
 RunOnce, Precondition, SubTree, Loop{Int,Bool,Double,String}, SkipUnlessUpdated,
 WaitValueUpdate, InfiniteLoop, AlwaysSuccess, AlwaysFailure, Script, ScriptCondition,
-SetBlackboard, UnsetBlackboard, Sleep, WasEntryUpdated; `marionette bt nodes` lists their ports).
+SetBlackboard, UnsetBlackboard, Sleep, WasEntryUpdated), and the laser-guided interface's nodes
+(LeftArm, RightArm, BasePlanar, BaseYaw, Squat, Gaze, LeftGripper, RightGripper,
+IsGoalInArmXYRange, IsGoalInArmZRange, IsGoalInFront, UserRequesting; without a robot here, so
+their goal frames are unknown: actions fail, conditions are false — the laser missions run them
+on the simulated robot). `marionette bt nodes` lists every node's ports.
 
 Commands:
   run FILE.xml [--max-ticks N] [--tick-period-ms P] [--main-tree ID]
@@ -57,10 +62,30 @@ Commands:
       Loads and instantiates the tree: prints {"valid": true, ...}, or one error line
       "FILE:LINE: node 'NAME' (ID): problem" and exits 1.
   nodes
-      Prints the TreeNodesModel XML of all registered node types, for Groot2.
+      Prints the TreeNodesModel XML of all registered node types, for Groot2 (load it with the
+      trees of data/trees/laser/ to edit them).
   replay FILE.btlog [--at-ms T]
       Prints the transitions of a .btlog file as JSON (and the node statuses at time T).
 )";
+
+// The builtin nodes plus the laser-guided interface's action and condition nodes
+// (core/locomanip/action_nodes.h), without a robot: no goal frame is known, so the actions
+// fail and the conditions are false when ticked. Enough to validate the laser trees, dry-run
+// their control flow and export their node models for Groot2; the missions run them on a robot.
+class NoRobotFrames final : public locomanip::FrameSource {
+ public:
+  int Find(std::string_view) const override { return -1; }
+  bool PoseInWorld(int, Eigen::Isometry3d*) const override { return false; }
+};
+
+struct AppNodes {
+  AppNodes() : controller(locomanip::CapabilityControllerParams{}, &frames) {
+    locomanip::RegisterLocomanipNodes(factory, controller);
+  }
+  NoRobotFrames frames;
+  locomanip::CapabilityController controller;
+  bt::Factory factory;
+};
 
 std::optional<unsigned> GetPort(const Args& args) {
   if (!args.Has("--groot-port")) return std::nullopt;
@@ -77,7 +102,8 @@ int RunTree(const Args& args) {
   if (!(period_ms >= 0.0)) throw std::invalid_argument("--tick-period-ms: expected a number >= 0");
   const auto period = std::chrono::nanoseconds(static_cast<int64_t>(period_ms * 1e6));
 
-  bt::Factory factory;
+  AppNodes nodes;
+  const bt::Factory& factory = nodes.factory;
   bt::ManualClock clock;
   bt::TreeOptions options;
   options.clock = &clock;
@@ -112,7 +138,8 @@ int RunTree(const Args& args) {
 
 int ValidateTree(const Args& args) {
   if (args.positional.size() != 2) throw std::invalid_argument("bt validate: expected one FILE.xml (see --help)");
-  bt::Factory factory;
+  AppNodes nodes;
+  const bt::Factory& factory = nodes.factory;
   const bt::TreeDocument doc = bt_xml::LoadDocument(args.positional[1]);
   bt::TreeOptions options;
   options.main_tree_id = args.Get("--main-tree");
@@ -221,8 +248,8 @@ int RunBtCommand(const std::vector<std::string>& argv) {
   if (sub == "validate") return ValidateTree(args);
   if (sub == "replay") return ReplayLog(args);
   if (sub == "nodes") {
-    bt::Factory factory;
-    std::cout << bt_xml::WriteTreeNodesModel(factory) << "\n";
+    AppNodes nodes;
+    std::cout << bt_xml::WriteTreeNodesModel(nodes.factory) << "\n";
     return 0;
   }
   throw std::invalid_argument("bt: unknown subcommand '" + sub + "', expected run, validate, nodes or replay");

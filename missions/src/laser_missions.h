@@ -6,5 +6,6 @@
 namespace marionette {
 
 std::unique_ptr<Mission> MakeLaserWaypointsMission();
+std::unique_ptr<Mission> MakeLaserPathMission();
 
 }  // namespace marionette

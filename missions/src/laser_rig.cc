@@ -114,6 +114,7 @@ struct LaserRig::Impl {
   Eigen::VectorXd q_measured;
   LinkFrame camera, squat, ee[2];
   int head_pitch_io = -1;
+  int operator_body = -1;
   double gripper_opening = 1.0;
   // Perception results waiting for their delivery time.
   std::deque<std::pair<double, SpotEstimate>> pending;
@@ -183,6 +184,8 @@ LaserRig::LaserRig(const MissionOptions& options, const std::filesystem::path& w
     map.p_LE[s] = impl_->ee[s].X_LP.translation;
   }
   impl_->mapping = std::make_unique<locomanip::WholeBodyMapping>(model, map);
+  if (!params_.operator_body.empty() && mj_name2id(robot_->sim().model(), mjOBJ_BODY, params_.operator_body.c_str()) >= 0)
+    impl_->operator_body = robot_->sim().BodyId(params_.operator_body);
   const auto& io_names = robot_->io().joint_names();
   for (std::size_t i = 0; i < io_names.size(); ++i)
     if (io_names[i] == "head_pitch") impl_->head_pitch_io = static_cast<int>(i);
@@ -257,7 +260,7 @@ void LaserRig::Perceive() {
   I.last_hit.reset();
   I.drawn.reset();
   if (pointer_->laser_on()) {
-    I.last_hit = CastLaser(robot_->sim().model(), robot_->sim().data(), pointer_->Pose(t));
+    I.last_hit = CastLaser(robot_->sim().model(), robot_->sim().data(), pointer_->Pose(t), {}, I.operator_body);
     if (I.last_hit) {
       I.drawn = DrawLaserSpot(robot_->sim().model(), robot_->sim().data(), *I.last_hit, {}, {}, &I.frame, &I.rng);
     }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "laser_missions.h"
+#include "marionette/laser_sim/laser_pointer.h"
 #include "marionette/missions/laser_rig.h"
 
 namespace marionette {
@@ -41,47 +42,43 @@ class LaserWaypoints final : public Mission {
     robot.SetJointPositions(home);
     rig.Start();
 
-    // Waypoints drawn from the seed on the board, at least 8 cm apart, in an order the person
-    // can point at: on the way from one target to the next the left hand (a 7 cm ball) stays
-    // clear of the beam to the next waypoint and does not hide it from the head camera, and the
-    // next waypoint is in the camera's view while the head still looks at the previous one.
-    const Eigen::Vector3d hand = params.pointer.hand_W;
-    const Eigen::Vector3d camera(0.34, 0.06, 1.27);  // the head camera, roughly
-    auto clear_of = [](const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b) {  // segment from->to vs. segment a->b, sampled
-      double best = 1e9;
-      for (int i = 0; i <= 40; ++i) {
-        const Eigen::Vector3d p = a + (b - a) * (i / 40.0);
-        const Eigen::Vector3d d = to - from;
-        const double s = std::clamp((p - from).dot(d) / d.squaredNorm(), 0.0, 0.97);
-        best = std::min(best, (from + s * d - p).norm());
-      }
-      return best >= kBallClearance;
-    };
+    // Waypoints drawn from the seed on the board, at least 8 cm apart.
     std::mt19937_64 rng(options.seed * 2654435761ULL + 11);
     std::uniform_real_distribution<double> uy(0.10, 0.30), uz(1.00, 1.25);
-    std::vector<Eigen::Vector3d> waypoints;
-    Eigen::Vector3d previous_target = kStart + kOffset;
-    for (int tries = 0; static_cast<int>(waypoints.size()) < kWaypoints; ++tries) {
-      if (tries > 100000) throw std::runtime_error("laser-waypoints: no pointable waypoint sequence found");
+    std::vector<Eigen::Vector3d> pool;
+    while (static_cast<int>(pool.size()) < kWaypoints) {
       const Eigen::Vector3d p(kBoardX, uy(rng), uz(rng));
       bool ok = (p - kStart).norm() >= 0.08;
-      for (const Eigen::Vector3d& w : waypoints) ok = ok && (w - p).norm() >= 0.08;
-      // (The camera's view of the new spot is checked from where the hand starts only: at the
-      // end the hand stands in front of the spot, which the tracker knows — spot_tracker.h.)
-      ok = ok && clear_of(hand, p, previous_target, p + kOffset) && clear_of(camera, p, previous_target, previous_target);
-      // The head looks at the previous spot (gaze); the next must be well inside the view then
-      // (vertical field of view ±21°, horizontal ±35°), or the robot cannot see it appear.
-      const Eigen::Vector3d from_camera = p - camera, previous_from_camera = previous_target - kOffset - camera;
-      auto elevation = [](const Eigen::Vector3d& d) { return std::atan2(d.z(), d.head<2>().norm()); };
-      ok = ok && std::abs(elevation(from_camera) - elevation(previous_from_camera)) < 0.25 &&
-           std::abs(std::atan2(from_camera.y(), from_camera.x())) < 0.5;
-      if (!ok) continue;
-      waypoints.push_back(p);
-      previous_target = p + kOffset;
+      for (const Eigen::Vector3d& w : pool) ok = ok && (w - p).norm() >= 0.08;
+      if (ok) pool.push_back(p);
     }
+    // The person points at them in an order the robot can follow, as one would: next the one the
+    // robot can see now (its arm does not hide it from the head camera, it lies inside the
+    // camera's view), whose beam the arm does not block on the way, in drawing order otherwise.
+    const mjModel* m = robot.sim().model();
+    const mjData* d = robot.sim().data();
+    const int camera_site = robot.sim().SiteId("head_camera_site");
+    const Eigen::Vector3d hand = params.pointer.hand_W;
+    auto pointable = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
+      const Eigen::Vector3d camera = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site);
+      const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * camera_site);
+      const Eigen::Vector3d in_camera = R.transpose() * (p - camera);  // MuJoCo camera: looks along -z
+      const bool in_view = in_camera.z() < 0 && std::abs(in_camera.y() / -in_camera.z()) < std::tan(0.25) &&
+                           std::abs(in_camera.x() / -in_camera.z()) < std::tan(0.5);
+      if (!in_view || !VisibleFrom(m, d, camera, p, 0.01)) return false;
+      // The beam on its way: the hand moves from where it is towards the new target.
+      for (int k = 0; k <= 10; ++k) {
+        const Eigen::Vector3d ee = hand_from + (p + kOffset - hand_from) * (k / 10.0);
+        const Eigen::Vector3d beam = p - hand;
+        const double s = std::clamp((ee - hand).dot(beam) / beam.squaredNorm(), 0.0, 0.97);
+        if ((hand + s * beam - ee).norm() < kBallClearance) return false;
+      }
+      return true;
+    };
+    std::vector<Eigen::Vector3d> waypoints;
+    int via_points = 0;
 
-    Eigen::Vector3d target = waypoints.front() + kOffset;
+    Eigen::Vector3d target = pool.front() + kOffset;
     std::vector<double> extra(6, std::nan(""));
     auto update_extra = [&] {
       const SpotEstimate& s = rig.spot();
@@ -113,6 +110,34 @@ class LaserWaypoints final : public Mission {
     double held_max_speed = 0.0;
     bool resumed = false;
     for (int i = 0; i < kWaypoints; ++i) {
+      auto first_pointable = [&](const std::vector<Eigen::Vector3d>& points) {
+        for (std::size_t k = 0; k < points.size(); ++k)
+          if (pointable(points[k], rig.SitePosition(ee_site))) return static_cast<int>(k);
+        return -1;
+      };
+      int next = first_pointable(pool);
+      if (next < 0) {
+        // None can be pointed at from here (the arm is in the way): lead the arm elsewhere on
+        // the board first, the nearest place that can be pointed at, then try again.
+        std::vector<Eigen::Vector3d> vias;
+        for (double y = 0.10; y <= 0.301; y += 0.05)
+          for (double z = 1.0; z <= 1.251; z += 0.05)
+            if ((Eigen::Vector3d(kBoardX, y, z) - (target - kOffset)).norm() > 0.1) vias.emplace_back(kBoardX, y, z);
+        std::sort(vias.begin(), vias.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+          return (a - (target - kOffset)).norm() < (b - (target - kOffset)).norm();
+        });
+        const int via = first_pointable(vias);
+        if (via >= 0) {
+          target = vias[via] + kOffset;
+          rig.pointer().AimAt(rig.time(), vias[via]);
+          still_since = rig.time();
+          rig.RunUntil(15.0, [&] { return rig.time() > rig.pointer().sweep_end_s() + 1.0 && hand_still(); }, &extra);
+          ++via_points;
+        }
+        next = std::max(0, first_pointable(pool));
+      }
+      waypoints.push_back(pool[next]);
+      pool.erase(pool.begin() + static_cast<long>(next));
       target = waypoints[i] + kOffset;
       const double start = rig.time();
       rig.pointer().AimAt(start, waypoints[i]);
@@ -158,6 +183,7 @@ class LaserWaypoints final : public Mission {
     summary["description"] = description();
     summary["seed"] = options.seed;
     summary["waypoints"] = per_waypoint;
+    summary["via_points"] = via_points;  // detours the person made to lead the arm out of the way
     summary["tolerance_m"] = kTolerance;
     summary["lost_spot_max_tip_speed_m_s"] = held_max_speed;
     summary["held_while_spot_lost"] = held;

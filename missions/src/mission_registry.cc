@@ -16,6 +16,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeTpoButtonMission());
     all.push_back(MakeTpoLocomotionBoxMission());
     all.push_back(MakeLaserWaypointsMission());
+    all.push_back(MakeLaserPathMission());
     return all;
   }();
   return missions;

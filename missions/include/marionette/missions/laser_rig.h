@@ -43,6 +43,7 @@ struct LaserRigParams {
   double perception_latency_s = 0.04;
   double tree_period_s = 0.01;
   std::string squat_site = "pelvis_site";  // RobotSnapshot::squat_height_B
+  std::string operator_body = "person";    // the beam passes through it (the pointer is in its hand); "" = none
   std::string detector = "nn";             // "nn" (SpotNet, data/models/spotnet.pt) or "hsv"
   SpotPipelineParams perception;
   locomanip::CapabilityControllerParams controller;

@@ -39,6 +39,8 @@ class PointingOperator {
   // `speed_m_s`, starting at t. The aim rests at the last point.
   void FollowPath(double t, const std::vector<Eigen::Vector3d>& points_W, double speed_m_s);
   void SetLaserOn(bool on) { on_ = on; }
+  // The person moved: the pointer is held at `hand_W` from now on (the aim stays).
+  void SetHand(const Eigen::Vector3d& hand_W) { params_.hand_W = hand_W; }
   bool laser_on() const { return on_; }
   // When the current sweep ends (the aim rests from then on).
   double sweep_end_s() const { return end_s_; }
