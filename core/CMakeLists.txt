@@ -46,7 +46,7 @@ if(MARIONETTE_BUILD_TESTS)
   # Laser-guided locomanipulation: action requests, capability controller, tree leaves.
   marionette_add_test(NAME locomanip_test
                       SOURCES test/locomanip/action_request_test.cc test/locomanip/capability_controller_test.cc
-                              test/locomanip/action_nodes_test.cc
+                              test/locomanip/action_nodes_test.cc test/locomanip/whole_body_mapping_test.cc
                       LIBS marionette::core)
   # Behavior-tree engine: values, blackboard, scripting, every node type and condition.
   marionette_add_test(NAME bt_test

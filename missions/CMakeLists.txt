@@ -38,6 +38,9 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME laser_perception_test SOURCES test/laser_perception_test.cc
                       LIBS marionette::laser_nn marionette::laser_sim marionette::render marionette::perception marionette::mujoco
                       LABELS integration)
+  # The laser-guided missions with the shipped SpotNet in the loop (about 3 minutes).
+  marionette_add_test(NAME laser_missions_test SOURCES test/laser_missions_test.cc
+                      LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME laser_dataset_test SOURCES test/laser_dataset_test.cc LIBS marionette::missions)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.

@@ -27,9 +27,10 @@ int RunMissionsCommand(const std::vector<std::string>& argv) {
 }
 
 int RunRunCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world", "--operator"}, {"--video", "--viewer"});
+  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world", "--operator", "--tree", "--detector"}, {"--video", "--viewer"});
   if (args.help || args.positional.empty()) {
     std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator F.csv|udp:PORT] [--world F] [--data DIR]
+                      [--tree F.xml] [--detector nn|hsv]
 
 Plays MISSION headless (faster than real time) and writes into DIR:
   summary.json     success (decided from the simulator state), timings, safety metrics and
@@ -54,6 +55,11 @@ Options:
               and ends 10 s after the stream goes silent
   --world F   use MJCF world F instead of the mission's own (it must hold the same named
               bodies, sites and cameras)
+  --tree F.xml
+              laser missions: run behavior tree F (BehaviorTree.CPP v4 XML, e.g. an edited copy
+              of data/trees/laser/*.xml) instead of the mission's own
+  --detector nn|hsv
+              laser missions: the laser-spot detector in the loop (default nn, SpotNet)
 Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
 )";
     return args.help ? 0 : 2;
@@ -71,6 +77,10 @@ Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors
   options.viewer = args.Has("--viewer");
   options.world = args.Get("--world");
   options.operator_input = args.Get("--operator");
+  options.tree = args.Get("--tree");
+  options.detector = args.Get("--detector", "nn");
+  if (options.detector != "nn" && options.detector != "hsv")
+    throw std::invalid_argument("--detector " + options.detector + ": expected nn or hsv");
   const nlohmann::json summary = mission.Run(options);
   std::cout << summary.dump(2) << "\n";
   std::cerr << mission.name() << ": " << (summary.value("success", false) ? "SUCCESS" : "FAILURE") << "; report: "

@@ -139,6 +139,8 @@ LaserRig::LaserRig(const MissionOptions& options, const std::filesystem::path& w
     : options_(options), params_(std::move(params)), extra_columns_(std::move(extra_columns)), impl_(std::make_unique<Impl>()) {
   if (!(params_.camera_rate_hz > 0) || !(params_.tree_period_s > 0) || !(params_.perception_latency_s >= 0))
     throw std::invalid_argument("LaserRig: camera_rate_hz > 0, tree_period_s > 0, perception_latency_s >= 0 expected");
+  if (!options.tree.empty()) params_.tree = options.tree;
+  params_.detector = options.detector;
   robot_ = std::make_unique<SimulatedRobot>(options.world.empty() ? world : options.world,
                                             options.data_dir / "robots/centauro_like/robot.yaml");
   pointer_ = std::make_unique<PointingOperator>(params_.pointer, options.seed * 104729 + 7);

@@ -26,6 +26,10 @@ struct MissionOptions {
   // silent for live_idle_timeout_s, or after 60 s when nothing arrives at all).
   std::string operator_input;
   double live_idle_timeout_s = 10.0;
+  // Laser missions: behavior tree XML replacing the mission's own (empty: the mission's), and
+  // the spot detector in the loop ("nn" SpotNet, or "hsv" the classical baseline).
+  std::filesystem::path tree;
+  std::string detector = "nn";
   std::uint64_t seed = 1;
   bool video = false;
   bool viewer = false;             // show a window (needs a display), paced to real time
