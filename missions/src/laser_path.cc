@@ -24,8 +24,9 @@ constexpr double kPassDistance = 1.5;   // m from an obstacle's centre to the pa
 constexpr double kSpotSpeed = 0.35;     // m/s, how fast the person moves the spot
 constexpr double kMaxLead = 1.45;       // the person waits while the spot is this far ahead
 constexpr double kMaxBearing = 0.45;    // ... or this far off the robot's heading (rad)
-// The person walks along behind and beside the robot (so that the beam never crosses it).
-const Eigen::Vector2d kPersonFromBase(-1.0, 1.5);
+// The person walks along behind and beside the robot (so that the beam never crosses it), on
+// the side away from the first obstacle (which would otherwise stand in the beam).
+const Eigen::Vector2d kPersonFromBase(-1.0, 1.5);  // y is flipped to the path's side
 constexpr double kHandHeight = 1.45;
 
 Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double a) {
@@ -42,7 +43,7 @@ class LaserPath final : public Mission {
   nlohmann::json Run(const MissionOptions& options) override {
     LaserRigParams params;
     params.tree = options.data_dir / "trees/laser/path.xml";
-    params.pointer.hand_W = Eigen::Vector3d(-1.0, 1.5, kHandHeight);
+    params.pointer.hand_W = Eigen::Vector3d(-1.0, 1.5, kHandHeight);  // moves with the robot (walk below)
     // The floor is far from the camera: a spot is accepted within the room only.
     params.perception.tracker.crop_box_R = Eigen::AlignedBox3d(Eigen::Vector3d(-3, -4, -0.05), Eigen::Vector3d(9, 4, 2.5));
     LaserRig rig(options, options.data_dir / "worlds/laser_path.xml", params, {"ref_x", "ref_y", "theta", "theta_ref"});
@@ -103,7 +104,7 @@ class LaserPath final : public Mission {
     long contact_cycles = 0;
     const int person = robot.sim().BodyId("person");
     auto walk = [&] {  // the person keeps their place relative to the robot
-      const Eigen::Vector2d p = base() + Rotate(kPersonFromBase, heading());
+      const Eigen::Vector2d p = base() + Rotate(Eigen::Vector2d(kPersonFromBase.x(), side * kPersonFromBase.y()), heading());
       rig.pointer().SetHand(Eigen::Vector3d(p.x(), p.y(), kHandHeight));
       m->body_pos[3 * person] = p.x() - 0.1 * std::cos(heading());
       m->body_pos[3 * person + 1] = p.y() + 0.12;
