@@ -363,15 +363,19 @@ void LaserRig::TrackResponse() {
 bool LaserRig::Cycle(const std::vector<double>& extra) {
   Impl& I = *impl_;
   robot_->BeginCycle();
-  robot_->MeasuredConfiguration(&I.q_measured);
-  ForwardKinematics(robot_->model(), I.q_measured, I.measured.get());
   const double t = time();
-  if (t + 1e-9 >= next_frame_s_) {
+  const bool frame_due = t + 1e-9 >= next_frame_s_, tick_due = t + 1e-9 >= next_tick_s_;
+  // The measured kinematics are read by the perception and the tree/controller only.
+  if (frame_due || tick_due) {
+    robot_->MeasuredConfiguration(&I.q_measured);
+    ForwardKinematics(robot_->model(), I.q_measured, I.measured.get());
+  }
+  if (frame_due) {
     Perceive();
     next_frame_s_ += 1.0 / params_.camera_rate_hz;
   }
   DeliverPerception();
-  if (t + 1e-9 >= next_tick_s_) {
+  if (tick_due) {
     TickTree();
     next_tick_s_ += params_.tree_period_s;
   }
