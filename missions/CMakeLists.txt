@@ -20,6 +20,7 @@ add_library(marionette_missions
   src/laser_rig.cc
   src/laser_waypoints.cc
   src/laser_path.cc
+  src/laser_pick_place.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -40,6 +41,8 @@ if(MARIONETTE_BUILD_TESTS)
                       LABELS integration)
   # The laser-guided missions with the shipped SpotNet in the loop (about 3 minutes).
   marionette_add_test(NAME laser_missions_test SOURCES test/laser_missions_test.cc
+                      LIBS marionette::missions LABELS integration)
+  marionette_add_test(NAME laser_pick_place_test SOURCES test/laser_pick_place_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME laser_dataset_test SOURCES test/laser_dataset_test.cc LIBS marionette::missions)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference

@@ -7,5 +7,6 @@ namespace marionette {
 
 std::unique_ptr<Mission> MakeLaserWaypointsMission();
 std::unique_ptr<Mission> MakeLaserPathMission();
+std::unique_ptr<Mission> MakeLaserPickPlaceMission();
 
 }  // namespace marionette

@@ -241,6 +241,11 @@ void LaserRig::Start() {
   next_tick_s_ = time();
 }
 
+std::string LaserRig::UserRequest() const {
+  const auto v = impl_->tree.root_blackboard()->Get<std::string>("user_request");
+  return v ? *v : std::string();
+}
+
 void LaserRig::SetUserRequest(const std::string& request) {
   impl_->tree.root_blackboard()->Set("user_request", request);
 }

@@ -17,6 +17,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeTpoLocomotionBoxMission());
     all.push_back(MakeLaserWaypointsMission());
     all.push_back(MakeLaserPathMission());
+    all.push_back(MakeLaserPickPlaceMission());
     return all;
   }();
   return missions;

@@ -24,7 +24,7 @@ constexpr double kPi = std::numbers::pi;
 // (a dim spot, or one on a surface already near full scale), is too faint for anyone to see: it
 // is not drawn and not labelled.
 constexpr double kMinVisiblePeak = 0.3;
-const char* const kTargetKinds[] = {"whiteboard", "wood", "fabric", "dark", "glossy", "wall", "floor"};
+const char* const kTargetKinds[] = {"whiteboard", "wood", "fabric", "dark", "glossy", "wall", "floor", "painted"};
 
 std::string Rgb(double r, double g, double b) {
   std::ostringstream s;
@@ -63,6 +63,12 @@ struct LaserSceneGenerator::Impl {
   Eigen::Vector3d target_centre = Eigen::Vector3d::Zero(), target_normal = Eigen::Vector3d::UnitX();
   Eigen::Vector3d target_u = Eigen::Vector3d::UnitY(), target_v = Eigen::Vector3d::UnitZ();
   double target_half_w = 0.5, target_half_h = 0.5, target_distance = 1.0;
+  // Small objects standing on a horizontal target (a table top): the person points at them.
+  struct Prop {
+    Eigen::Vector3d top_W;  // centre of the top face
+    double half = 0.02;     // half size of the top face
+  };
+  std::vector<Prop> props;
 
   double U(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
   double N(double sigma) { return std::normal_distribution<double>(0.0, sigma)(rng); }
@@ -113,6 +119,11 @@ struct LaserSceneGenerator::Impl {
              << "' width='128' height='128'/>";
       m << "<material name='" << name << "' texture='" << name << "_tex' texrepeat='" << U(2, 12) << " "
         << U(2, 12) << "' specular='" << U(0, 0.4) << "' reflectance='" << U(0, 0.1) << "'/>";
+    } else if (kind == "painted") {  // painted object or panel: any hue, pale to mid
+      const double h = U(0, 1), sat = U(0.15, 0.8), l = U(0.4, 0.95);
+      const auto channel = [&](double phase) { return l * (1.0 - sat * (0.5 + 0.5 * std::cos(6.2832 * (h + phase)))); };
+      m << "<material name='" << name << "' rgba='" << Rgb(channel(0.0), channel(1.0 / 3), channel(2.0 / 3))
+        << " 1' specular='" << U(0, 0.5) << "' shininess='" << U(0, 0.8) << "'/>";
     } else {  // painted wall
       const double g = U(0.55, 0.95);
       m << "<material name='" << name << "' rgba='" << Rgb(g * U(0.85, 1.0), g * U(0.85, 1.0), g * U(0.85, 1.0))
@@ -124,7 +135,7 @@ struct LaserSceneGenerator::Impl {
   void NewScene() {
     Free();
     std::ostringstream assets, materials, world;
-    const std::string target_kind = kTargetKinds[std::uniform_int_distribution<int>(0, 6)(rng)];
+    const std::string target_kind = kTargetKinds[std::uniform_int_distribution<int>(0, 7)(rng)];
     const double height = U(0.7, 1.7);
     camera_W = Eigen::Vector3d(0, 0, height);
     // The target surface: log-uniform distance, somewhere in the central field of view.
@@ -134,6 +145,17 @@ struct LaserSceneGenerator::Impl {
     target_centre = camera_W + target_distance * dir;
     if (target_centre.z() < 0.05) target_centre.z() = 0.05;
     target_normal = (-dir + Eigen::Vector3d(0, U(-0.6, 0.6), U(-0.4, 0.4))).normalized();
+    // A quarter of the scenes: a table top below the camera, seen at a grazing angle, with small
+    // objects on it (a robot looking at what it should pick).
+    const bool tabletop = Coin(0.25);
+    props.clear();
+    if (tabletop) {
+      const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw));
+      const double drop = U(0.3, 1.0);
+      const double along = std::sqrt(std::max(0.04, target_distance * target_distance - drop * drop));
+      target_centre = Eigen::Vector3d(along * ahead.x(), along * ahead.y(), std::max(0.3, height - drop));
+      target_normal = Eigen::Vector3d(N(0.05), N(0.05), 1.0).normalized();
+    }
     const double fov_half = std::tan(0.5 * 45.0 * kPi / 180.0) * target_distance;
     target_half_w = std::max(0.1, U(0.4, 1.3) * fov_half * 1.6);
     target_half_h = std::max(0.1, U(0.4, 1.3) * fov_half);
@@ -150,6 +172,22 @@ struct LaserSceneGenerator::Impl {
             << " 3' material='wall_mat'/>";
     world << "<geom name='target_" << target_kind << "' type='box' size='0.01 " << target_half_w << " "
           << target_half_h << "' pos='" << Vec(target_centre) << "' quat='" << Quat(q) << "' material='target_mat'/>";
+    if (tabletop) {
+      const int n = std::uniform_int_distribution<int>(1, 3)(rng);
+      for (int i = 0; i < n; ++i) {
+        const std::string mat = "prop_mat" + std::to_string(i);
+        materials << Material(mat, Coin(0.6) ? "painted" : (Coin(0.5) ? "wood" : "whiteboard"), assets);
+        Prop prop;
+        prop.half = U(0.015, 0.04);
+        const double half_h = U(0.02, 0.08);
+        const Eigen::Vector3d base = target_centre + U(-0.7, 0.7) * target_half_w * target_u + U(-0.7, 0.7) * target_half_h * target_v;
+        const Eigen::Vector3d centre = base + target_normal * (0.01 + half_h);
+        prop.top_W = centre + target_normal * half_h;
+        props.push_back(prop);
+        world << "<geom name='prop" << i << "' type='box' size='" << prop.half << " " << prop.half << " " << half_h
+              << "' pos='" << Vec(centre) << "' euler='0 0 " << U(-1.5, 1.5) << "' material='" << mat << "'/>";
+      }
+    }
     // Clutter: random primitives, some red, some glossy.
     const int clutter = std::uniform_int_distribution<int>(1, 7)(rng);
     for (int i = 0; i < clutter; ++i) {
@@ -158,7 +196,7 @@ struct LaserSceneGenerator::Impl {
         materials << "<material name='" << mat << "' rgba='" << Rgb(U(0.6, 1.0), U(0.0, 0.25), U(0.0, 0.2))
                   << " 1' specular='" << U(0, 1) << "' shininess='" << U(0, 1) << "'/>";
       } else {
-        materials << Material(mat, Coin(0.3) ? "glossy" : (Coin(0.5) ? "wood" : "wall"), assets);
+        materials << Material(mat, Coin(0.3) ? "glossy" : (Coin(0.4) ? "painted" : (Coin(0.5) ? "wood" : "wall")), assets);
       }
       const double d = U(0.35, target_distance + 1.0);
       const double a = U(-0.5, 0.5), e = U(-0.3, 0.25);
@@ -225,6 +263,7 @@ struct LaserSceneGenerator::Impl {
     const std::string n = name;
     if (n.rfind("target_", 0) == 0) return n.substr(7);
     if (n.rfind("wall", 0) == 0) return "wall";
+    if (n.rfind("prop", 0) == 0) return "object";
     if (n == "floor") return "floor";
     return "clutter";
   }
@@ -264,7 +303,10 @@ struct LaserSceneGenerator::Impl {
       for (int attempt = 0; attempt < 8 && !sample.has_spot; ++attempt) {
         // Where the person aims: mostly the target surface, sometimes anything in view.
         Eigen::Vector3d aim;
-        if (Coin(0.75)) {
+        if (!props.empty() && Coin(0.45)) {  // the top of an object on the table
+          const Prop& p = props[std::uniform_int_distribution<std::size_t>(0, props.size() - 1)(rng)];
+          aim = p.top_W + U(-0.6, 0.6) * p.half * target_u + U(-0.6, 0.6) * p.half * target_v;
+        } else if (Coin(0.75)) {
           aim = target_centre + U(-0.9, 0.9) * target_half_w * target_u + U(-0.9, 0.9) * target_half_h * target_v;
         } else {
           const CameraIntrinsics& K = sample.frame.intrinsics;

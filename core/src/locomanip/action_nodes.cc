@@ -87,6 +87,7 @@ class GoalCondition : public bt::ConditionNode {
 
  protected:
   bool Goal(Eigen::Vector3d* p_B) const { return controller_->GoalInBase(GetInput<std::string>("goal_frame").value(), p_B); }
+  double squat_height() const { return controller_->squat_height(); }
   void Range(const char* port, double* lo, double* hi) const {
     if (!ParseRange(GetInput<std::string>(port).value(), lo, hi))
       throw bt::NodeExecutionError(*this, std::string(port) + ": expected \"min;max\" with min <= max");
@@ -120,15 +121,22 @@ class IsGoalInArmZRange final : public GoalCondition {
   using GoalCondition::GoalCondition;
   static PortsList ProvidedPorts() {
     return {InputPort<std::string>("goal_frame", std::string("laser_spot"), ""),
-            InputPort<std::string>("z_range", std::string("0.7;1.5"), "base frame, m")};
+            InputPort<std::string>("z_range", std::string("0.7;1.5"), "m, height in the reference frame"),
+            InputPort<std::string>("reference", std::string("base"),
+                                   "base (height above the base frame) | squat (height above the squat frame: squatting moves the range)")};
   }
 
  private:
   NodeStatus Tick() override {
     double z0 = 0, z1 = 0;
     Range("z_range", &z0, &z1);
+    const std::string reference = GetInput<std::string>("reference").value();
+    if (reference != "base" && reference != "squat")
+      throw bt::NodeExecutionError(*this, "reference: expected base or squat, got '" + reference + "'");
     Eigen::Vector3d p;
-    return Goal(&p) && p.z() >= z0 && p.z() <= z1 ? NodeStatus::kSuccess : NodeStatus::kFailure;
+    if (!Goal(&p)) return NodeStatus::kFailure;
+    const double z = reference == "squat" ? p.z() - squat_height() : p.z();
+    return z >= z0 && z <= z1 ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
 };
 
@@ -155,15 +163,19 @@ class UserRequesting final : public bt::ConditionNode {
  public:
   using ConditionNode::ConditionNode;
   static PortsList ProvidedPorts() {
-    return {InputPort<std::string>("request", "grasp | open | track | stop (compared with the blackboard's user_request)")};
+    return {InputPort<std::string>("request", std::string("any"),
+                                   "grasp | open | track | stop, compared with the blackboard's user_request; any: any "
+                                   "request except stop and none")};
   }
 
  private:
   NodeStatus Tick() override {
-    const auto want = GetInput<std::string>("request");
-    if (!want) throw bt::NodeExecutionError(*this, "request: " + want.error());
+    const std::string want = GetInput<std::string>("request").value();
     const auto have = config().blackboard->Get<std::string>("@user_request");
-    return have && *have == *want ? NodeStatus::kSuccess : NodeStatus::kFailure;
+    if (!have) return NodeStatus::kFailure;
+    const std::string& request = *have;
+    if (want == "any") return !request.empty() && request != "none" && request != "stop" ? NodeStatus::kSuccess : NodeStatus::kFailure;
+    return request == want ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
 };
 

@@ -293,6 +293,7 @@ bool CapabilityController::GoalInBase(std::string_view frame, Eigen::Vector3d* p
 
 void CapabilityController::Update(const RobotSnapshot& robot) {
   if (robot.X_WB.matrix().allFinite()) last_X_WB_ = robot.X_WB;
+  if (std::isfinite(robot.squat_height_B)) last_squat_height_ = robot.squat_height_B;
   const bool robot_ok = robot.X_WB.matrix().allFinite() && robot.X_BE[0].matrix().allFinite() &&
                         robot.X_BE[1].matrix().allFinite() && robot.X_BC.matrix().allFinite() &&
                         std::isfinite(robot.squat_height_B);

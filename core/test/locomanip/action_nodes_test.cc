@@ -105,6 +105,22 @@ TEST(LocomanipNodes, ConditionsLookAtTheSpotInTheBaseFrame) {
   // atan2(0.1, 0.7) = 0.142 rad
   EXPECT_EQ(tick(N("IsGoalInFront", {{"offset", "0.28"}, {"yaw_error", "0.1"}})), NodeStatus::kFailure);
   EXPECT_EQ(tick(N("IsGoalInFront", {{"offset", "0.1"}, {"yaw_error", "0.1"}})), NodeStatus::kSuccess);
+  // Measured from the squat frame: the goal at z 1.0 with the pelvis at 0.7 is 0.3 above it, and
+  // lowering the pelvis moves the range down with it.
+  auto tick_squat = [&](double squat_height, const char* range) {
+    Rig r;
+    r.spot.p_W = rig.spot.p_W;
+    r.robot.squat_height_B = squat_height;
+    r.h.Build(N("IsGoalInArmZRange", {{"z_range", range}, {"reference", "squat"}}));
+    r.controller.Update(r.robot);
+    return r.h.Tick();
+  };
+  EXPECT_EQ(tick_squat(0.7, "0.2;0.4"), NodeStatus::kSuccess);
+  EXPECT_EQ(tick_squat(0.9, "0.2;0.4"), NodeStatus::kFailure);
+  EXPECT_EQ(tick_squat(0.9, "0.0;0.15"), NodeStatus::kSuccess);
+  Rig bad_reference;
+  bad_reference.h.Build(N("IsGoalInArmZRange", {{"z_range", "0;1"}, {"reference", "pelvis"}}));
+  EXPECT_THROW(bad_reference.h.Tick(), bt::NodeExecutionError);
   Rig lost;
   lost.spot.visible = false;
   lost.h.Build(N("IsGoalInArmZRange", {{"z_range", "0;3"}}));
@@ -122,6 +138,20 @@ TEST(LocomanipNodes, UserRequestingReadsTheBlackboard) {
   EXPECT_EQ(rig.h.Tick(), NodeStatus::kFailure);
   rig.h.bb().Set<std::string>("user_request", "grasp");
   EXPECT_EQ(rig.h.Tick(), NodeStatus::kSuccess);
+}
+
+TEST(LocomanipNodes, UserRequestingWithoutARequestIsTheGateOfTheTopTree) {
+  Rig rig;
+  rig.h.Build(N("UserRequesting", {}));
+  EXPECT_EQ(rig.h.Tick(), NodeStatus::kFailure);  // no entry
+  for (const char* none : {"", "none", "stop"}) {
+    rig.h.bb().Set<std::string>("user_request", none);
+    EXPECT_EQ(rig.h.Tick(), NodeStatus::kFailure) << none;
+  }
+  for (const char* any : {"grasp", "open", "track"}) {
+    rig.h.bb().Set<std::string>("user_request", any);
+    EXPECT_EQ(rig.h.Tick(), NodeStatus::kSuccess) << any;
+  }
 }
 
 }  // namespace

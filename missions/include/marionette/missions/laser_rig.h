@@ -74,6 +74,8 @@ class LaserRig {
   void Start();
   // The operator's discrete request (root blackboard `user_request`).
   void SetUserRequest(const std::string& request);
+  // The request as the tree left it (a subtree's _onSuccess resets it to "none").
+  std::string UserRequest() const;
   // The operator starts moving the spot on purpose now: the robot's response is timed from the
   // moment the aim has moved 2 cm (spot_to_motion_latency_ms) until a capability's command
   // changes by 0.01 m/s (or rad/s).

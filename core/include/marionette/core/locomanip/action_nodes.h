@@ -14,11 +14,14 @@
 //
 // Conditions on where the goal is, in the robot base frame (from the controller's last cycle):
 //   IsGoalInArmXYRange goal_frame, x_range "min;max", y_range "min;max"
-//   IsGoalInArmZRange  goal_frame, z_range "min;max"
+//   IsGoalInArmZRange  goal_frame, z_range "min;max", reference base|squat (squat: the height is
+//                      measured from the squat frame, so that squatting brings a goal into range)
 //   IsGoalInFront      goal_frame, offset (rad), yaw_error (rad): |atan2(y, x) − offset| <= yaw_error
 // FAILURE also when the goal is unavailable (spot lost).
 //   UserRequesting     request: SUCCESS when the root blackboard entry `user_request` (text, written
-//                      by the operator side: scripted, keyboard or network) equals `request`.
+//                      by the operator side: scripted, keyboard or network) equals `request`;
+//                      request "any" (the default): SUCCESS for any request except "stop" and "none" (the
+//                      top-level tree's gate: "stop" halts whatever runs).
 
 #include "marionette/core/bt/factory.h"
 #include "marionette/core/locomanip/capability_controller.h"

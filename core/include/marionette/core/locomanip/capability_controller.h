@@ -125,6 +125,8 @@ class CapabilityController {
   // Where a goal frame is in the base frame, with the base pose of the last Update (for the
   // trees' conditions). False for an unknown or unavailable frame. May look the name up.
   bool GoalInBase(std::string_view frame, Eigen::Vector3d* p_B) const;
+  // The squat frame's height in B of the last Update (RobotSnapshot::squat_height_B).
+  double squat_height() const { return last_squat_height_; }
 
  private:
   struct Slot {
@@ -168,6 +170,7 @@ class CapabilityController {
   int finished_next_ = 0;
   int next_id_ = 1;
   Eigen::Isometry3d last_X_WB_ = Eigen::Isometry3d::Identity();
+  double last_squat_height_ = 0.0;
 };
 
 }  // namespace marionette::locomanip

@@ -1,0 +1,29 @@
+// Mission laser-pick-place end to end with the shipped SpotNet in the loop and the complete tree
+// (data/trees/laser/pick_place.xml): the block is grasped on request, carried and released in
+// the container; checked from the simulator by the mission and re-checked here.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "laser_mission_checks.h"
+
+namespace marionette {
+namespace {
+
+TEST(LaserPickPlace, GraspsTheBlockOnRequestAndReleasesItInsideTheContainer) {
+  const nlohmann::json s = testing::RunMission("laser-pick-place", 2);
+  ASSERT_TRUE(s["success"].get<bool>()) << s.dump(2);
+  EXPECT_GT(s["max_block_lift_m"].get<double>(), 0.03);
+  EXPECT_TRUE(s["block_inside_container"].get<bool>());
+  EXPECT_TRUE(s["block_resting"].get<bool>());
+  // Every capability of the Tracking subtree and both gripper subtrees took part.
+  for (const char* node : {"BaseYawTracking", "BasePlanarTracking", "SquatTracking", "RightArmTracking", "ArmForward",
+                           "CloseGripper", "ArmBackward", "OpenGripper"})
+    EXPECT_GT(s["action_active_s"].value(node, 0.0), 0.0) << node;
+  // The robot held while the laser was off (the person walking over to the container).
+  EXPECT_LT(s["lost_spot_max_tip_speed_m_s"].get<double>(), 0.01);
+  testing::ExpectLaserSummary(s);
+}
+
+}  // namespace
+}  // namespace marionette
