@@ -23,8 +23,9 @@ namespace {
 constexpr const char* kUsage = R"(usage:
   marionette laser dataset --out DIR --count N [--seed S] [--width W --height H]
                            [--procedural F] [--no-spot F]
-      rendered laser scenes (whiteboard, wood, fabric, dark, glossy, walls, floor; lighting,
-      exposure, distances 0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds,
+      rendered laser scenes (whiteboard, wood, fabric, dark, glossy, painted, walls, floor; table
+      tops seen at grazing angles with small objects pointed at; lighting, exposure, distances
+      0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds,
       with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
       DIR/annotations.json (COCO).
   marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N | --epochs-a A --epochs-b B]
