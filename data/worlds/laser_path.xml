@@ -48,5 +48,6 @@
       <geom name="person_head" type="sphere" pos="0 0 1.65" size="0.11" material="skin" contype="0" conaffinity="0"/>
       <geom name="person_arm" type="capsule" fromto="0.05 -0.12 1.42 0.1 -0.1 1.4" size="0.04" material="clothes" contype="0" conaffinity="0"/>
     </body>
+    <camera name="scene_camera" pos="-1.5 -3.5 4.0" xyaxes="0.63127 -0.77556 0 0.45377 0.36934 0.81098" fovy="55"/>
   </worldbody>
 </mujoco>

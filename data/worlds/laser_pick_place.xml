@@ -65,5 +65,6 @@
       <geom name="person_arm" type="capsule" fromto="-0.05 0.12 1.42 -0.2 0.1 1.42" size="0.04" material="clothes" contype="0" conaffinity="0"/>
       <geom name="person_hand" type="sphere" pos="-0.22 0.1 1.42" size="0.035" material="skin" contype="0" conaffinity="0"/>
     </body>
+    <camera name="scene_camera" pos="0.3 -2.3 2.3" xyaxes="0.89443 -0.44721 0 0.22577 0.45153 0.86322" fovy="50"/>
   </worldbody>
 </mujoco>

@@ -47,5 +47,6 @@
       <geom name="person_hand" type="sphere" pos="0.2 -0.15 1.35" size="0.035" material="skin" contype="0" conaffinity="0"/>
       <geom name="pointer" type="cylinder" fromto="0.2 -0.15 1.35 0.235 -0.16 1.343" size="0.008" rgba="0.1 0.1 0.1 1" contype="0" conaffinity="0"/>
     </body>
+    <camera name="scene_camera" pos="-0.8 -1.8 2.0" xyaxes="0.85027 -0.52635 0 0.19754 0.31910 0.92691" fovy="45"/>
   </worldbody>
 </mujoco>

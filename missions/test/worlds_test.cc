@@ -185,6 +185,16 @@ TEST_P(WorldTest, LoadsWithoutMujocoWarnings) {
   mj_deleteModel(model);
 }
 
+// `run MISSION --video` renders "scene_camera": every world with a robot (actuators) has one.
+TEST_P(WorldTest, WorldsWithARobotHaveASceneCameraForVideos) {
+  const fs::path world = GetParam();
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(world.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(model, nullptr) << world << ": " << error;
+  if (model->nu > 0) EXPECT_GE(mj_name2id(model, mjOBJ_CAMERA, "scene_camera"), 0) << world;
+  mj_deleteModel(model);
+}
+
 TEST_P(WorldTest, RobotHoldsItsHomePostureForTwoSeconds) {
   const fs::path world = GetParam();
   const fs::path config = RobotConfigFor(Simulation::LoadFile(world).model(), world);
