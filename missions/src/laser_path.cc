@@ -37,7 +37,7 @@ class LaserPath final : public Mission {
  public:
   std::string name() const override { return "laser-path"; }
   std::string description() const override {
-    return "Laser-guided locomotion: base yaw + planar tracking of a laser path around obstacles (1 m offset), NN in the loop";
+    return "Laser-guided locomotion: base yaw + planar tracking of a laser path around obstacles (1 m offset), spot detector in the loop (summary: perception)";
   }
 
   nlohmann::json Run(const MissionOptions& options) override {

@@ -27,7 +27,7 @@ class LaserWaypoints final : public Mission {
  public:
   std::string name() const override { return "laser-waypoints"; }
   std::string description() const override {
-    return "Laser-guided left end-effector through 4 whiteboard waypoints (offset -0.1 m x), NN in the loop";
+    return "Laser-guided left end-effector through 4 whiteboard waypoints (offset -0.1 m x), spot detector in the loop (summary: perception)";
   }
 
   nlohmann::json Run(const MissionOptions& options) override {
