@@ -34,6 +34,10 @@ constexpr double kRimHeight = 0.07;      // container rim above its base
 // RightArmTracking final_goal_distance plus the grasp geometry), base axes: the person aims
 // this far beyond the container's centre so that the block lands in the middle.
 constexpr double kBlockBehindSpot = 0.093;
+// RightArmTracking's and SquatTracking's final_goal_distance in pick_place.xml (base axes): the
+// person judges "the gripper is above where I point" by them, and the plots draw the references.
+const Eigen::Vector3d kArmOffset(-0.06, -0.03, 0.15);
+constexpr double kSquatOffsetZ = 0.05;
 constexpr double kHandHeight = 1.45;
 
 Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double a) {
@@ -126,15 +130,17 @@ class LaserPickPlace final : public Mission {
 
     std::vector<double> extra(7, std::nan(""));
     double max_block_lift = 0.0;
+    // The right arm's reference for a spot: the spot plus RightArmTracking's offset (base axes).
+    auto arm_reference = [&](const Eigen::Vector3d& spot_W) {
+      const Eigen::Vector2d o = Rotate(kArmOffset.head<2>(), heading());
+      return Eigen::Vector3d(spot_W.x() + o.x(), spot_W.y() + o.y(), spot_W.z() + kArmOffset.z());
+    };
     rig.SetCycleHook([&] {
       const SpotEstimate& s = rig.spot();
-      // The arm's reference: the spot plus RightArmTracking's offset (base axes).
       if (s.valid) {
-        const Eigen::Vector2d o = Rotate(Eigen::Vector2d(-0.06, -0.03), heading());
-        extra[0] = s.p_R.x() + o.x();
-        extra[1] = s.p_R.y() + o.y();
-        extra[2] = s.p_R.z() + 0.15;
-        extra[6] = s.p_R.z() + 0.05;
+        const Eigen::Vector3d r = arm_reference(s.p_R);
+        for (int k = 0; k < 3; ++k) extra[k] = r[k];
+        extra[6] = s.p_R.z() + kSquatOffsetZ;
       } else {
         extra[0] = extra[1] = extra[2] = extra[6] = std::nan("");
       }
@@ -161,9 +167,7 @@ class LaserPickPlace final : public Mission {
     };
     // The gripper is above the point the person pointed at (the tracking offset).
     auto gripper_above = [&](const Eigen::Vector3d& spot_W, double tolerance) {
-      const Eigen::Vector2d o = Rotate(Eigen::Vector2d(-0.06, -0.03), heading());
-      const Eigen::Vector3d want(spot_W.x() + o.x(), spot_W.y() + o.y(), spot_W.z() + 0.15);
-      return (rig.SitePosition(tip_site) - want).norm() < tolerance;
+      return (rig.SitePosition(tip_site) - arm_reference(spot_W)).norm() < tolerance;
     };
 
     nlohmann::json phases = nlohmann::json::array();
