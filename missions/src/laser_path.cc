@@ -29,10 +29,6 @@ constexpr double kMaxBearing = 0.45;    // ... or this far off the robot's headi
 const Eigen::Vector2d kPersonFromBase(-1.0, 1.5);  // y is flipped to the path's side
 constexpr double kHandHeight = 1.45;
 
-Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double a) {
-  return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
-}
-
 class LaserPath final : public Mission {
  public:
   std::string name() const override { return "laser-path"; }
@@ -104,7 +100,7 @@ class LaserPath final : public Mission {
     long contact_cycles = 0;
     const int person = robot.sim().BodyId("person");
     auto walk = [&] {  // the person keeps their place relative to the robot
-      const Eigen::Vector2d p = base() + Rotate(Eigen::Vector2d(kPersonFromBase.x(), side * kPersonFromBase.y()), heading());
+      const Eigen::Vector2d p = base() + Eigen::Rotation2Dd(heading()) * Eigen::Vector2d(kPersonFromBase.x(), side * kPersonFromBase.y());
       rig.pointer().SetHand(Eigen::Vector3d(p.x(), p.y(), kHandHeight));
       m->body_pos[3 * person] = p.x() - 0.1 * std::cos(heading());
       m->body_pos[3 * person + 1] = p.y() + 0.12;
@@ -151,7 +147,7 @@ class LaserPath final : public Mission {
     Eigen::Vector2d last = base();
     const double deadline = rig.time() + 40.0;
     while (rig.time() < deadline) {
-      spot = target + Rotate(Eigen::Vector2d(kLead, 0.0), heading());
+      spot = target + Eigen::Rotation2Dd(heading()) * Eigen::Vector2d(kLead, 0.0);
       rig.pointer().SetAim(floor_point(spot));
       if (!rig.Cycle(extra)) break;
       if ((base() - last).norm() > 0.003) {

@@ -40,10 +40,6 @@ const Eigen::Vector3d kArmOffset(-0.06, -0.03, 0.15);
 constexpr double kSquatOffsetZ = 0.05;
 constexpr double kHandHeight = 1.45;
 
-Eigen::Vector2d Rotate(const Eigen::Vector2d& v, double a) {
-  return Eigen::Vector2d(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
-}
-
 class LaserPickPlace final : public Mission {
  public:
   std::string name() const override { return "laser-pick-place"; }
@@ -111,16 +107,9 @@ class LaserPickPlace final : public Mission {
     const std::string tip_site = robot.config().end_effectors.at("right").site;
     auto heading = [&] { return robot.state().base_pose.z(); };
     auto base = [&] { return Eigen::Vector2d(robot.state().base_pose.x(), robot.state().base_pose.y()); };
-    const int jaws[2] = {robot.sim().BodyId("dagana_base"), robot.sim().BodyId("dagana_top_jaw")};
-    auto block_touches_gripper = [&] {
-      for (int i = 0; i < d->ncon; ++i) {
-        if (d->contact[i].dist >= d->contact[i].includemargin) continue;  // proximity only, no force
-        const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-        if ((b1 == block && (b2 == jaws[0] || b2 == jaws[1])) || (b2 == block && (b1 == jaws[0] || b1 == jaws[1])))
-          return true;
-      }
-      return false;
-    };
+    // The gripper (dagana_base and the jaw below it) really touches the block (not proximity).
+    const int gripper = robot.sim().BodyId("dagana_base");
+    auto block_touches_gripper = [&] { return robot.TouchingContactsWith(block, gripper) > 0; };
     // The person stands at `p` (floor), holding the pointer in the right hand.
     auto stand_person = [&](const Eigen::Vector2d& p) {
       m->body_pos[3 * person] = p.x();
@@ -132,7 +121,7 @@ class LaserPickPlace final : public Mission {
     double max_block_lift = 0.0;
     // The right arm's reference for a spot: the spot plus RightArmTracking's offset (base axes).
     auto arm_reference = [&](const Eigen::Vector3d& spot_W) {
-      const Eigen::Vector2d o = Rotate(kArmOffset.head<2>(), heading());
+      const Eigen::Vector2d o = Eigen::Rotation2Dd(heading()) * kArmOffset.head<2>();
       return Eigen::Vector3d(spot_W.x() + o.x(), spot_W.y() + o.y(), spot_W.z() + kArmOffset.z());
     };
     rig.SetCycleHook([&] {
@@ -239,7 +228,7 @@ class LaserPickPlace final : public Mission {
       ok = phase("carry to the container", wait_still(90.0, [&] { return gripper_above(container_floor, 0.03); })) && ok;
     }
     if (ok) {
-      const Eigen::Vector2d beyond = container + Rotate(Eigen::Vector2d(kBlockBehindSpot, 0.0), heading());
+      const Eigen::Vector2d beyond = container + Eigen::Rotation2Dd(heading()) * Eigen::Vector2d(kBlockBehindSpot, 0.0);
       const Eigen::Vector3d aim(beyond.x(), beyond.y(), container_floor.z());
       rig.pointer().AimAt(rig.time(), aim);
       rig.MarkSpotMoved();
