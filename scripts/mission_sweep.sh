@@ -3,6 +3,7 @@
 # errors, timings, perception figures) — the seed sweeps quoted in the README and the issue notes.
 # Usage: scripts/mission_sweep.sh MISSION FIRST_SEED LAST_SEED [OUT_DIR] [-- extra run options]
 # Example: scripts/mission_sweep.sh laser-pick-place 1 6 out/sweep > sweep.json
+# MARIONETTE_BIN=FILE runs that binary instead of build/apps/marionette/marionette.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 3 ]; then
@@ -14,7 +15,7 @@ shift 3
 out=out/sweep
 if [ $# -gt 0 ] && [ "$1" != "--" ]; then out=$1; shift; fi
 [ $# -gt 0 ] && [ "$1" = "--" ] && shift
-bin=./build/apps/marionette/marionette
+bin=${MARIONETTE_BIN:-./build/apps/marionette/marionette}  # MARIONETTE_BIN: a copy, so that rebuilding meanwhile does not mix binaries
 mkdir -p "$out"
 [ -x "$bin" ] || { echo "$0: $bin not built (run scripts/setup.sh first)" >&2; exit 1; }
 echo "["

@@ -20,29 +20,6 @@ namespace {
 
 constexpr int kSpotCategory = 1;
 
-// How much the spot at (u, v) stands out: the largest channel excess of the disc within
-// 2 sigma (at least 2 px) over the median of a ring just outside it, levels.
-int LocalContrast(const RgbImage& image, double u, double v, double sigma) {
-  const double r_in = std::max(2.0, 2.0 * sigma), r_out = r_in + 6.0;
-  int best = 0;
-  for (int c = 0; c < 3; ++c) {
-    int peak = 0;
-    std::vector<int> ring;
-    for (int y = static_cast<int>(v - r_out); y <= static_cast<int>(v + r_out) + 1; ++y)
-      for (int x = static_cast<int>(u - r_out); x <= static_cast<int>(u + r_out) + 1; ++x) {
-        if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
-        const double r = std::hypot(x - u, y - v);
-        const int value = image.rgb[(static_cast<std::size_t>(y) * image.width + x) * 3 + c];
-        if (r <= r_in) peak = std::max(peak, value);
-        else if (r > r_in + 2.0 && r <= r_out) ring.push_back(value);
-      }
-    if (ring.empty()) continue;
-    std::nth_element(ring.begin(), ring.begin() + ring.size() / 2, ring.end());
-    best = std::max(best, peak - ring[ring.size() / 2]);
-  }
-  return best;
-}
-
 }  // namespace
 
 LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std::function<void(int)>& progress) {
@@ -102,19 +79,29 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       distance = s.distance_m;
       surface = s.surface;
     }
-    // What a real camera adds.
-    if (U(0, 1) < 0.3) {
-      // Motion blur smears a small spot: kept only where the spot stays visible.
-      RgbImage blurred = image;
-      MotionBlur(&blurred, U(2.0, 7.0) * std::max(0.5, scale), U(0, M_PI));
-      if (!has_spot || LocalContrast(blurred, u, v, sigma) >= kMinVisibleSpotContrast) image = std::move(blurred);
-    }
-    AddSensorNoise(&image, U(0.5, 5.0), U(0.0, 0.5), &rng);
+    // What a real camera adds: motion blur (30 %), sensor noise, compression (JPEG mostly, a
+    // fifth lossless PNG, as raw frames). A spot must stay visible in the image as written
+    // (LocalSpotContrast of the decoded image): where this draw of the camera effects hides it,
+    // a milder one is drawn (no blur, less noise, finer compression; the last is clean PNG).
+    const RgbImage clean = std::move(image);
     char name[32];
-    // Mostly JPEG (compressed camera streams), a fifth lossless PNG (raw frames).
-    const bool png = U(0, 1) < 0.2;
+    bool png = false;
+    int quality = 90;
+    for (int attempt = 0;; ++attempt) {
+      const double severity = attempt == 0 ? 1.0 : attempt == 1 ? 0.5 : attempt == 2 ? 0.2 : 0.0;
+      image = clean;
+      if (U(0, 1) < 0.3 * (attempt == 0)) MotionBlur(&image, U(2.0, 7.0) * std::max(0.5, scale), U(0, M_PI));
+      if (severity > 0) AddSensorNoise(&image, U(0.5, 5.0) * severity, U(0.0, 0.5) * severity, &rng);
+      png = severity == 0 || U(0, 1) < 0.2;
+      quality = std::min(97, static_cast<int>(U(55, 96) + (96 - 55) * (1 - severity)));
+      if (!has_spot || severity == 0) break;
+      RgbImage decoded = image;
+      if (!png) JpegRoundTrip(&decoded, quality);
+      if (LocalSpotContrast(decoded.rgb.data(), decoded.width, decoded.height, Eigen::Vector2d(u, v), sigma) >= kMinVisibleSpotContrast)
+        break;
+    }
     std::snprintf(name, sizeof(name), png ? "%06d.png" : "%06d.jpg", i);
-    WriteRgbImage(o.out_dir / "images" / name, image, static_cast<int>(U(55, 96)));
+    WriteRgbImage(o.out_dir / "images" / name, image, quality);
 
     nlohmann::json entry = {{"id", i},
                             {"file_name", std::string("images/") + name},

@@ -34,7 +34,10 @@ class LaserWaypoints final : public Mission {
     LaserRigParams params;
     params.tree = options.data_dir / "trees/laser/waypoints.xml";
     params.pointer.hand_W = Eigen::Vector3d(0.50, 1.185, 1.34);
-    params.pointer.sweep_speed_m_s = 0.25;
+    // A person flicks the pointer from one waypoint to the next (a quarter of a second): a slow
+    // sweep would drag the spot behind the robot's own hand, where the head camera loses it.
+    params.pointer.sweep_speed_m_s = 0.8;
+    params.pointer.min_sweep_s = 0.25;
     LaserRig rig(options, options.data_dir / "worlds/laser_waypoints.xml", params,
                  {"goal_x", "goal_y", "goal_z", "target_x", "target_y", "target_z"});
     SimulatedRobot& robot = rig.robot();
@@ -59,14 +62,9 @@ class LaserWaypoints final : public Mission {
     const mjData* d = robot.sim().data();
     const int camera_site = robot.sim().SiteId("head_camera_site");
     const Eigen::Vector3d hand = params.pointer.hand_W;
-    auto pointable = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
-      const Eigen::Vector3d camera = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site);
-      const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * camera_site);
-      const Eigen::Vector3d in_camera = R.transpose() * (p - camera);  // MuJoCo camera: looks along -z
-      const bool in_view = in_camera.z() < 0 && std::abs(in_camera.y() / -in_camera.z()) < std::tan(0.25) &&
-                           std::abs(in_camera.x() / -in_camera.z()) < std::tan(0.5);
-      if (!in_view || !VisibleFrom(m, d, camera, p, 0.01)) return false;
-      // The beam on its way: the hand moves from where it is towards the new target.
+    const std::string ee_site = robot.config().end_effectors.at("left").site;
+    // The beam on its way: the hand moves from where it is towards the new target.
+    auto beam_clear = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
       for (int k = 0; k <= 10; ++k) {
         const Eigen::Vector3d ee = hand_from + (p + kOffset - hand_from) * (k / 10.0);
         const Eigen::Vector3d beam = p - hand;
@@ -75,8 +73,79 @@ class LaserWaypoints final : public Mission {
       }
       return true;
     };
+    auto pointable = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
+      const Eigen::Vector3d camera = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site);
+      const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * camera_site);
+      const Eigen::Vector3d in_camera = R.transpose() * (p - camera);  // MuJoCo camera: looks along -z
+      const bool in_view = in_camera.z() < 0 && std::abs(in_camera.y() / -in_camera.z()) < std::tan(0.25) &&
+                           std::abs(in_camera.x() / -in_camera.z()) < std::tan(0.5);
+      return in_view && VisibleFrom(m, d, camera, p, 0.01) && beam_clear(p, hand_from);
+    };
     std::vector<Eigen::Vector3d> waypoints;
     int via_points = 0;
+    // What the hand would hide were it resting at the offset target of board point `at`: its ball
+    // and its forearm (as the forearm lies now, moved with the hand) seen from the head camera.
+    const int elbow_body = robot.sim().BodyId("arm1_4");
+    auto visible_with_hand_at = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& at) {
+      const Eigen::Vector3d camera = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site);
+      const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * camera_site);
+      const Eigen::Vector3d in_camera = R.transpose() * (p - camera);  // in view across (the head only pitches)
+      if (!(in_camera.z() < 0 && std::abs(in_camera.x() / -in_camera.z()) < std::tan(0.5))) return false;
+      // ... and up-down within the view of a head that the gaze has pointed at `at`.
+      auto elevation = [&](const Eigen::Vector3d& q) {
+        return std::atan2(q.z() - camera.z(), std::hypot(q.x() - camera.x(), q.y() - camera.y()));
+      };
+      if (std::abs(elevation(p) - elevation(at)) > 0.24) return false;
+      const Eigen::Vector3d ball_now = rig.SitePosition(ee_site);
+      const Eigen::Vector3d forearm = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * elbow_body) - ball_now;
+      const Eigen::Vector3d ball = at + kOffset;
+      for (int k = 0; k <= 10; ++k) {
+        const Eigen::Vector3d c = ball + forearm * (k / 10.0);
+        const double radius = k == 0 ? kBallClearance : 0.075;
+        const Eigen::Vector3d ray = p - camera;
+        const double s = std::clamp((c - camera).dot(ray) / ray.squaredNorm(), 0.0, 1.0);
+        if ((camera + s * ray - c).norm() < radius) return false;
+      }
+      return true;
+    };
+    // The shortest chain of board points (fewest hops, then shortest) from the spot now to some
+    // waypoint left, each visible to the head camera with the hand resting at the one before: the
+    // first hop checked in the simulator (pointable), the later ones predicted. Returns the
+    // points before the waypoint; empty when there is none.
+    auto plan_vias = [&](const Eigen::Vector3d& from) {
+      std::vector<Eigen::Vector3d> nodes = {from};
+      for (double y = 0.0; y <= 0.451; y += 0.05)
+        for (double z = 0.90; z <= 1.301; z += 0.05) nodes.emplace_back(kBoardX, y, z);
+      const std::size_t first_goal = nodes.size();
+      nodes.insert(nodes.end(), pool.begin(), pool.end());
+      const Eigen::Vector3d hand_now = rig.SitePosition(ee_site);
+      std::vector<double> cost(nodes.size(), 1e9);
+      std::vector<int> parent(nodes.size(), -1);
+      std::vector<bool> done(nodes.size(), false);
+      cost[0] = 0.0;
+      for (;;) {
+        int u = -1;
+        for (std::size_t k = 0; k < nodes.size(); ++k)
+          if (!done[k] && cost[k] < 1e9 && (u < 0 || cost[k] < cost[u])) u = static_cast<int>(k);
+        if (u < 0) return std::vector<Eigen::Vector3d>{};
+        if (static_cast<std::size_t>(u) >= first_goal) {
+          std::vector<Eigen::Vector3d> chain;
+          for (int k = parent[u]; k > 0; k = parent[k]) chain.insert(chain.begin(), nodes[k]);
+          return chain;
+        }
+        done[u] = true;
+        for (std::size_t k = 1; k < nodes.size(); ++k) {
+          if (done[k] || (nodes[k] - nodes[u]).norm() < 0.05) continue;
+          const double c = cost[u] + 1.0 + (nodes[k] - nodes[u]).norm();
+          if (c >= cost[k]) continue;
+          const bool ok = u == 0 ? pointable(nodes[k], hand_now)
+                                 : visible_with_hand_at(nodes[k], nodes[u]) && beam_clear(nodes[k], nodes[u] + kOffset);
+          if (!ok) continue;
+          cost[k] = c;
+          parent[k] = u;
+        }
+      }
+    };
 
     Eigen::Vector3d target = pool.front() + kOffset;
     std::vector<double> extra(6, std::nan(""));
@@ -85,7 +154,6 @@ class LaserWaypoints final : public Mission {
       for (int k = 0; k < 3; ++k) extra[k] = s.valid ? s.p_R[k] + kOffset[k] : std::nan("");
       for (int k = 0; k < 3; ++k) extra[3 + k] = target[k];
     };
-    const std::string ee_site = robot.config().end_effectors.at("left").site;
     // The operator watches the hand: it has stopped once it moved less than 3 mm in 0.5 s.
     Eigen::Vector3d last_ee = rig.SitePosition(ee_site);
     double still_since = rig.time();
@@ -110,32 +178,27 @@ class LaserWaypoints final : public Mission {
     double held_max_speed = 0.0;
     bool resumed = false;
     for (int i = 0; i < kWaypoints; ++i) {
-      auto first_pointable = [&](const std::vector<Eigen::Vector3d>& points) {
-        for (std::size_t k = 0; k < points.size(); ++k)
-          if (pointable(points[k], rig.SitePosition(ee_site))) return static_cast<int>(k);
-        return -1;
-      };
-      int next = first_pointable(pool);
-      if (next < 0) {
-        // None can be pointed at from here (the arm is in the way): lead the arm elsewhere on
-        // the board first, the nearest place that can be pointed at, then try again.
-        std::vector<Eigen::Vector3d> vias;
-        for (double y = 0.10; y <= 0.301; y += 0.05)
-          for (double z = 1.0; z <= 1.251; z += 0.05)
-            if ((Eigen::Vector3d(kBoardX, y, z) - (target - kOffset)).norm() > 0.1) vias.emplace_back(kBoardX, y, z);
-        std::sort(vias.begin(), vias.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-          return (a - (target - kOffset)).norm() < (b - (target - kOffset)).norm();
-        });
-        const int via = first_pointable(vias);
-        if (via >= 0) {
-          target = vias[via] + kOffset;
-          rig.pointer().AimAt(rig.time(), vias[via]);
+      // The person picks the first waypoint (drawing order) the robot can see now; when the hand
+      // hides them all, they lead it there through places it can see (PlanVias), re-planning
+      // after each, as the prediction of what the hand will hide is only approximate.
+      int next = -1;
+      for (int attempt = 0; attempt < 4; ++attempt) {
+        const Eigen::Vector3d hand_at = rig.SitePosition(ee_site);
+        for (std::size_t k = 0; k < pool.size() && next < 0; ++k)
+          if (pointable(pool[k], hand_at)) next = static_cast<int>(k);
+        if (next >= 0) break;
+        const std::vector<Eigen::Vector3d> vias = plan_vias(target - kOffset);
+        if (vias.empty()) break;
+        for (const Eigen::Vector3d& via : vias) {
+          target = via + kOffset;
+          rig.pointer().AimAt(rig.time(), via);
+          rig.MarkSpotMoved();
           still_since = rig.time();
           rig.RunUntil(15.0, [&] { return rig.time() > rig.pointer().sweep_end_s() + 1.0 && hand_still(); }, &extra);
           ++via_points;
         }
-        next = std::max(0, first_pointable(pool));
       }
+      next = std::max(next, 0);  // none found: the person points at the next anyway (the mission will tell)
       waypoints.push_back(pool[next]);
       pool.erase(pool.begin() + static_cast<long>(next));
       target = waypoints[i] + kOffset;
@@ -144,10 +207,10 @@ class LaserWaypoints final : public Mission {
       rig.MarkSpotMoved();
       double wait_from = rig.pointer().sweep_end_s();
       if (i == 2) {
-        // The laser goes off while the hand is on its way: once the spot is lost (tracker
-        // timeout; longer when the hand itself hides the spot) the robot must hold, and resume
-        // when the spot is back.
-        rig.RunUntil(rig.pointer().sweep_end_s() + 0.3 - rig.time(), {}, &extra);
+        // The laser goes off while the hand is on its way (the spot seen still for 0.8 s: the
+        // estimate has settled): once the spot is lost (tracker timeout; longer when the hand
+        // itself hides the spot) the robot must hold, and resume when the spot is back.
+        rig.RunUntil(rig.pointer().sweep_end_s() + 0.8 - rig.time(), {}, &extra);
         rig.pointer().SetLaserOn(false);
         rig.RunUntil(2.0, {}, &extra);
         Eigen::Vector3d before = rig.SitePosition(ee_site);

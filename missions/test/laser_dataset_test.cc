@@ -7,8 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/missions/laser_dataset.h"
 #include "marionette/missions/laser_evaluation.h"
+#include "marionette/perception/image_io.h"
 
 namespace marionette {
 namespace {
@@ -68,6 +70,16 @@ TEST(LaserDataset, WritesCocoLabelsAndReadsThemBack) {
   // COCO keypoint = pixel-centre u + 0.5, inside the bbox.
   EXPECT_GE(a["keypoints"][0].get<double>(), a["bbox"][0].get<double>());
   EXPECT_LE(a["keypoints"][0].get<double>(), a["bbox"][0].get<double>() + a["bbox"][2].get<double>());
+
+  // Every labelled spot is visible in the image as written (after blur, noise, compression).
+  for (const auto& ann : coco["annotations"]) {
+    const nlohmann::json& image = coco["images"][ann["image_id"].get<std::size_t>()];
+    const RgbImage rgb = ReadRgbImage(dir / image["file_name"].get<std::string>());
+    const Eigen::Vector2d uv(ann["keypoints"][0].get<double>() - 0.5, ann["keypoints"][1].get<double>() - 0.5);
+    EXPECT_GE(LocalSpotContrast(rgb.rgb.data(), rgb.width, rgb.height, uv, ann["bbox"][2].get<double>() / 5.0),
+              kMinVisibleSpotContrast)
+        << image["file_name"];
+  }
 
   const std::vector<LaserLabel> labels = ReadLaserDataset(dir);
   ASSERT_EQ(labels.size(), 16u);

@@ -18,7 +18,8 @@ using testing::ExpectLaserSummary;
 using testing::RunMission;
 
 TEST(LaserWaypoints, LeftHandStopsAtEveryOffsetWaypointHoldsWhileTheSpotIsLostAndResumes) {
-  const nlohmann::json s = RunMission("laser-waypoints", 3);
+  // Seed 12: the hand hides two of the waypoints left, the person leads it round (via points).
+  const nlohmann::json s = RunMission("laser-waypoints", 12);
   ASSERT_TRUE(s["success"].get<bool>()) << s.dump(2);
   ASSERT_EQ(s["waypoints"].size(), 4u);
   for (const auto& w : s["waypoints"]) EXPECT_LE(w["error_m"].get<double>(), 0.02) << w.dump();
@@ -26,6 +27,7 @@ TEST(LaserWaypoints, LeftHandStopsAtEveryOffsetWaypointHoldsWhileTheSpotIsLostAn
   EXPECT_TRUE(s["resumed_after_spot_returned"].get<bool>());
   EXPECT_GE(s["spot_lost_events"].get<int>(), 1);
   EXPECT_GT(s["action_active_s"].value("LeftArmTracking", 0.0), 5.0);
+  EXPECT_GE(s["via_points"].get<int>(), 1);
   ExpectLaserSummary(s);
 }
 

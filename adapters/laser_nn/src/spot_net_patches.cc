@@ -100,6 +100,7 @@ void Degrade(RawPatch* patch, std::uint64_t seed) {
 std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_u, double clear_v, double keep_clear_px,
                                                   std::mt19937_64* rng) {
   std::vector<std::pair<double, double>> spots;
+  std::vector<double> sigmas;
   const int count = 1 + static_cast<int>((*rng)() % 3);
   const double scale = image->width / 1280.0;
   for (int i = 0; i < 3 * count && static_cast<int>(spots.size()) < count; ++i) {
@@ -116,12 +117,19 @@ std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_
       continue;
     *image = std::move(drawn);
     spots.emplace_back(u, v);
+    sigmas.push_back(sigma);
   }
   if (!spots.empty()) {
     AddSensorNoise(image, U(rng, 0.0, 3.0), U(rng, 0.0, 0.3), rng);
     JpegRoundTrip(image, static_cast<int>(U(rng, 70, 96)));
   }
-  return spots;
+  // The ones the noise and compression left visible.
+  std::vector<std::pair<double, double>> visible;
+  for (std::size_t i = 0; i < spots.size(); ++i)
+    if (LocalSpotContrast(image->rgb.data(), image->width, image->height, Eigen::Vector2d(spots[i].first, spots[i].second),
+                          sigmas[i]) >= kMinVisibleSpotContrast)
+      visible.push_back(spots[i]);
+  return visible;
 }
 
 bool AddMatchedPair(const RawPatch& background, std::mt19937_64* rng, PatchSet* out) {
@@ -135,6 +143,8 @@ bool AddMatchedPair(const RawPatch& background, std::mt19937_64* rng, PatchSet* 
     RawPatch plain = background;
     const std::uint64_t seed = (*rng)();
     Degrade(&spot, seed);
+    // Blur, noise or compression may have hidden it: then it is no spot to learn from.
+    if (LocalSpotContrast(spot.data(), kRawPatch, kRawPatch, uv, sigma) < kMinVisibleSpotContrast) continue;
     Degrade(&plain, seed);
     out->Add(spot, 1.0f);
     out->Add(plain, 0.0f);

@@ -316,7 +316,8 @@ struct LaserSceneGenerator::Impl {
           X.linear() << ray_W.unitOrthogonal(), ray_W.cross(ray_W.unitOrthogonal()), ray_W;
           X.translation() = camera_W;
           const auto h = CastLaser(model, data, X);
-          if (!h) continue;
+          // Within the distances the dataset promises (a far wall seen past the target is not).
+          if (!h || (h->point_W - camera_W).norm() > params.max_distance_m) continue;
           aim = h->point_W;
         }
         // The person stands 0.5-3 m from the spot, on the camera's side of the surface.

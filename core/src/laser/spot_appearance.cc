@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace marionette {
 
@@ -44,6 +45,29 @@ int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2
     }
   }
   return contrast;
+}
+
+int LocalSpotContrast(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px) {
+  const double u = uv.x(), v = uv.y();
+  const double r_in = std::max(2.0, 2.0 * sigma_px), r_out = r_in + 6.0;
+  int best = 0;
+  std::vector<int> ring;
+  for (int c = 0; c < 3; ++c) {
+    int peak = 0;
+    ring.clear();
+    for (int y = static_cast<int>(v - r_out); y <= static_cast<int>(v + r_out) + 1; ++y)
+      for (int x = static_cast<int>(u - r_out); x <= static_cast<int>(u + r_out) + 1; ++x) {
+        if (x < 0 || y < 0 || x >= width || y >= height) continue;
+        const double r = std::hypot(x - u, y - v);
+        const int value = rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c];
+        if (r <= r_in) peak = std::max(peak, value);
+        else if (r > r_in + 2.0 && r <= r_out) ring.push_back(value);
+      }
+    if (ring.empty()) continue;
+    std::nth_element(ring.begin(), ring.begin() + static_cast<long>(ring.size() / 2), ring.end());
+    best = std::max(best, peak - ring[ring.size() / 2]);
+  }
+  return best;
 }
 
 }  // namespace marionette

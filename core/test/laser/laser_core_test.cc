@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "marionette/core/laser/robot_body_filter.h"
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/core/laser/spot_depth.h"
 #include "marionette/core/laser/spot_filter.h"
 #include "marionette/core/laser/spot_tracker.h"
@@ -158,6 +159,37 @@ TEST(RobotBodyFilter, PointsNearTheLinkCapsulesAreOnTheRobot) {
   // A point on the capsule's own surface is not hidden by it (the last centimetre is free).
   EXPECT_FALSE(filter.HidesPoint(data, Eigen::Vector3d(1.4, 0.0, 1.5), Eigen::Vector3d(1.4, 0.0, 1.05)));
   EXPECT_THROW(RobotBodyFilter(model, {BodyCapsule{99, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.1}}), std::invalid_argument);
+}
+
+TEST(SpotAppearance, LocalContrastSeesADrawnSpotAndLosesItWhenBlurredIntoTheBackground) {
+  const int w = 64, h = 48;
+  std::vector<std::uint8_t> plain(w * h * 3, 120);
+  std::vector<std::uint8_t> rgb = plain;
+  const Eigen::Vector2d uv(30.3, 20.6);
+  const int drawn = CompositeSpot(rgb.data(), w, h, uv, 1.0, 1.5, SpotAppearance{});
+  const int seen = LocalSpotContrast(rgb.data(), w, h, uv, 1.0);
+  EXPECT_GE(drawn, kMinVisibleSpotContrast);
+  EXPECT_GE(seen, kMinVisibleSpotContrast);
+  EXPECT_LE(seen, drawn);  // the excess over the surrounding ring, at most what was added
+  EXPECT_EQ(LocalSpotContrast(plain.data(), w, h, uv, 1.0), 0);
+  // A 9x9 box blur, as a strong defocus or smear would: the same light spread thin.
+  std::vector<std::uint8_t> blurred = rgb;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0, n = 0;
+        for (int dy = -4; dy <= 4; ++dy)
+          for (int dx = -4; dx <= 4; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+            sum += rgb[(yy * w + xx) * 3 + c];
+            ++n;
+          }
+        blurred[(y * w + x) * 3 + c] = static_cast<std::uint8_t>(sum / n);
+      }
+  EXPECT_LT(LocalSpotContrast(blurred.data(), w, h, uv, 1.0), kMinVisibleSpotContrast);
+  // Away from the spot: nothing stands out.
+  EXPECT_LT(LocalSpotContrast(rgb.data(), w, h, Eigen::Vector2d(8, 8), 1.0), 5);
 }
 
 }  // namespace

@@ -42,4 +42,10 @@ SpotAppearance RandomSpotAppearance(std::mt19937_64& rng);
 int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px, double peak,
                   const SpotAppearance& appearance);
 
+// How much a spot at sub-pixel `uv` stands out in an image as it is (after blur, noise,
+// compression): the largest channel excess of the disc within 2 sigma (at least 2 px) over the
+// median of a ring just outside it, in levels. A labelled spot must reach
+// kMinVisibleSpotContrast here too, in the image the detector is given, not only when drawn.
+int LocalSpotContrast(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px);
+
 }  // namespace marionette
