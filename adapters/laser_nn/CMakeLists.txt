@@ -15,5 +15,5 @@ target_link_libraries(marionette_laser_nn PUBLIC marionette::core PRIVATE marion
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME laser_nn_test SOURCES test/laser_nn_test.cc
-                      LIBS marionette::laser_nn marionette::perception)
+                      LIBS marionette::laser_nn marionette::perception ${TORCH_LIBRARIES})
 endif()

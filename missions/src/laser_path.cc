@@ -20,7 +20,8 @@ namespace {
 
 constexpr double kTolerance = 0.10;     // m, pelvis to target
 constexpr double kLead = 1.0;           // the tree's final_goal_distance: spot 1 m ahead
-constexpr double kPassDistance = 1.5;   // m from an obstacle's centre to the path
+constexpr double kPassDistance = 1.8;   // m from an obstacle's centre to the path: the robot, 1 m
+                                        // behind the spot, cuts the corner towards obstacle 0 by ~0.9 m
 constexpr double kSpotSpeed = 0.35;     // m/s, how fast the person moves the spot
 constexpr double kMaxLead = 1.45;       // the person waits while the spot is this far ahead
 constexpr double kMaxBearing = 0.45;    // ... or this far off the robot's heading (rad)

@@ -180,6 +180,14 @@ void Centroid(const RgbImageView& img, int u0, int v0, double* cu, double* cv) {
   SpotCentroid(img, u0, v0, static_cast<int>(std::lround(u1)), static_cast<int>(std::lround(v1)), cu, cv);
 }
 
+void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v) {
+  CellCentre(image, cx, cy, u, v);
+  double cu, cv;
+  Centroid(image, *u, *v, &cu, &cv);
+  *u = std::clamp(static_cast<int>(std::lround(cu)), 0, image.width - 1);
+  *v = std::clamp(static_cast<int>(std::lround(cv)), 0, image.height - 1);
+}
+
 std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k) {
   const torch::Tensor heat = proposal->forward(CellFeatures(image).unsqueeze(0)).flatten();
   const int gw = (image.width + kCell - 1) / kCell;
@@ -197,7 +205,7 @@ std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImage
   std::vector<std::pair<int, int>> centres;
   for (long cell : picked) {
     int u, v;
-    CellCentre(image, static_cast<int>(cell % gw), static_cast<int>(cell / gw), &u, &v);
+    ProposalCentre(image, static_cast<int>(cell % gw), static_cast<int>(cell / gw), &u, &v);
     centres.emplace_back(u, v);
   }
   return centres;

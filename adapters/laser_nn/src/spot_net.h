@@ -60,7 +60,12 @@ torch::Tensor PatchInput(const torch::Tensor& raw_u8);  // [N, 64, 64, 3] uint8
 // core with its red ring is taken whole).
 void Centroid(const RgbImageView& image, int u, int v, double* cu, double* cv);
 
-// The best `top_k` stage-A cells, each as its most spot-like pixel (u, v), best first.
+// Where the verifier looks for cell (cx, cy): the centroid (Centroid) grown from the cell's most
+// spot-like pixel, rounded. A large clipped spot's most spot-like pixel lies on its red ring,
+// up to ~10 px from the centre: the patch is centred on the spot itself, in training and use.
+void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
+
+// The best `top_k` stage-A cells, each at its ProposalCentre, best first.
 std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k);
 
 // The whole detector: proposals, the best `top_k` cells verified, centroid of the best. Sets

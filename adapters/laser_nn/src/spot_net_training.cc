@@ -159,7 +159,7 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
   // The spot itself, even where stage A did not rank it (so stage B learns it anyway).
   if (label.has_spot && !positive) {
     int u, v;
-    CellCentre(view, std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell),
+    ProposalCentre(view, std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell),
                std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, (view.height - 1) / kCell), &u, &v);
     if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx) out->Add(CutPatch(view, u, v), 1.0f);
   }

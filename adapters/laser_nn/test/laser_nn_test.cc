@@ -11,6 +11,7 @@
 #include "marionette/core/laser/spot_appearance.h"
 #include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
+#include "../src/spot_net.h"
 
 namespace marionette {
 namespace {
@@ -69,6 +70,28 @@ TEST(SpotNet, TrainsSavesLoadsAndDetects) {
     EXPECT_EQ(d.detected, d.confidence >= detector.threshold());
     EXPECT_TRUE(std::isfinite(d.u) && std::isfinite(d.v));
   }
+}
+
+TEST(SpotNet, ProposalsAreCentredOnTheSpotNotOnTheRingOfALargeClippedOne) {
+  // A near, bright spot: clipped white core, red ring; its most spot-like pixels lie on the ring.
+  const int w = 200, h = 120;
+  RgbImage image;
+  image.width = w;
+  image.height = h;
+  image.rgb.assign(static_cast<std::size_t>(w) * h * 3, 110);
+  const Eigen::Vector2d centre(100.3, 60.7);
+  CompositeSpot(image.rgb.data(), w, h, centre, 5.0, 6.0, SpotAppearance{});
+  int cells = 0;
+  for (int cy = 0; cy < h / spotnet::kCell; ++cy)
+    for (int cx = 0; cx < w / spotnet::kCell; ++cx) {
+      const Eigen::Vector2d cell((cx + 0.5) * spotnet::kCell, (cy + 0.5) * spotnet::kCell);
+      if ((cell - centre).norm() > 12.0) continue;  // the cells the spot lights
+      int u, v;
+      spotnet::ProposalCentre(image.view(), cx, cy, &u, &v);
+      EXPECT_LE((Eigen::Vector2d(u, v) - centre).norm(), 1.5) << "cell " << cx << "," << cy;
+      ++cells;
+    }
+  EXPECT_GE(cells, 4);
 }
 
 TEST(SpotNet, BadWeightFilesAreExplained) {
