@@ -82,7 +82,8 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
     // What a real camera adds: motion blur (30 %), sensor noise, compression (JPEG mostly, a
     // fifth lossless PNG, as raw frames). A spot must stay visible in the image as written
     // (LocalSpotContrast of the decoded image): where this draw of the camera effects hides it,
-    // a milder one is drawn (no blur, less noise, finer compression; the last is clean PNG).
+    // a milder one is drawn (no blur, less noise, finer compression; the last is clean PNG, and
+    // where even that does not show it, the image is labelled without a spot).
     const RgbImage clean = std::move(image);
     char name[32];
     bool png = false;
@@ -94,11 +95,18 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       if (severity > 0) AddSensorNoise(&image, U(0.5, 5.0) * severity, U(0.0, 0.5) * severity, &rng);
       png = severity == 0 || U(0, 1) < 0.2;
       quality = std::min(97, static_cast<int>(U(55, 96) + (96 - 55) * (1 - severity)));
-      if (!has_spot || severity == 0) break;
+      if (!has_spot) break;
       RgbImage decoded = image;
       if (!png) JpegRoundTrip(&decoded, quality);
       if (LocalSpotContrast(decoded.rgb.data(), decoded.width, decoded.height, Eigen::Vector2d(u, v), sigma) >= kMinVisibleSpotContrast)
         break;
+      if (severity == 0) {
+        // Not even the clean image shows it (a red spot on a surface already at full scale):
+        // the image has no visible spot.
+        has_spot = false;
+        surface = "none";
+        break;
+      }
     }
     std::snprintf(name, sizeof(name), png ? "%06d.png" : "%06d.jpg", i);
     WriteRgbImage(o.out_dir / "images" / name, image, quality);
