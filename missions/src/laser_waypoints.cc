@@ -73,10 +73,14 @@ class LaserWaypoints final : public Mission {
       }
       return true;
     };
-    auto pointable = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
-      const Eigen::Vector3d camera = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site);
+    auto camera_position = [&] { return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site)); };
+    auto in_camera_frame = [&](const Eigen::Vector3d& p) {  // MuJoCo camera: looks along -z
       const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * camera_site);
-      const Eigen::Vector3d in_camera = R.transpose() * (p - camera);  // MuJoCo camera: looks along -z
+      return Eigen::Vector3d(R.transpose() * (p - camera_position()));
+    };
+    auto pointable = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
+      const Eigen::Vector3d camera = camera_position();
+      const Eigen::Vector3d in_camera = in_camera_frame(p);
       const bool in_view = in_camera.z() < 0 && std::abs(in_camera.y() / -in_camera.z()) < std::tan(0.25) &&
                            std::abs(in_camera.x() / -in_camera.z()) < std::tan(0.5);
       return in_view && VisibleFrom(m, d, camera, p, 0.01) && beam_clear(p, hand_from);
@@ -87,9 +91,8 @@ class LaserWaypoints final : public Mission {
     // and its forearm (as the forearm lies now, moved with the hand) seen from the head camera.
     const int elbow_body = robot.sim().BodyId("arm1_4");
     auto visible_with_hand_at = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& at) {
-      const Eigen::Vector3d camera = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * camera_site);
-      const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * camera_site);
-      const Eigen::Vector3d in_camera = R.transpose() * (p - camera);  // in view across (the head only pitches)
+      const Eigen::Vector3d camera = camera_position();
+      const Eigen::Vector3d in_camera = in_camera_frame(p);  // in view across (the head only pitches)
       if (!(in_camera.z() < 0 && std::abs(in_camera.x() / -in_camera.z()) < std::tan(0.5))) return false;
       // ... and up-down within the view of a head that the gaze has pointed at `at`.
       auto elevation = [&](const Eigen::Vector3d& q) {
