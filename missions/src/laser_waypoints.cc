@@ -23,6 +23,13 @@ constexpr int kWaypoints = 4;
 const Eigen::Vector3d kStart(kBoardX, 0.2, 1.12);  // where the person first points
 constexpr double kBallClearance = 0.085;           // hand ball radius 0.071 + margin
 
+// Distance from `x` to the segment from `a` towards `b`, up to the fraction `until` of it.
+double DistanceToSegment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double until) {
+  const Eigen::Vector3d ab = b - a;
+  const double s = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, until);
+  return (a + s * ab - x).norm();
+}
+
 class LaserWaypoints final : public Mission {
  public:
   std::string name() const override { return "laser-waypoints"; }
@@ -67,9 +74,7 @@ class LaserWaypoints final : public Mission {
     auto beam_clear = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& hand_from) {
       for (int k = 0; k <= 10; ++k) {
         const Eigen::Vector3d ee = hand_from + (p + kOffset - hand_from) * (k / 10.0);
-        const Eigen::Vector3d beam = p - hand;
-        const double s = std::clamp((ee - hand).dot(beam) / beam.squaredNorm(), 0.0, 0.97);
-        if ((hand + s * beam - ee).norm() < kBallClearance) return false;
+        if (DistanceToSegment(ee, hand, p, 0.97) < kBallClearance) return false;  // the beam's last 3 % may touch
       }
       return true;
     };
@@ -105,9 +110,7 @@ class LaserWaypoints final : public Mission {
       for (int k = 0; k <= 10; ++k) {
         const Eigen::Vector3d c = ball + forearm * (k / 10.0);
         const double radius = k == 0 ? kBallClearance : 0.075;
-        const Eigen::Vector3d ray = p - camera;
-        const double s = std::clamp((c - camera).dot(ray) / ray.squaredNorm(), 0.0, 1.0);
-        if ((camera + s * ray - c).norm() < radius) return false;
+        if (DistanceToSegment(c, camera, p, 1.0) < radius) return false;
       }
       return true;
     };
