@@ -26,6 +26,10 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   if (o.out_dir.empty()) throw std::invalid_argument("laser dataset: --out DIR is required");
   if (o.count < 1) throw std::invalid_argument("laser dataset: --count must be >= 1");
   if (o.width < 64 || o.height < 64) throw std::invalid_argument("laser dataset: images must be at least 64x64");
+  if (!(o.procedural_fraction >= 0 && o.procedural_fraction <= 1))
+    throw std::invalid_argument("laser dataset: the fraction of procedural images must be in [0, 1]");
+  if (!(o.photo_fraction >= 0 && o.photo_fraction <= 1) || (!o.backgrounds.empty() && o.photo_fraction + o.procedural_fraction > 1))
+    throw std::invalid_argument("laser dataset: the fraction of photo images must be in [0, 1], and with the procedural ones at most 1");
   if (o.no_spot_fraction < 0.25 || o.no_spot_fraction > 0.9)
     throw std::invalid_argument("laser dataset: the fraction of images without a spot must be in [0.25, 0.9]");
   const auto start = std::chrono::steady_clock::now();
@@ -38,17 +42,37 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   // The generator's own no-spot images plus the few where no visible spot could be placed.
   scene.no_spot_fraction = o.no_spot_fraction;
   LaserSceneGenerator generator(scene, o.seed);
-  nlohmann::json images = nlohmann::json::array(), annotations = nlohmann::json::array();
   LaserDatasetSummary summary;
+  // Photographs: read once; those that cannot be used (not colour, corrupt) are skipped and
+  // named in the summary.
+  std::vector<RgbImage> photos;
+  if (!o.backgrounds.empty()) {
+    for (const auto& file : ListImages(o.backgrounds)) {
+      try {
+        // Crops are a third to all of the photograph: twice the output size keeps every detail.
+        photos.push_back(ShrinkToFit(ReadRgbImage(file), 2 * o.width, 2 * o.height));
+      } catch (const std::exception& e) {
+        summary.skipped.push_back(e.what());
+      }
+    }
+    if (photos.empty())
+      throw std::invalid_argument("laser dataset: --backgrounds " + o.backgrounds.string() + ": no usable colour photograph");
+  }
+  summary.photos = static_cast<int>(photos.size());
+  const double photo_share = photos.empty() ? 0.0 : o.photo_fraction;
+  nlohmann::json images = nlohmann::json::array(), annotations = nlohmann::json::array();
   const double scale = o.width / 1280.0;
   for (int i = 0; i < o.count; ++i) {
     RgbImage image;
     bool has_spot = false;
     double u = 0, v = 0, sigma = 1, distance = -1;
     std::string surface = "none", source;
-    if (U(0, 1) < o.procedural_fraction) {
-      source = "procedural";
-      image = ProceduralBackground(o.width, o.height, &rng);
+    const double pick = U(0, 1);
+    const bool photo = !photos.empty() && pick < o.photo_fraction;
+    if (photo || pick < photo_share + o.procedural_fraction) {
+      source = photo ? "photo" : "procedural";
+      image = photo ? PhotoBackground(photos[rng() % photos.size()], o.width, o.height, &rng)
+                    : ProceduralBackground(o.width, o.height, &rng);
       if (U(0, 1) >= o.no_spot_fraction) {
         // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleSpotContrast) means the
         // person tries again, up to a few times, else the image has no spot.
@@ -63,7 +87,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
           image = std::move(drawn);
           has_spot = true;
           u = su, v = sv, sigma = ssigma;
-          surface = "procedural";
+          surface = source;
         }
       }
     } else {

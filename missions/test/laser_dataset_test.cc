@@ -2,6 +2,7 @@
 // arithmetic, checked with a detector that answers from a script.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -107,6 +108,68 @@ TEST(LaserDataset, WritesCocoLabelsAndReadsThemBack) {
   EXPECT_DOUBLE_EQ(r["false_positive_rate_no_spot"].get<double>(), 1.0 / s.without_spot);
   EXPECT_NEAR(r["median_error_px"].get<double>(), 1.0, 1e-9);
   EXPECT_TRUE(r["by_surface"].contains("no_spot"));
+}
+
+// Photographs as backgrounds: every image from them is a crop of one of them (its pixels are
+// the photo's colours, here a blue-green texture), unusable files are skipped and named.
+TEST(LaserDataset, UsesPhotographsAsBackgroundsAndSkipsUnusableOnes) {
+  const fs::path photos = fs::temp_directory_path() / "marionette_laser_dataset_photos";
+  const fs::path dir = fs::temp_directory_path() / "marionette_laser_dataset_photo_test";
+  fs::remove_all(photos);
+  fs::remove_all(dir);
+  fs::create_directories(photos);
+  RgbImage photo;
+  photo.width = 400;
+  photo.height = 300;
+  photo.rgb.resize(400 * 300 * 3);
+  for (int v = 0; v < 300; ++v)
+    for (int u = 0; u < 400; ++u) {
+      std::uint8_t* p = &photo.rgb[(v * 400 + u) * 3];
+      p[0] = 20;
+      p[1] = static_cast<std::uint8_t>(60 + (u * 7 + v * 3) % 90);
+      p[2] = static_cast<std::uint8_t>(90 + (u * 5 + v * 11) % 100);
+    }
+  WriteRgbImage(photos / "room.png", photo);
+  std::ofstream(photos / "broken.jpg") << "not a jpeg";
+  LaserDatasetOptions o;
+  o.out_dir = dir;
+  o.count = 12;
+  o.seed = 5;
+  o.width = 320;
+  o.height = 180;
+  o.backgrounds = photos;
+  o.photo_fraction = 1.0;
+  o.procedural_fraction = 0.0;
+  const LaserDatasetSummary s = GenerateLaserDataset(o);
+  EXPECT_EQ(s.photos, 1);
+  ASSERT_EQ(s.skipped.size(), 1u);
+  EXPECT_NE(s.skipped[0].find("broken.jpg"), std::string::npos) << s.skipped[0];
+  EXPECT_GE(s.with_spot, 3);
+  for (const LaserLabel& l : ReadLaserDataset(dir)) {
+    EXPECT_EQ(l.source, "photo");
+    const RgbImage image = ReadRgbImage(dir / l.file);
+    // Away from the spot, the photo's colours (exposure and white balance vary): red stays low.
+    long red = 0, pixels = 0;
+    for (int v = 0; v < image.height; ++v)
+      for (int u = 0; u < image.width; ++u) {
+        if (l.has_spot && std::hypot(u - l.u, v - l.v) < 40) continue;
+        red += image.rgb[(v * image.width + u) * 3];
+        ++pixels;
+      }
+    EXPECT_LT(static_cast<double>(red) / pixels, 45.0) << l.file;
+  }
+  // A directory without a usable photograph is an error naming it.
+  fs::remove(photos / "room.png");
+  try {
+    GenerateLaserDataset(o);
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(photos.string()), std::string::npos) << e.what();
+  }
+  o.backgrounds = photos;
+  o.photo_fraction = 0.8;
+  o.procedural_fraction = 0.5;  // more than all images
+  EXPECT_THROW(GenerateLaserDataset(o), std::invalid_argument);
 }
 
 TEST(LaserDataset, RejectsBadOptionsAndMissingLabels) {

@@ -122,13 +122,16 @@ torch::Tensor PatchInput(const std::vector<RawPatch>& patches) {
 
 namespace {
 
-// One pass of Centroid() with the window centred at (wu, wv), flood-filled from (u0, v0).
-bool SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, double* cu, double* cv) {
+enum class Region { kSpot, kNone, kLeaks };
+
+// One pass of Centroid() with the window centred at (wu, wv), flood-filled from (u0, v0), the
+// pixels above `level` of the way from the background to (u0, v0)'s spot-likeness.
+Region SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, float level, double* cu, double* cv) {
   constexpr int kHalf = 32;
   constexpr int kSide = 2 * kHalf + 1;
   const int ua = std::max(0, wu - kHalf), ub = std::min(img.width - 1, wu + kHalf);
   const int va = std::max(0, wv - kHalf), vb = std::min(img.height - 1, wv + kHalf);
-  if (u0 < ua || u0 > ub || v0 < va || v0 > vb) return false;
+  if (u0 < ua || u0 > ub || v0 < va || v0 > vb) return Region::kNone;
   auto like = [&](int u, int v) { return SpotLikeness(img.rgb + (static_cast<long>(v) * img.width + u) * 3); };
   std::vector<float> border;
   for (int u = ua; u <= ub; ++u) border.push_back(like(u, va)), border.push_back(like(u, vb));
@@ -136,8 +139,8 @@ bool SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, doubl
   std::nth_element(border.begin(), border.begin() + border.size() / 2, border.end());
   const float background = border[border.size() / 2];
   const float peak = like(u0, v0);
-  if (!(peak > background)) return false;
-  const float half = background + 0.5f * (peak - background);
+  if (!(peak > background)) return Region::kNone;
+  const float half = background + level * (peak - background);
   std::vector<char> seen(kSide * kSide, 0);
   auto mark = [&](int u, int v) -> char& { return seen[(v - wv + kHalf) * kSide + (u - wu + kHalf)]; };
   std::vector<std::pair<int, int>> stack{{u0, v0}};
@@ -151,17 +154,22 @@ bool SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, doubl
     const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
     for (int k = 0; k < 4; ++k) {
       const int nu = u + du[k], nv = v + dv[k];
-      if (nu < ua || nu > ub || nv < va || nv > vb) continue;
+      if (nu < ua || nu > ub || nv < va || nv > vb) {
+        // The region reaches the window's edge (and not only the image's): a larger structure
+        // (a red object, a lit area) the seed lies on or next to, not a spot by itself.
+        if (nu >= 0 && nu < img.width && nv >= 0 && nv < img.height && like(nu, nv) >= half) return Region::kLeaks;
+        continue;
+      }
       char& s = mark(nu, nv);
       if (s || like(nu, nv) < half) continue;
       s = 1;
       stack.emplace_back(nu, nv);
     }
   }
-  if (!(sw > 0)) return false;
+  if (!(sw > 0)) return Region::kNone;
   *cu = su / sw;
   *cv = sv / sw;
-  return true;
+  return Region::kSpot;
 }
 
 }  // namespace
@@ -170,14 +178,24 @@ void Centroid(const RgbImageView& img, int u0, int v0, double* cu, double* cv) {
   // The spot's pixels: those connected to (u0, v0) whose spot-likeness is above half-way from
   // the window's background (median of its border) to (u0, v0)'s; the centroid of their excess.
   // (u0, v0) may be on the red ring of a large clipped spot: a second pass with the window
-  // centred on the first centroid takes the whole spot.
+  // centred on the first centroid takes the whole spot. A region that reaches the window's edge
+  // is not the spot alone but a structure it lies on or touches (a red bar, a light wall the
+  // white core blends into): then the pixels nearer the peak (3/4, 9/10 of the way) are taken.
   *cu = u0;
   *cv = v0;
-  double u1, v1;
-  if (!SpotCentroid(img, u0, v0, u0, v0, &u1, &v1)) return;
-  *cu = u1;
-  *cv = v1;
-  SpotCentroid(img, u0, v0, static_cast<int>(std::lround(u1)), static_cast<int>(std::lround(v1)), cu, cv);
+  for (const float level : {0.5f, 0.75f, 0.9f}) {
+    double u1, v1;
+    const Region first = SpotCentroid(img, u0, v0, u0, v0, level, &u1, &v1);
+    if (first == Region::kLeaks) continue;
+    if (first == Region::kNone) return;
+    *cu = u1;
+    *cv = v1;
+    double u2, v2;
+    if (SpotCentroid(img, u0, v0, static_cast<int>(std::lround(u1)), static_cast<int>(std::lround(v1)), level, &u2, &v2) ==
+        Region::kSpot)
+      *cu = u2, *cv = v2;
+    return;
+  }
 }
 
 void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v) {

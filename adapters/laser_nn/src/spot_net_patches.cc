@@ -162,9 +162,16 @@ void AddDistractor(const RawPatch& background, std::mt19937_64* rng, PatchSet* o
     if (U(rng, 0, 1) < 0.3) colour[0] = U(rng, 0, 255), colour[1] = U(rng, 120, 255), colour[2] = U(rng, 0, 255);
     DrawDisc(&p, cu, cv, U(rng, 1.5, 4.0), colour);  // smaller ones look like a dim spot
   } else {
-    // Neutral or cool (a reflected lamp), never red-dominated: a red-cored glint is a spot.
-    const double g = U(rng, 0.85, 1.0), b = U(rng, 0.85, 1.0);
-    const double tint[3] = {std::min(g, b) * U(rng, 0.9, 1.0), g, b};
+    // Neutral or cool (a reflected lamp), or warm (a tungsten or sodium lamp: yellow, green as
+    // strong as red), never red-dominated: a red-cored glint is a spot.
+    double tint[3];
+    if (U(rng, 0, 1) < 0.3) {
+      const double g = U(rng, 0.8, 1.0);
+      tint[0] = g, tint[1] = g, tint[2] = U(rng, 0.35, 0.85) * g;
+    } else {
+      const double g = U(rng, 0.85, 1.0), b = U(rng, 0.85, 1.0);
+      tint[0] = std::min(g, b) * U(rng, 0.9, 1.0), tint[1] = g, tint[2] = b;
+    }
     AddGlint(&p, cu, cv, U(rng, 0.6, 2.5), std::exp(U(rng, std::log(0.4), std::log(4.0))), tint);
   }
   Degrade(&p, (*rng)());

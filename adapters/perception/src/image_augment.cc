@@ -95,4 +95,45 @@ RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng) {
   return out;
 }
 
+RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height) {
+  const double f = std::min(static_cast<double>(max_width) / std::max(1, image.width),
+                            static_cast<double>(max_height) / std::max(1, image.height));
+  if (f >= 1.0 || image.rgb.empty()) return image;
+  const cv::Mat in(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat small;
+  cv::resize(in, small, cv::Size(std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f))), 0, 0,
+             cv::INTER_AREA);
+  RgbImage out;
+  out.width = small.cols;
+  out.height = small.rows;
+  out.rgb.assign(small.data, small.data + small.total() * 3);
+  return out;
+}
+
+RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19937_64* rng) {
+  auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); };
+  RgbImage out;
+  out.width = width;
+  out.height = height;
+  if (photo.width < 1 || photo.height < 1 || width < 1 || height < 1) return out;
+  const cv::Mat in(photo.height, photo.width, CV_8UC3, const_cast<std::uint8_t*>(photo.rgb.data()));
+  // The largest crop of the output's aspect ratio, then a random fraction of it.
+  const double aspect = static_cast<double>(width) / height;
+  double cw = photo.width, ch = photo.width / aspect;
+  if (ch > photo.height) ch = photo.height, cw = photo.height * aspect;
+  const double f = std::sqrt(U(1.0 / 9.0, 1.0));
+  cw = std::max(1.0, cw * f), ch = std::max(1.0, ch * f);
+  const cv::Rect crop(static_cast<int>(U(0, photo.width - cw)), static_cast<int>(U(0, photo.height - ch)),
+                      std::max(1, static_cast<int>(cw)), std::max(1, static_cast<int>(ch)));
+  cv::Mat img;
+  cv::resize(in(crop & cv::Rect(0, 0, photo.width, photo.height)), img, cv::Size(width, height), 0, 0,
+             cw > width ? cv::INTER_AREA : cv::INTER_LINEAR);
+  if (U(0, 1) < 0.5) cv::flip(img, img, 1);
+  const double gain = U(0.6, 1.3);
+  const cv::Scalar balance(gain * U(0.9, 1.1), gain * U(0.9, 1.1), gain * U(0.9, 1.1));
+  cv::multiply(img, balance, img);
+  out.rgb.assign(img.data, img.data + img.total() * 3);
+  return out;
+}
+
 }  // namespace marionette

@@ -11,7 +11,10 @@
 //                              also has "has_spot", "center_uv" ([u, v], pixel centres at
 //                              integers, or null), "distance_m" (camera to spot or surface, or
 //                              null for 2D backgrounds), "surface" and "source"
-//                              ("rendered" | "procedural").
+//                              ("rendered" | "procedural" | "photo").
+// Photographs (`backgrounds`: a directory of .png/.jpg colour photos, e.g. of the room the robot
+// works in) serve as 2D backgrounds for a `photo_fraction` of the images: random crops, scales,
+// mirroring, exposure (image_augment.h), a spot drawn with the same model.
 
 #include <cstdint>
 #include <filesystem>
@@ -30,12 +33,16 @@ struct LaserDatasetOptions {
   std::uint64_t seed = 1;
   int width = 1280, height = 720;
   double procedural_fraction = 0.3;  // images on 2D procedural backgrounds
+  std::filesystem::path backgrounds;  // directory of photographs; empty: none
+  double photo_fraction = 0.3;        // images on those photographs (when given)
   double no_spot_fraction = 0.3;     // images without a spot (>= 0.25 by the dataset's contract)
 };
 
 struct LaserDatasetSummary {
   int images = 0, with_spot = 0, without_spot = 0;
   std::map<std::string, int> per_surface;
+  int photos = 0;                     // photographs used as backgrounds
+  std::vector<std::string> skipped;   // "FILE: reason" for each photograph that could not be used
   double seconds = 0.0;
 };
 

@@ -18,5 +18,12 @@ void AddSensorNoise(RgbImage* image, double read_sigma, double shot_scale, std::
 void JpegRoundTrip(RgbImage* image, int quality);
 // A random cluttered 2D background, width x height.
 RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng);
+// A width x height background from a photograph: a random crop (a third to all of the largest
+// crop of that aspect ratio), scaled, mirrored at random, with a random exposure and white
+// balance (gain 0.6-1.3, per-channel 0.9-1.1) — a camera looking at a part of that scene.
+RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19937_64* rng);
+// `image` scaled down (area averaging) to fit within max_width x max_height, aspect kept; as it
+// is when it already fits (a 5K wallpaper need not stay in memory at full size).
+RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height);
 
 }  // namespace marionette
