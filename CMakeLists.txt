@@ -29,3 +29,8 @@ add_subdirectory(core)
 add_subdirectory(adapters)
 add_subdirectory(missions)
 add_subdirectory(apps)
+if(MARIONETTE_BUILD_TESTS)
+  # The training-photo collector (scripts/collect_backgrounds.sh) on a made-up package tree.
+  add_test(NAME collect_backgrounds_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test/collect_backgrounds_test.sh)
+  set_tests_properties(collect_backgrounds_test PROPERTIES LABELS "unit")
+endif()

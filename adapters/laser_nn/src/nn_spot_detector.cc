@@ -48,6 +48,7 @@ NnSpotDetector::~NnSpotDetector() = default;
 SpotDetection NnSpotDetector::Detect(const RgbImageView& image) {
   if (!image.rgb || image.width < kCell || image.height < kCell) throw std::invalid_argument("nn detector: empty image or smaller than 8x8 pixels");
   torch::NoGradGuard no_grad;
+  const FlushDenormals fast_floats;
   SpotDetection d = Run(impl_->proposal, impl_->verifier, image, params_.top_k);
   d.detected = d.confidence >= threshold_;
   return d;

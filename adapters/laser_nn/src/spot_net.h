@@ -4,6 +4,10 @@
 
 #include <torch/torch.h>
 
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -31,6 +35,26 @@ struct VerifierNetImpl : torch::nn::Module {
   torch::nn::Linear f1{nullptr}, f2{nullptr};
 };
 TORCH_MODULE(VerifierNet);
+
+// While alive, the calling thread treats denormal floats as zero (x86 FTZ/DAZ; a no-op
+// elsewhere) and restores its previous mode afterwards. Trained weights drift towards tiny values
+// (weight decay) and denormal arithmetic is ~50x slower: without this the verifier took 20 ms
+// instead of 3 ms per frame. Libtorch runs single-threaded here, so the calling thread is the
+// one computing.
+class FlushDenormals {
+ public:
+#if defined(__SSE__) || defined(__x86_64__)
+  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }  // FTZ | DAZ
+  ~FlushDenormals() { _mm_setcsr(saved_); }
+#else
+  FlushDenormals() = default;
+#endif
+  FlushDenormals(const FlushDenormals&) = delete;
+  FlushDenormals& operator=(const FlushDenormals&) = delete;
+
+ private:
+  [[maybe_unused]] unsigned saved_ = 0;
+};
 
 // Per-pixel spot-likeness (for centres and centroids): redness + whiteness.
 inline float SpotLikeness(const std::uint8_t* p) {

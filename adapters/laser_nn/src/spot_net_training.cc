@@ -219,6 +219,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   if (o.epochs_a < 1 || o.epochs_b < 1) throw std::invalid_argument("laser train: epochs must be >= 1");
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.num_threads));
+  const FlushDenormals fast_floats;  // this thread; libtorch's other intra-op threads may still see denormals
   std::mt19937_64 rng(o.seed);
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };

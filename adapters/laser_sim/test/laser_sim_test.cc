@@ -194,8 +194,9 @@ TEST(LaserSceneGenerator, VariedScenesWithAndWithoutSpotsReproducibleFromTheSeed
       EXPECT_GE(s.pixel.x(), -0.5);
       EXPECT_LE(s.pixel.x(), 639.5);
       EXPECT_GT(s.distance_m, 0.1);
-      if (s.peak > 1.0)
+      if (s.peak > 1.0) {
         EXPECT_GE(s.frame.Rgb(static_cast<int>(std::lround(s.pixel.x())), static_cast<int>(std::lround(s.pixel.y())), 0), 200);
+      }
     } else {
       ++without;
     }
