@@ -68,7 +68,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
     double u = 0, v = 0, sigma = 1, distance = -1;
     std::string surface = "none", source;
     const double pick = U(0, 1);
-    const bool photo = !photos.empty() && pick < o.photo_fraction;
+    const bool photo = pick < photo_share;
     if (photo || pick < photo_share + o.procedural_fraction) {
       source = photo ? "photo" : "procedural";
       image = photo ? PhotoBackground(photos[rng() % photos.size()], o.width, o.height, &rng)
