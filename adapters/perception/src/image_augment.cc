@@ -10,6 +10,18 @@ namespace marionette {
 namespace {
 
 cv::Mat Wrap(RgbImage* image) { return cv::Mat(image->height, image->width, CV_8UC3, image->rgb.data()); }
+// A read-only view of `image` (not to be written through).
+cv::Mat WrapConst(const RgbImage& image) {
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+}
+// A copy of a continuous CV_8UC3 matrix.
+RgbImage FromMat(const cv::Mat& m) {
+  RgbImage out;
+  out.width = m.cols;
+  out.height = m.rows;
+  out.rgb.assign(m.data, m.data + m.total() * 3);
+  return out;
+}
 
 }  // namespace
 
@@ -88,35 +100,29 @@ RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng) {
   }
   const int blur = I(0, 3) * 2 + 1;
   if (blur > 1) cv::GaussianBlur(img, img, cv::Size(blur, blur), 0);
-  RgbImage out;
-  out.width = width;
-  out.height = height;
-  out.rgb.assign(img.data, img.data + img.total() * 3);
-  return out;
+  return FromMat(img);
 }
 
 RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height) {
   const double f = std::min(static_cast<double>(max_width) / std::max(1, image.width),
                             static_cast<double>(max_height) / std::max(1, image.height));
   if (f >= 1.0 || image.rgb.empty()) return image;
-  const cv::Mat in(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  const cv::Mat in = WrapConst(image);
   cv::Mat small;
   cv::resize(in, small, cv::Size(std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f))), 0, 0,
              cv::INTER_AREA);
-  RgbImage out;
-  out.width = small.cols;
-  out.height = small.rows;
-  out.rgb.assign(small.data, small.data + small.total() * 3);
-  return out;
+  return FromMat(small);
 }
 
 RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19937_64* rng) {
   auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); };
-  RgbImage out;
-  out.width = width;
-  out.height = height;
-  if (photo.width < 1 || photo.height < 1 || width < 1 || height < 1) return out;
-  const cv::Mat in(photo.height, photo.width, CV_8UC3, const_cast<std::uint8_t*>(photo.rgb.data()));
+  if (photo.width < 1 || photo.height < 1 || width < 1 || height < 1) {
+    RgbImage empty;
+    empty.width = width;
+    empty.height = height;
+    return empty;
+  }
+  const cv::Mat in = WrapConst(photo);
   // The largest crop of the output's aspect ratio, then a random fraction of it.
   const double aspect = static_cast<double>(width) / height;
   double cw = photo.width, ch = photo.width / aspect;
@@ -132,8 +138,7 @@ RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19
   const double gain = U(0.6, 1.3);
   const cv::Scalar balance(gain * U(0.9, 1.1), gain * U(0.9, 1.1), gain * U(0.9, 1.1));
   cv::multiply(img, balance, img);
-  out.rgb.assign(img.data, img.data + img.total() * 3);
-  return out;
+  return FromMat(img);
 }
 
 }  // namespace marionette
