@@ -63,7 +63,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   nlohmann::json images = nlohmann::json::array(), annotations = nlohmann::json::array();
   const double scale = o.width / 1280.0;
   for (int i = 0; i < o.count; ++i) {
-    RgbImage image;
+    RgbImage image, background;  // the image, and the same without its spot
     bool has_spot = false;
     double u = 0, v = 0, sigma = 1, distance = -1;
     std::string surface = "none", source;
@@ -73,11 +73,12 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       source = photo ? "photo" : "procedural";
       image = photo ? PhotoBackground(photos[rng() % photos.size()], o.width, o.height, &rng)
                     : ProceduralBackground(o.width, o.height, &rng);
+      background = image;
       if (U(0, 1) >= o.no_spot_fraction) {
         // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleSpotContrast) means the
         // person tries again, up to a few times, else the image has no spot.
         for (int attempt = 0; attempt < 4 && !has_spot; ++attempt) {
-          RgbImage drawn = image;
+          RgbImage drawn = background;
           const double su = U(2, o.width - 3), sv = U(2, o.height - 3);
           const double ssigma = std::max(0.6, std::exp(U(std::log(0.6), std::log(7.0))) * scale);
           const SpotAppearance appearance = RandomSpotAppearance(rng);
@@ -93,9 +94,10 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
     } else {
       source = "rendered";
       LaserSample s = generator.Next();
-      image.width = s.frame.width();
-      image.height = s.frame.height();
+      image.width = background.width = s.frame.width();
+      image.height = background.height = s.frame.height();
       image.rgb = std::move(s.frame.rgb);
+      background.rgb = s.has_spot ? std::move(s.rgb_without_spot) : image.rgb;
       has_spot = s.has_spot;
       u = s.pixel.x();
       v = s.pixel.y();
@@ -104,29 +106,41 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       surface = s.surface;
     }
     // What a real camera adds: motion blur (30 %), sensor noise, compression (JPEG mostly, a
-    // fifth lossless PNG, as raw frames). A spot must stay visible in the image as written
-    // (LocalSpotContrast of the decoded image): where this draw of the camera effects hides it,
-    // a milder one is drawn (no blur, less noise, finer compression; the last is clean PNG, and
-    // where even that does not show it, the image is labelled without a spot).
+    // fifth lossless PNG, as raw frames). A spot must stay visible in the image as written: the
+    // light it adds (SpotLightAdded: the decoded image against the same without the spot, both
+    // through the same effects). Where this draw of the camera effects hides it, a milder one is
+    // drawn (no blur, less noise, finer compression; the last is clean PNG), and where even that
+    // does not show it, the image is written without the spot and labelled so.
     const RgbImage clean = std::move(image);
     char name[32];
     bool png = false;
     int quality = 90;
     for (int attempt = 0;; ++attempt) {
       const double severity = attempt == 0 ? 1.0 : attempt == 1 ? 0.5 : attempt == 2 ? 0.2 : 0.0;
-      image = clean;
-      if (U(0, 1) < 0.3 * (attempt == 0)) MotionBlur(&image, U(2.0, 7.0) * std::max(0.5, scale), U(0, M_PI));
-      if (severity > 0) AddSensorNoise(&image, U(0.5, 5.0) * severity, U(0.0, 0.5) * severity, &rng);
+      const bool blur = U(0, 1) < 0.3 * (attempt == 0);
+      const double blur_px = U(2.0, 7.0) * std::max(0.5, scale), blur_angle = U(0, M_PI);
+      const double noise = U(0.5, 5.0) * severity, noise_per_level = U(0.0, 0.5) * severity;
+      const std::uint64_t noise_seed = rng();
       png = severity == 0 || U(0, 1) < 0.2;
       quality = std::min(97, static_cast<int>(U(55, 96) + (96 - 55) * (1 - severity)));
+      auto camera = [&](const RgbImage& in) {
+        RgbImage out = in;
+        if (blur) MotionBlur(&out, blur_px, blur_angle);
+        std::mt19937_64 draws(noise_seed);
+        if (severity > 0) AddSensorNoise(&out, noise, noise_per_level, &draws);
+        return out;
+      };
+      image = camera(has_spot ? clean : background);
       if (!has_spot) break;
-      RgbImage decoded = image;
-      if (!png) JpegRoundTrip(&decoded, quality);
-      if (LocalSpotContrast(decoded.rgb.data(), decoded.width, decoded.height, Eigen::Vector2d(u, v), sigma) >= kMinVisibleSpotContrast)
+      RgbImage decoded = image, decoded_without = camera(background);
+      if (!png) JpegRoundTrip(&decoded, quality), JpegRoundTrip(&decoded_without, quality);
+      if (SpotLightAdded(decoded.rgb.data(), decoded_without.rgb.data(), decoded.width, decoded.height, Eigen::Vector2d(u, v),
+                         std::max(3.0, 3.0 * sigma)) >= kMinVisibleSpotContrast)
         break;
       if (severity == 0) {
         // Not even the clean image shows it (a red spot on a surface already at full scale):
-        // the image has no visible spot.
+        // the image has no visible spot, and is written without it.
+        image = background;
         has_spot = false;
         surface = "none";
         break;

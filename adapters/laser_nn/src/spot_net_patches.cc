@@ -101,6 +101,7 @@ std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_
                                                   std::mt19937_64* rng) {
   std::vector<std::pair<double, double>> spots;
   std::vector<double> sigmas;
+  const RgbImage plain = *image;
   const int count = 1 + static_cast<int>((*rng)() % 3);
   const double scale = image->width / 1280.0;
   for (int i = 0; i < 3 * count && static_cast<int>(spots.size()) < count; ++i) {
@@ -119,16 +120,36 @@ std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_
     spots.emplace_back(u, v);
     sigmas.push_back(sigma);
   }
-  if (!spots.empty()) {
-    AddSensorNoise(image, U(rng, 0.0, 3.0), U(rng, 0.0, 0.3), rng);
-    JpegRoundTrip(image, static_cast<int>(U(rng, 70, 96)));
-  }
-  // The ones the noise and compression left visible.
+  if (spots.empty()) return {};
+  // The same noise and compression on the image without the spots: what each spot still adds.
+  const double noise = U(rng, 0.0, 3.0), noise_per_level = U(rng, 0.0, 0.3);
+  const int quality = static_cast<int>(U(rng, 70, 96));
+  const std::uint64_t seed = (*rng)();
+  auto camera = [&](RgbImage* im) {
+    std::mt19937_64 draws(seed);
+    AddSensorNoise(im, noise, noise_per_level, &draws);
+    JpegRoundTrip(im, quality);
+  };
+  RgbImage without = plain;
+  camera(image);
+  camera(&without);
+  // The ones the noise and compression left visible; the others are taken out again (the
+  // pixels around them from the image without spots), so no unlabelled spot remains.
   std::vector<std::pair<double, double>> visible;
-  for (std::size_t i = 0; i < spots.size(); ++i)
-    if (LocalSpotContrast(image->rgb.data(), image->width, image->height, Eigen::Vector2d(spots[i].first, spots[i].second),
-                          sigmas[i]) >= kMinVisibleSpotContrast)
+  for (std::size_t i = 0; i < spots.size(); ++i) {
+    const auto [u, v] = spots[i];
+    if (SpotLightAdded(image->rgb.data(), without.rgb.data(), image->width, image->height, Eigen::Vector2d(u, v),
+                       std::max(3.0, 3.0 * sigmas[i])) >= kMinVisibleSpotContrast) {
       visible.push_back(spots[i]);
+      continue;
+    }
+    const int reach = static_cast<int>(std::ceil(10.0 * sigmas[i])) + 2;  // past the widest halo (3 x 3.2 sigma)
+    for (int y = std::max(0, static_cast<int>(v) - reach); y <= std::min(image->height - 1, static_cast<int>(v) + reach); ++y) {
+      const int x0 = std::max(0, static_cast<int>(u) - reach), x1 = std::min(image->width - 1, static_cast<int>(u) + reach);
+      const std::size_t at = (static_cast<std::size_t>(y) * image->width + x0) * 3;
+      std::memcpy(image->rgb.data() + at, without.rgb.data() + at, static_cast<std::size_t>(x1 - x0 + 1) * 3);
+    }
+  }
   return visible;
 }
 
@@ -143,9 +164,10 @@ bool AddMatchedPair(const RawPatch& background, std::mt19937_64* rng, PatchSet* 
     RawPatch plain = background;
     const std::uint64_t seed = (*rng)();
     Degrade(&spot, seed);
-    // Blur, noise or compression may have hidden it: then it is no spot to learn from.
-    if (LocalSpotContrast(spot.data(), kRawPatch, kRawPatch, uv, sigma) < kMinVisibleSpotContrast) continue;
     Degrade(&plain, seed);
+    // Blur, noise or compression may have hidden it: then it is no spot to learn from.
+    if (SpotLightAdded(spot.data(), plain.data(), kRawPatch, kRawPatch, uv, std::max(3.0, 3.0 * sigma)) < kMinVisibleSpotContrast)
+      continue;
     out->Add(spot, 1.0f);
     out->Add(plain, 0.0f);
     return true;

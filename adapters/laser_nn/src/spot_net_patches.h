@@ -36,7 +36,8 @@ void AddDistractor(const RawPatch& background, std::mt19937_64* rng, PatchSet* o
 // Stage A's extra positives: pastes 1-3 visible spots (random size, brightness, halo, tint) at
 // random places at least `keep_clear_px` from (clear_u, clear_v) (the labelled spot, if any),
 // then gives the whole image another round of sensor noise and JPEG (so the pasted spots are
-// not the only clean things in it). Returns the centres of those still visible after that.
+// not the only clean things in it). Returns the centres of those still visible after that
+// (SpotLightAdded); the others are taken out of the image again.
 std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_u, double clear_v, double keep_clear_px,
                                                   std::mt19937_64* rng);
 // A plain bright surface patch (whiteboard, painted wall, paper: near-white or light grey,

@@ -8,8 +8,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <sstream>
+
+#include <ATen/Parallel.h>
 
 #include "marionette/laser_nn/nn_spot_detector.h"
 #include "marionette/perception/image_io.h"
@@ -37,6 +40,27 @@ constexpr int kMineProposals = 16;  // stage-A proposals per training image mine
 constexpr int kHardNegatives = 10;  // of them, at most this many negatives per image
 constexpr double kPositiveRadiusPx = 4.0;
 constexpr int kCropCellsX = 40, kCropCellsY = 24;  // stage-A training crops (320x192 px)
+
+// While alive, every libtorch intra-op thread (and the caller, one of them) flushes denormals
+// (FlushDenormals on each; the previous mode restored after). Without it, the second thread's
+// convolutions slowed stage-B epochs from 95 s to 300 s as the weights shrank.
+class FlushDenormalsOnAllThreads {
+ public:
+  FlushDenormalsOnAllThreads() { ForEachThread(true); }
+  ~FlushDenormalsOnAllThreads() { ForEachThread(false); }
+  FlushDenormalsOnAllThreads(const FlushDenormalsOnAllThreads&) = delete;
+  FlushDenormalsOnAllThreads& operator=(const FlushDenormalsOnAllThreads&) = delete;
+
+ private:
+  static void ForEachThread(bool on) {
+    // One index per thread, grain 1: each thread of the pool runs the body once.
+    at::parallel_for(0, at::get_num_threads(), 1, [on](std::int64_t, std::int64_t) {
+      thread_local std::optional<FlushDenormals> flush;
+      if (on) flush.emplace();
+      else flush.reset();
+    });
+  }
+};
 
 // One optimiser step on `loss`; returns its value.
 double Step(torch::optim::Optimizer& opt, const torch::Tensor& loss) {
@@ -219,7 +243,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   if (o.epochs_a < 1 || o.epochs_b < 1) throw std::invalid_argument("laser train: epochs must be >= 1");
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.num_threads));
-  const FlushDenormals fast_floats;  // this thread; libtorch's other intra-op threads may still see denormals
+  const FlushDenormalsOnAllThreads fast_floats;
   std::mt19937_64 rng(o.seed);
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };

@@ -348,6 +348,7 @@ struct LaserSceneGenerator::Impl {
           continue;
         }
         sample.has_spot = true;
+        sample.rgb_without_spot = std::move(before);
         sample.pixel = spot->pixel;
         sample.sigma_px = spot->sigma_px;
         sample.peak = spot->peak;

@@ -10,6 +10,7 @@
 #include <set>
 #include <string>
 
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/core/laser/spot_depth.h"
 #include "marionette/laser_sim/depth_noise.h"
 #include "marionette/laser_sim/laser_pointer.h"
@@ -197,8 +198,19 @@ TEST(LaserSceneGenerator, VariedScenesWithAndWithoutSpotsReproducibleFromTheSeed
       if (s.peak > 1.0) {
         EXPECT_GE(s.frame.Rgb(static_cast<int>(std::lround(s.pixel.x())), static_cast<int>(std::lround(s.pixel.y())), 0), 200);
       }
+      // The frame without the spot: the same pixels except around the spot, where it adds light.
+      ASSERT_EQ(s.rgb_without_spot.size(), s.frame.rgb.size());
+      EXPECT_GE(SpotLightAdded(s.frame.rgb.data(), s.rgb_without_spot.data(), 640, 360, s.pixel, std::max(3.0, 3.0 * s.sigma_px)),
+                kMinVisibleSpotContrast);
+      const double reach = 12.0 * s.sigma_px + 3.0;
+      for (int v = 0; v < 360; v += 2)
+        for (int u = 0; u < 640; u += 2) {
+          if (std::hypot(u - s.pixel.x(), v - s.pixel.y()) <= reach) continue;
+          ASSERT_EQ(s.frame.Rgb(u, v, 0), s.rgb_without_spot[(v * 640 + u) * 3]) << "image " << i << " at " << u << ", " << v;
+        }
     } else {
       ++without;
+      EXPECT_TRUE(s.rgb_without_spot.empty());
     }
   }
   EXPECT_GE(with_spot, 4);

@@ -70,4 +70,21 @@ int LocalSpotContrast(const std::uint8_t* rgb, int width, int height, const Eige
   return best;
 }
 
+int SpotLightAdded(const std::uint8_t* with_spot, const std::uint8_t* without_spot, int width, int height,
+                   const Eigen::Vector2d& uv, double radius_px) {
+  if (!with_spot || !without_spot || width <= 0 || height <= 0 || !uv.allFinite() || !(radius_px >= 0)) return 0;
+  const int u0 = std::max(0, static_cast<int>(std::floor(uv.x() - radius_px)));
+  const int u1 = std::min(width - 1, static_cast<int>(std::ceil(uv.x() + radius_px)));
+  const int v0 = std::max(0, static_cast<int>(std::floor(uv.y() - radius_px)));
+  const int v1 = std::min(height - 1, static_cast<int>(std::ceil(uv.y() + radius_px)));
+  int best = 0;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      if ((u - uv.x()) * (u - uv.x()) + (v - uv.y()) * (v - uv.y()) > radius_px * radius_px) continue;
+      const std::size_t i = (static_cast<std::size_t>(v) * width + u) * 3;
+      for (int c = 0; c < 3; ++c) best = std::max(best, with_spot[i + c] - without_spot[i + c]);
+    }
+  return best;
+}
+
 }  // namespace marionette

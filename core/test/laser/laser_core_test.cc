@@ -193,4 +193,27 @@ TEST(SpotAppearance, LocalContrastSeesADrawnSpotAndLosesItWhenBlurredIntoTheBack
 }
 
 }  // namespace
+TEST(SpotAppearance, LightAddedMeasuresANearSpotOnALightWallThatNoRingAroundItShows) {
+  // A near pointer on a light blue wall: the halo covers any ring around the core and clips red
+  // there too, yet the white core in its pink glow is plain to see.
+  const int w = 160, h = 120;
+  std::vector<std::uint8_t> wall(w * h * 3);
+  for (int i = 0; i < w * h; ++i) wall[i * 3] = 190, wall[i * 3 + 1] = 222, wall[i * 3 + 2] = 228;
+  std::vector<std::uint8_t> rgb = wall;
+  const Eigen::Vector2d uv(80.4, 60.2);
+  SpotAppearance a;
+  a.halo_scale = 3.0;
+  a.halo_fraction = 0.35;
+  ASSERT_GE(CompositeSpot(rgb.data(), w, h, uv, 6.0, 4.0, a), kMinVisibleSpotContrast);
+  EXPECT_LT(LocalSpotContrast(rgb.data(), w, h, uv, 6.0), kMinVisibleSpotContrast);
+  EXPECT_GE(SpotLightAdded(rgb.data(), wall.data(), w, h, uv, 18.0), kMinVisibleSpotContrast);
+  EXPECT_EQ(SpotLightAdded(wall.data(), wall.data(), w, h, uv, 18.0), 0);
+  // Only within the radius: measured away from the spot, nothing was added.
+  EXPECT_LT(SpotLightAdded(rgb.data(), wall.data(), w, h, Eigen::Vector2d(5, 5), 3.0), 5);
+  // A far, faint spot on the same wall adds too little to be seen.
+  std::vector<std::uint8_t> faint = wall;
+  CompositeSpot(faint.data(), w, h, uv, 0.7, 0.1, SpotAppearance{});
+  EXPECT_LT(SpotLightAdded(faint.data(), wall.data(), w, h, uv, 3.0), kMinVisibleSpotContrast);
+}
+
 }  // namespace marionette

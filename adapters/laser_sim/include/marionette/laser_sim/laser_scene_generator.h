@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -35,6 +36,9 @@ struct LaserSample {
   double peak = 0.0;
   double distance_m = 0.0;  // camera to the spot (or to the target surface without a spot)
   std::string surface;      // whiteboard, wood, fabric, dark, glossy, wall, floor, clutter
+  // With a spot: the frame's colour image as rendered, before the spot was drawn (what the
+  // camera would see with the pointer off; empty without a spot).
+  std::vector<std::uint8_t> rgb_without_spot;
 };
 
 class LaserSceneGenerator {

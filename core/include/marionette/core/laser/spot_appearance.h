@@ -48,4 +48,15 @@ int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2
 // kMinVisibleSpotContrast here too, in the image the detector is given, not only when drawn.
 int LocalSpotContrast(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px);
 
+// How much light a spot adds in an image as it is, measured against the same image without the
+// spot put through the same camera effects (blur, noise with the same draws, compression): the
+// largest increase of any channel of any pixel within `radius_px` of `uv`, in levels. Unlike
+// LocalSpotContrast it needs no local background estimate, so a large spot whose halo covers any
+// ring around it (a near pointer on a light wall: red clipped everywhere, a white core in a pink
+// glow) is measured as seen. Datasets and training label a spot only where this reaches
+// kMinVisibleSpotContrast, and otherwise keep the image without it: the pixels always agree with
+// the label.
+int SpotLightAdded(const std::uint8_t* with_spot, const std::uint8_t* without_spot, int width, int height,
+                   const Eigen::Vector2d& uv, double radius_px);
+
 }  // namespace marionette
