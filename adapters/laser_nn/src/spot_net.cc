@@ -234,10 +234,19 @@ SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageVi
   std::vector<RawPatch> patches;
   patches.reserve(centres.size());
   for (const auto& [u, v] : centres) patches.push_back(CutPatch(image, u, v));
-  const torch::Tensor p = torch::sigmoid(verifier->forward(PatchInput(patches)));
+  const torch::Tensor input = PatchInput(patches);
+  const torch::Tensor p = torch::sigmoid(verifier->forward(input));
   const int best = static_cast<int>(p.argmax().item<long>());
   SpotDetection d;
   d.confidence = p[best].item<float>();
+  if (d.confidence > 0.02f && d.confidence < 0.995f) {
+    // Not clear-cut: the verifier also sees the best patch in its 7 other orientations (a spot
+    // has none, and training showed all 8), and the mean logit decides.
+    const torch::Tensor x = input.slice(0, best, best + 1);
+    const torch::Tensor t = x.transpose(2, 3);
+    const torch::Tensor views = torch::cat({x, x.flip({3}), x.flip({2}), x.flip({2, 3}), t, t.flip({3}), t.flip({2}), t.flip({2, 3})});
+    d.confidence = torch::sigmoid(verifier->forward(views.contiguous()).mean()).item<float>();
+  }
   Centroid(image, centres[best].first, centres[best].second, &d.u, &d.v);
   return d;
 }

@@ -56,12 +56,15 @@ class FlushDenormals {
   [[maybe_unused]] unsigned saved_ = 0;
 };
 
-// Per-pixel spot-likeness (for centres and centroids): redness + whiteness.
+// Per-pixel spot-likeness (for centres and centroids): redness + whiteness where red is near
+// full scale. A clipped white core counts fully: on an orange or red surface, where the
+// redness of every pixel is high, the core must still be the most spot-like thing in its
+// cell (at half weight the seed fell on the surface beside a large spot and its region leaked).
 inline float SpotLikeness(const std::uint8_t* p) {
   const float r = p[0], g = p[1], b = p[2];
   const float red = r - 0.5f * (g + b);
   const float white = std::min(r, std::min(g, b));
-  return std::max(0.0f, red) + 0.5f * white * (r > 200.f ? 1.f : 0.f);
+  return std::max(0.0f, red) + white * (r > 200.f ? 1.f : 0.f);
 }
 
 // Stage-A input: [8, ceil(H/8), ceil(W/8)] floats in [0, 1].
@@ -92,8 +95,9 @@ void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 // The best `top_k` stage-A cells, each at its ProposalCentre, best first.
 std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k);
 
-// The whole detector: proposals, the best `top_k` cells verified, centroid of the best. Sets
-// u, v, confidence (not `detected`). Call under torch::NoGradGuard with the nets in eval().
+// The whole detector: proposals, the best `top_k` cells verified (the best one, where not
+// clear-cut, again in its 8 orientations), centroid of the best. Sets u, v, confidence (not
+// `detected`). Call under torch::NoGradGuard with the nets in eval().
 SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k);
 
 }  // namespace marionette::spotnet
