@@ -192,7 +192,6 @@ TEST(SpotAppearance, LocalContrastSeesADrawnSpotAndLosesItWhenBlurredIntoTheBack
   EXPECT_LT(LocalSpotContrast(rgb.data(), w, h, Eigen::Vector2d(8, 8), 1.0), 5);
 }
 
-}  // namespace
 TEST(SpotAppearance, LightAddedMeasuresANearSpotOnALightWallThatNoRingAroundItShows) {
   // A near pointer on a light blue wall: the halo covers any ring around the core and clips red
   // there too, yet the white core in its pink glow is plain to see.
@@ -216,4 +215,5 @@ TEST(SpotAppearance, LightAddedMeasuresANearSpotOnALightWallThatNoRingAroundItSh
   EXPECT_LT(SpotLightAdded(faint.data(), wall.data(), w, h, uv, 3.0), kMinVisibleSpotContrast);
 }
 
+}  // namespace
 }  // namespace marionette

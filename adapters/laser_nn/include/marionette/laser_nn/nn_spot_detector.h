@@ -15,8 +15,8 @@
 // The location is the centroid of the spot's pixels around the best verified one (sub-pixel;
 // a clipped white core in its red ring is taken whole). Confidence = stage B's probability;
 // where that is not clear-cut (0.02-0.995), the mean logit of the best patch in all 8
-// orientations (a spot has none), which costs a frame ~1 ms more but halves the false positives
-// on photographs at the same recall.
+// orientations (a spot has none): ~3 ms more in such frames, and on unseen photographs 35-70 %
+// fewer false positives at the same recall.
 // Single-threaded by default (the benchmark contract is one CPU core).
 // Training (TrainSpotNet) is described in spot_net_training.cc: pasted spots for stage A,
 // patches mined with the trained stage A, matched spot/no-spot pairs and pasted distractors for
