@@ -63,7 +63,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   nlohmann::json images = nlohmann::json::array(), annotations = nlohmann::json::array();
   const double scale = o.width / 1280.0;
   for (int i = 0; i < o.count; ++i) {
-    RgbImage image, background;  // the image, and the same without its spot
+    RgbImage image, background;  // the image, and (with a spot) the same without it
     bool has_spot = false;
     double u = 0, v = 0, sigma = 1, distance = -1;
     std::string surface = "none", source;
@@ -97,7 +97,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       image.width = background.width = s.frame.width();
       image.height = background.height = s.frame.height();
       image.rgb = std::move(s.frame.rgb);
-      background.rgb = s.has_spot ? std::move(s.rgb_without_spot) : image.rgb;
+      background.rgb = std::move(s.rgb_without_spot);  // empty without a spot: then not needed
       has_spot = s.has_spot;
       u = s.pixel.x();
       v = s.pixel.y();
@@ -130,7 +130,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
         if (severity > 0) AddSensorNoise(&out, noise, noise_per_level, &draws);
         return out;
       };
-      image = camera(has_spot ? clean : background);
+      image = camera(clean);
       if (!has_spot) break;
       RgbImage decoded = image, decoded_without = camera(background);
       if (!png) JpegRoundTrip(&decoded, quality), JpegRoundTrip(&decoded_without, quality);

@@ -44,8 +44,9 @@ int CompositeSpot(std::uint8_t* rgb, int width, int height, const Eigen::Vector2
 
 // How much a spot at sub-pixel `uv` stands out in an image as it is (after blur, noise,
 // compression): the largest channel excess of the disc within 2 sigma (at least 2 px) over the
-// median of a ring just outside it, in levels. A labelled spot must reach
-// kMinVisibleSpotContrast here too, in the image the detector is given, not only when drawn.
+// median of a ring just outside it, in levels. Needs no image without the spot (tests check
+// written images with it), but a wide halo lifts the ring too: datasets and training decide a
+// spot's visibility with SpotLightAdded instead.
 int LocalSpotContrast(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2d& uv, double sigma_px);
 
 // How much light a spot adds in an image as it is, measured against the same image without the
