@@ -8,7 +8,6 @@
 // within 10 cm of the target.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 #include <random>
 
@@ -59,28 +58,16 @@ class LaserPath final : public Mission {
     const Eigen::Vector2d leg = target - via0;
     const Eigen::Vector2d left_of_leg = Eigen::Vector2d(-leg.y(), leg.x()).normalized();
     const Eigen::Vector2d obstacle1 = via0 + 0.5 * leg + side * kPassDistance * left_of_leg;
-    auto place = [&](const char* body, const Eigen::Vector2d& p, double z) {
-      const int id = robot.sim().BodyId(body);
-      m->body_pos[3 * id] = p.x();
-      m->body_pos[3 * id + 1] = p.y();
-      m->body_pos[3 * id + 2] = z;
-    };
-    place("obstacle_0", obstacle0, 0.4);
-    place("obstacle_1", obstacle1, 0.4);
-    place("target", target, 0.001);
+    robot.sim().PlaceBody("obstacle_0", obstacle0.x(), obstacle0.y(), 0.4);
+    robot.sim().PlaceBody("obstacle_1", obstacle1.x(), obstacle1.y(), 0.4);
+    robot.sim().PlaceBody("target", target.x(), target.y(), 0.001);
 
-    Eigen::VectorXd q = robot.config().Posture("home");
-    const auto& joints = robot.io().joint_names();
     // Arms down by the sides (out of the head camera's view of the floor), head looking at the
     // floor ahead.
-    const std::map<std::string, double> pose = {{"j_arm1_1", 0.2}, {"j_arm1_2", 0.25}, {"j_arm1_3", 0.0},
-                                                 {"j_arm1_4", -0.3}, {"j_arm1_5", 0.0}, {"j_arm1_6", 0.0},
-                                                 {"j_arm2_1", 0.2}, {"j_arm2_2", -0.25}, {"j_arm2_3", 0.0},
-                                                 {"j_arm2_4", -0.3}, {"j_arm2_5", 0.0}, {"j_arm2_6", 0.0},
-                                                 {"head_pitch", -0.8}};
-    for (std::size_t i = 0; i < joints.size(); ++i)
-      if (const auto it = pose.find(joints[i]); it != pose.end()) q[static_cast<Eigen::Index>(i)] = it->second;
-    robot.SetJointPositions(q);
+    robot.SetJointPositions(robot.Posture("home", {
+        {"j_arm1_1", 0.2}, {"j_arm1_2", 0.25}, {"j_arm1_3", 0.0}, {"j_arm1_4", -0.3}, {"j_arm1_5", 0.0},
+        {"j_arm1_6", 0.0}, {"j_arm2_1", 0.2}, {"j_arm2_2", -0.25}, {"j_arm2_3", 0.0}, {"j_arm2_4", -0.3},
+        {"j_arm2_5", 0.0}, {"j_arm2_6", 0.0}, {"head_pitch", -0.8}}));
     rig.Start();
 
     const std::vector<Eigen::Vector2d> path = {Eigen::Vector2d(kLead, 0.0), via0, target};
@@ -180,28 +167,18 @@ class LaserPath final : public Mission {
     const std::vector<ShadedInterval> planar = rig.Shading({"BasePlanarTracking"});
     const std::vector<ShadedInterval> yaw = rig.Shading({"BaseYawTracking"});
     std::vector<std::pair<std::string, PlotSpec>> plots;
-    PlotSpec position;
-    position.title = "Pelvis (solid) and laser spot (dashed), world frame; Base Planar Tracking shaded";
-    position.x_label = "time [s]";
-    position.y_label = "[m]";
-    position.x_column = "t";
+    PlotSpec position =
+        TimePlot("Pelvis (solid) and laser spot (dashed), world frame; Base Planar Tracking shaded", "[m]");
     position.series = {{"pelvis_x", "pelvis x", false, "#d62728"}, {"pelvis_y", "pelvis y", false, "#2ca02c"},
                        {"ref_x", "spot x", true, "#d62728"},      {"ref_y", "spot y", true, "#2ca02c"}};
     position.intervals = planar;
     plots.emplace_back("base_planar.png", position);
-    PlotSpec azimuth;
-    azimuth.title = "Azimuth of the pelvis (theta) and of the spot (theta_ref); Base Yaw Tracking shaded";
-    azimuth.x_label = "time [s]";
-    azimuth.y_label = "[rad]";
-    azimuth.x_column = "t";
+    PlotSpec azimuth =
+        TimePlot("Azimuth of the pelvis (theta) and of the spot (theta_ref); Base Yaw Tracking shaded", "[rad]");
     azimuth.series = {{"theta", "theta"}, {"theta_ref", "theta_ref", true}};
     azimuth.intervals = yaw;
     plots.emplace_back("base_yaw.png", azimuth);
-    PlotSpec velocity;
-    velocity.title = "Base velocity references";
-    velocity.x_label = "time [s]";
-    velocity.y_label = "[m/s], [rad/s]";
-    velocity.x_column = "t";
+    PlotSpec velocity = TimePlot("Base velocity references", "[m/s], [rad/s]");
     velocity.series = {{"base_vx", "vx"}, {"base_vy", "vy"}, {"base_wz", "wz"}};
     plots.emplace_back("base_velocity.png", velocity);
     return rig.recorder().Finish(summary, plots);

@@ -15,7 +15,6 @@
 // touching the gripper).
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <random>
 #include <string>
 
@@ -69,15 +68,9 @@ class LaserPickPlace final : public Mission {
     const Eigen::Vector2d block0 = table + Eigen::Vector2d(-0.09 + 0.03 * u(rng), 0.08 * u(rng));
     const Eigen::Vector2d stand = table + Eigen::Vector2d(0.05 + 0.1 * u(rng), 0.70 + 0.08 * u(rng));
     const Eigen::Vector2d container = stand + Eigen::Vector2d(0.03 * u(rng), 0.03 * u(rng));
-    auto place = [&](const char* body, const Eigen::Vector2d& p, double z) {
-      const int id = robot.sim().BodyId(body);
-      m->body_pos[3 * id] = p.x();
-      m->body_pos[3 * id + 1] = p.y();
-      m->body_pos[3 * id + 2] = z;
-    };
-    place("table", table, 0.0);
-    place("stand", stand, 0.0);
-    place("container", container, kStandTop);
+    robot.sim().PlaceBody("table", table.x(), table.y(), 0.0);
+    robot.sim().PlaceBody("stand", stand.x(), stand.y(), 0.0);
+    robot.sim().PlaceBody("container", container.x(), container.y(), kStandTop);
     const int block_qpos = m->jnt_qposadr[robot.sim().JointId("object")];
     m->qpos0[block_qpos] = block0.x();
     m->qpos0[block_qpos + 1] = block0.y();
@@ -89,16 +82,10 @@ class LaserPickPlace final : public Mission {
     // at about 0.6, -0.55, 0.95 in the base frame: above table height, so that tracking never
     // drives it under the table top, and beside the head camera's view), head looking at the
     // table.
-    Eigen::VectorXd q = robot.config().Posture("home");
-    const auto& joints = robot.io().joint_names();
-    const std::map<std::string, double> pose = {{"j_arm1_1", 0.2}, {"j_arm1_2", 0.25}, {"j_arm1_3", 0.0},
-                                                 {"j_arm1_4", -0.3}, {"j_arm1_5", 0.0}, {"j_arm1_6", 0.0},
-                                                 {"j_arm2_1", 1.389}, {"j_arm2_2", -0.144}, {"j_arm2_3", -0.993},
-                                                 {"j_arm2_4", -1.906}, {"j_arm2_5", -0.082}, {"j_arm2_6", -0.686}, {"j_arm2_7", 0.504},
-                                                 {"head_pitch", -0.35}};
-    for (std::size_t i = 0; i < joints.size(); ++i)
-      if (const auto it = pose.find(joints[i]); it != pose.end()) q[static_cast<Eigen::Index>(i)] = it->second;
-    robot.SetJointPositions(q);
+    robot.SetJointPositions(robot.Posture("home", {
+        {"j_arm1_1", 0.2}, {"j_arm1_2", 0.25}, {"j_arm1_3", 0.0}, {"j_arm1_4", -0.3}, {"j_arm1_5", 0.0},
+        {"j_arm1_6", 0.0}, {"j_arm2_1", 1.389}, {"j_arm2_2", -0.144}, {"j_arm2_3", -0.993}, {"j_arm2_4", -1.906},
+        {"j_arm2_5", -0.082}, {"j_arm2_6", -0.686}, {"j_arm2_7", 0.504}, {"head_pitch", -0.35}}));
     rig.Start();
 
     const int block = robot.sim().BodyId("object");
@@ -275,45 +262,28 @@ class LaserPickPlace final : public Mission {
     rig.AddLaserSummary(&summary);
 
     std::vector<std::pair<std::string, PlotSpec>> plots;
-    PlotSpec arm;
-    arm.title = "Right end-effector (solid) and its reference, spot + offset (dashed); right-arm actions shaded";
-    arm.x_label = "time [s]";
-    arm.y_label = "[m]";
-    arm.x_column = "t";
+    PlotSpec arm =
+        TimePlot("Right end-effector (solid) and its reference, spot + offset (dashed); right-arm actions shaded",
+                 "[m]");
     arm.series = {{"right_ee_x", "ee x", false, "#d62728"}, {"right_ee_y", "ee y", false, "#2ca02c"},
                   {"right_ee_z", "ee z", false, "#1f77b4"}, {"goal_x", "ref x", true, "#d62728"},
                   {"goal_y", "ref y", true, "#2ca02c"},     {"goal_z", "ref z", true, "#1f77b4"}};
     arm.intervals = rig.Shading({"RightArmTracking", "ArmForward", "CloseGripper", "ArmBackward", "OpenGripper"});
     plots.emplace_back("right_arm.png", arm);
-    PlotSpec planar;
-    planar.title = "Pelvis position (solid); Base Planar Tracking shaded";
-    planar.x_label = "time [s]";
-    planar.y_label = "[m]";
-    planar.x_column = "t";
+    PlotSpec planar = TimePlot("Pelvis position (solid); Base Planar Tracking shaded", "[m]");
     planar.series = {{"pelvis_x", "pelvis x", false, "#d62728"}, {"pelvis_y", "pelvis y", false, "#2ca02c"}};
     planar.intervals = rig.Shading({"BasePlanarTracking"});
     plots.emplace_back("base_planar.png", planar);
-    PlotSpec yaw;
-    yaw.title = "Base yaw rate reference; Base Yaw Tracking shaded";
-    yaw.x_label = "time [s]";
-    yaw.y_label = "[rad/s]";
-    yaw.x_column = "t";
+    PlotSpec yaw = TimePlot("Base yaw rate reference; Base Yaw Tracking shaded", "[rad/s]");
     yaw.series = {{"base_wz", "wz"}};
     yaw.intervals = rig.Shading({"BaseYawTracking"});
     plots.emplace_back("base_yaw.png", yaw);
-    PlotSpec squat;
-    squat.title = "Pelvis height (solid) and squat reference, spot + 0.05 m (dashed); Squat Tracking shaded";
-    squat.x_label = "time [s]";
-    squat.y_label = "[m]";
-    squat.x_column = "t";
+    PlotSpec squat =
+        TimePlot("Pelvis height (solid) and squat reference, spot + 0.05 m (dashed); Squat Tracking shaded", "[m]");
     squat.series = {{"pelvis_z_w", "pelvis z"}, {"squat_goal", "reference", true}};
     squat.intervals = rig.Shading({"SquatTracking"});
     plots.emplace_back("squat.png", squat);
-    PlotSpec object;
-    object.title = "Block position (simulator)";
-    object.x_label = "time [s]";
-    object.y_label = "[m]";
-    object.x_column = "t";
+    PlotSpec object = TimePlot("Block position (simulator)", "[m]");
     object.series = {{"block_x", "x"}, {"block_y", "y"}, {"block_z", "z"}};
     plots.emplace_back("block.png", object);
     return rig.recorder().Finish(summary, plots);

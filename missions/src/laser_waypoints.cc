@@ -261,29 +261,18 @@ class LaserWaypoints final : public Mission {
 
     const std::vector<ShadedInterval> arm = rig.Shading({"LeftArmTracking"});
     std::vector<std::pair<std::string, PlotSpec>> plots;
-    PlotSpec position;
-    position.title = "Left end-effector (solid) and laser spot with the -0.1 m x offset (dashed)";
-    position.x_label = "time [s]";
-    position.y_label = "position [m]";
-    position.x_column = "t";
+    PlotSpec position =
+        TimePlot("Left end-effector (solid) and laser spot with the -0.1 m x offset (dashed)", "position [m]");
     position.series = {{"left_ee_x", "ee x", false, "#d62728"}, {"left_ee_y", "ee y", false, "#2ca02c"},
                        {"left_ee_z", "ee z", false, "#1f77b4"}, {"goal_x", "spot x - 0.1", true, "#d62728"},
                        {"goal_y", "spot y", true, "#2ca02c"},   {"goal_z", "spot z", true, "#1f77b4"}};
     position.intervals = arm;
     plots.emplace_back("left_arm_tracking.png", position);
-    PlotSpec velocity;
-    velocity.title = "Left arm velocity references (PID)";
-    velocity.x_label = "time [s]";
-    velocity.y_label = "[m/s]";
-    velocity.x_column = "t";
+    PlotSpec velocity = TimePlot("Left arm velocity references (PID)", "[m/s]");
     velocity.series = {{"left_arm_vx", "vx"}, {"left_arm_vy", "vy"}, {"left_arm_vz", "vz"}};
     velocity.intervals = arm;
     plots.emplace_back("left_arm_velocity.png", velocity);
-    PlotSpec perception;
-    perception.title = "Laser spot: where it is (dashed) and the robot's estimate (solid)";
-    perception.x_label = "time [s]";
-    perception.y_label = "[m]";
-    perception.x_column = "t";
+    PlotSpec perception = TimePlot("Laser spot: where it is (dashed) and the robot's estimate (solid)", "[m]");
     perception.series = {{"spot_y", "estimate y"}, {"spot_z", "estimate z"}, {"hit_y", "true y", true},
                          {"hit_z", "true z", true}, {"laser_on", "laser on"}};
     plots.emplace_back("spot.png", perception);

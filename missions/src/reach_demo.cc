@@ -274,30 +274,14 @@ class ReachDemo final : public Mission {
     summary["waypoints"] = waypoints.size();
     summary["table"] = {{"x", scene.table_position.x()}, {"y", scene.table_position.y()}, {"yaw", scene.table_yaw}};
 
-    PlotSpec tip_plot;
-    tip_plot.title = "Right gripper tip: position (solid) and waypoint (dashed)";
-    tip_plot.x_label = "time [s]";
-    tip_plot.y_label = "position [m]";
-    tip_plot.x_column = "t";
+    PlotSpec tip_plot = TimePlot("Right gripper tip: position (solid) and waypoint (dashed)", "position [m]");
     tip_plot.series = {{"tip_x", "tip x"}, {"tip_y", "tip y"}, {"tip_z", "tip z"},
                        {"goal_x", "goal x", true}, {"goal_y", "goal y", true}, {"goal_z", "goal z", true}};
-    PlotSpec error_plot;
-    error_plot.title = "Tip error to waypoint and base distance to the table edge";
-    error_plot.x_label = "time [s]";
-    error_plot.y_label = "[m]";
-    error_plot.x_column = "t";
+    PlotSpec error_plot = TimePlot("Tip error to waypoint and base distance to the table edge", "[m]");
     error_plot.series = {{"tip_error", "tip error"}, {"base_edge_distance", "base to edge"}};
-    PlotSpec base_plot;
-    base_plot.title = "Mobile base pose (odometry)";
-    base_plot.x_label = "time [s]";
-    base_plot.y_label = "[m], [rad]";
-    base_plot.x_column = "t";
+    PlotSpec base_plot = TimePlot("Mobile base pose (odometry)", "[m], [rad]");
     base_plot.series = {{"base_x", "x"}, {"base_y", "y"}, {"base_yaw", "yaw"}};
-    PlotSpec joints_plot;
-    joints_plot.title = "Right arm joint positions";
-    joints_plot.x_label = "time [s]";
-    joints_plot.y_label = "[rad]";
-    joints_plot.x_column = "t";
+    PlotSpec joints_plot = TimePlot("Right arm joint positions", "[rad]");
     for (int k = 1; k <= 7; ++k) joints_plot.series.push_back({"q_j_arm2_" + std::to_string(k), "j_arm2_" + std::to_string(k)});
     return recorder.Finish(summary, {{"tip_position.png", tip_plot},
                                      {"tip_error.png", error_plot},

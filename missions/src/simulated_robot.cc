@@ -160,6 +160,18 @@ std::vector<BodyCapsule> SimulatedRobot::BodyCapsules() const {
   return capsules;
 }
 
+Eigen::VectorXd SimulatedRobot::Posture(const std::string& name, const std::map<std::string, double>& joints) const {
+  Eigen::VectorXd q = config_.Posture(name);
+  const std::vector<std::string>& names = io_->joint_names();
+  for (const auto& [joint, value] : joints) {
+    const auto it = std::find(names.begin(), names.end(), joint);
+    if (it == names.end())
+      throw std::invalid_argument("posture '" + name + "': the robot has no joint '" + joint + "' (" + sim_.source().string() + ")");
+    q[it - names.begin()] = value;
+  }
+  return q;
+}
+
 void SimulatedRobot::SetJointPositions(const Eigen::VectorXd& q) {
   io_->SetJointPositions(q);
   io_->Read(&state_);

@@ -162,11 +162,8 @@ class ArmsWorkspace final : public Mission {
     rig.AddTpoSummary(&summary);
     rig.SaveOperatorRecording();
     auto plots = rig.StandardPlots();
-    PlotSpec distance;
-    distance.title = "Distance to the current targets (mirrored phase: left = mirror tracking error)";
-    distance.x_label = "time [s]";
-    distance.y_label = "[m]";
-    distance.x_column = "t";
+    PlotSpec distance =
+        TimePlot("Distance to the current targets (mirrored phase: left = mirror tracking error)", "[m]");
     distance.series = {{"left_target_dist", "left"}, {"right_target_dist", "right"}};
     plots.emplace_back("target_distance.png", distance);
     return rig.recorder().Finish(summary, plots);

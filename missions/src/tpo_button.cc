@@ -158,11 +158,7 @@ class ButtonBlockingLink final : public Mission {
     rig.AddTpoSummary(&summary);
     rig.SaveOperatorRecording();
     auto plots = rig.StandardPlots();
-    PlotSpec force_plot;
-    force_plot.title = "Button contact force and robot-brick contacts";
-    force_plot.x_label = "time [s]";
-    force_plot.y_label = "[N], [contacts]";
-    force_plot.x_column = "t";
+    PlotSpec force_plot = TimePlot("Button contact force and robot-brick contacts", "[N], [contacts]");
     force_plot.series = {{"button_force", "button touch force"}, {"brick_contacts", "robot-brick contacts"}};
     plots.emplace_back("button_force.png", force_plot);
     PlotSpec travel_plot = force_plot;

@@ -284,11 +284,7 @@ class LocomotionBox final : public Mission {
     rig.AddTpoSummary(&summary);
     rig.SaveOperatorRecording();
     auto plots = rig.StandardPlots();
-    PlotSpec box_plot;
-    box_plot.title = "Box position and pelvis height";
-    box_plot.x_label = "time [s]";
-    box_plot.y_label = "[m]";
-    box_plot.x_column = "t";
+    PlotSpec box_plot = TimePlot("Box position and pelvis height", "[m]");
     box_plot.series = {{"box_x", "box x"}, {"box_y", "box y"}, {"box_z", "box z"}, {"pelvis_z", "pelvis height"}};
     plots.emplace_back("box.png", box_plot);
     return rig.recorder().Finish(summary, plots);

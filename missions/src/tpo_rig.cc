@@ -332,35 +332,22 @@ std::vector<std::pair<std::string, PlotSpec>> TpoRig::StandardPlots() const {
   std::vector<std::pair<std::string, PlotSpec>> plots;
   for (const char* side : {"left", "right"}) {
     const std::string s(side);
-    PlotSpec forces;
-    forces.title = "Virtual force of the " + s + " input (shaded: control point while active)";
-    forces.x_label = "time [s]";
-    forces.y_label = "force [N] (robot base frame)";
-    forces.x_column = "t";
+    PlotSpec forces =
+        TimePlot("Virtual force of the " + s + " input (shaded: control point while active)",
+                 "force [N] (robot base frame)");
     forces.series = {{"f_" + s + "_x", "f x"}, {"f_" + s + "_y", "f y"}, {"f_" + s + "_z", "f z"}};
     forces.intervals = intervals(s + "_cp", s + "_active");
     plots.emplace_back("forces_" + s + ".png", forces);
-    PlotSpec torques;
-    torques.title = "Joint torques from the " + s + " input's virtual force (tau_cp = J^T f)";
-    torques.x_label = "time [s]";
-    torques.y_label = "torque [N m]";
-    torques.x_column = "t";
+    PlotSpec torques =
+        TimePlot("Joint torques from the " + s + " input's virtual force (tau_cp = J^T f)", "torque [N m]");
     const std::string arm = s == "left" ? "j_arm1_" : "j_arm2_";
     for (int k = 1; k <= 7; ++k) torques.series.push_back({"tau_" + s + "_" + arm + std::to_string(k), arm + std::to_string(k)});
     torques.intervals = forces.intervals;
     plots.emplace_back("torques_" + s + ".png", torques);
-    PlotSpec joints;
-    joints.title = "Joint positions, " + s + " arm";
-    joints.x_label = "time [s]";
-    joints.y_label = "[rad]";
-    joints.x_column = "t";
+    PlotSpec joints = TimePlot("Joint positions, " + s + " arm", "[rad]");
     for (int k = 1; k <= 7; ++k) joints.series.push_back({"q_" + arm + std::to_string(k), arm + std::to_string(k)});
     plots.emplace_back("joints_" + s + ".png", joints);
-    PlotSpec velocity;
-    velocity.title = "End-effector linear velocity, " + s + " (simulator)";
-    velocity.x_label = "time [s]";
-    velocity.y_label = "[m/s]";
-    velocity.x_column = "t";
+    PlotSpec velocity = TimePlot("End-effector linear velocity, " + s + " (simulator)", "[m/s]");
     velocity.series = {{s + "_ee_vx", "vx"}, {s + "_ee_vy", "vy"}, {s + "_ee_vz", "vz"}};
     plots.emplace_back("ee_velocity_" + s + ".png", velocity);
   }

@@ -191,7 +191,9 @@ TEST_P(WorldTest, WorldsWithARobotHaveASceneCameraForVideos) {
   char error[1000] = "";
   mjModel* model = mj_loadXML(world.c_str(), nullptr, error, sizeof(error));
   ASSERT_NE(model, nullptr) << world << ": " << error;
-  if (model->nu > 0) EXPECT_GE(mj_name2id(model, mjOBJ_CAMERA, "scene_camera"), 0) << world;
+  if (model->nu > 0) {
+    EXPECT_GE(mj_name2id(model, mjOBJ_CAMERA, "scene_camera"), 0) << world;
+  }
   mj_deleteModel(model);
 }
 
@@ -233,6 +235,25 @@ TEST_P(WorldTest, RobotHoldsItsHomePostureForTwoSeconds) {
   EXPECT_LE(worst, 2e-3) << world.filename() << ": joint '" << worst_joint << "' moved " << worst
                          << " rad (or m) from home";
   EXPECT_EQ(sim.WarningCount(), 0) << sim.WarningSummary();
+}
+
+TEST(SimulatedRobotPosture, SetsTheNamedJointsOfAPostureAndNamesAJointTheRobotLacks) {
+  SimulatedRobot robot(kWorldsDir / "centauro_empty.xml", kCentauroConfig);
+  const Eigen::VectorXd home = robot.config().Posture("home");
+  const Eigen::VectorXd q = robot.Posture("home", {{"j_arm1_4", -0.3}, {"head_pitch", -0.8}});
+  const std::vector<std::string>& names = robot.io().joint_names();
+  ASSERT_EQ(q.size(), home.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const double expected = names[i] == "j_arm1_4" ? -0.3 : names[i] == "head_pitch" ? -0.8 : home[k];
+    EXPECT_EQ(q[k], expected) << names[i];
+  }
+  try {
+    robot.Posture("home", {{"j_arm9_1", 0.1}});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("j_arm9_1"), std::string::npos) << e.what();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(DataWorlds, WorldTest, ::testing::ValuesIn(WorldFiles()),

@@ -64,6 +64,13 @@ int Simulation::ActuatorId(std::string_view name) const { return Id(mjOBJ_ACTUAT
 int Simulation::GeomId(std::string_view name) const { return Id(mjOBJ_GEOM, name, "geom"); }
 int Simulation::CameraId(std::string_view name) const { return Id(mjOBJ_CAMERA, name, "camera"); }
 
+void Simulation::PlaceBody(std::string_view name, double x, double y, double z) {
+  double* p = model_->body_pos + 3 * BodyId(name);
+  p[0] = x;
+  p[1] = y;
+  p[2] = z;
+}
+
 int Simulation::WarningCount() const {
   int total = load_warning_.empty() ? 0 : 1;
   for (int i = 0; i < mjNWARNING; ++i) total += data_->warning[i].number;

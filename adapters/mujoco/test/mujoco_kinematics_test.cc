@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "marionette/core/kinematics/forward_kinematics.h"
 #include "marionette/mujoco/mujoco_kinematics.h"
@@ -37,6 +39,32 @@ constexpr const char* kTrickyMjcf = R"(
   </worldbody>
   <actuator><motor name="j1" joint="j1" ctrlrange="-30 30" gear="2"/></actuator>
 </mujoco>)";
+
+TEST(Simulation, PlaceBodyMovesABodyInItsParentsFrameAndNamesAnUnknownOne) {
+  Simulation sim = Simulation::LoadString(kTrickyMjcf, std::filesystem::temp_directory_path());
+  sim.PlaceBody("link2", 0.7, -0.1, 0.05);
+  sim.Reset();
+  sim.Forward();
+  const int link1 = sim.BodyId("link1"), link2 = sim.BodyId("link2");
+  const mjData* d = sim.data();
+  // link2's origin, back in link1's frame: xmat is row-major world-from-body.
+  double rel[3];
+  for (int i = 0; i < 3; ++i) {
+    rel[i] = 0.0;
+    for (int k = 0; k < 3; ++k) rel[i] += d->xmat[9 * link1 + 3 * k + i] * (d->xpos[3 * link2 + k] - d->xpos[3 * link1 + k]);
+  }
+  // j1 turns about an axis through (0.05, 0, 0.1) at q = 0 (ref 0.3 is only the zero offset):
+  // link2 sits where body_pos says.
+  EXPECT_NEAR(rel[0], 0.7, 1e-9);
+  EXPECT_NEAR(rel[1], -0.1, 1e-9);
+  EXPECT_NEAR(rel[2], 0.05, 1e-9);
+  try {
+    sim.PlaceBody("no_such_body", 0, 0, 0);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_body"), std::string::npos) << e.what();
+  }
+}
 
 TEST(KinematicModelFromMujoco, MatchesMujocoForwardKinematics) {
   Simulation sim = Simulation::LoadString(kTrickyMjcf, std::filesystem::temp_directory_path());

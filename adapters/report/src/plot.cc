@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include "subprocess.h"
 
@@ -224,6 +225,15 @@ void CheckSize(int width, int height) {
 }
 
 }  // namespace
+
+PlotSpec TimePlot(std::string title, std::string y_label) {
+  PlotSpec spec;
+  spec.title = std::move(title);
+  spec.x_label = "time [s]";
+  spec.y_label = std::move(y_label);
+  spec.x_column = "t";
+  return spec;
+}
 
 void WritePlotPng(const std::filesystem::path& csv, const PlotSpec& spec,
                   const std::filesystem::path& png, int width, int height) {

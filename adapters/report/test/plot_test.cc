@@ -101,6 +101,15 @@ TEST_F(PlotTest, WritesPngOfRequestedSize) {
   EXPECT_GT(info.bytes, 10000u);  // axes, text, curves and bands, not a blank page
 }
 
+TEST(TimePlot, PlotsAgainstTheTimeColumn) {
+  const PlotSpec spec = TimePlot("Pelvis height", "[m]");
+  EXPECT_EQ(spec.title, "Pelvis height");
+  EXPECT_EQ(spec.y_label, "[m]");
+  EXPECT_EQ(spec.x_column, "t");
+  EXPECT_EQ(spec.x_label, "time [s]");
+  EXPECT_TRUE(spec.series.empty());
+}
+
 TEST_F(PlotTest, StacksPanelsSharingX) {
   PlotSpec velocity;
   velocity.title = "Joint 1 velocity";

@@ -9,6 +9,7 @@
 // command and steps physics.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -59,6 +60,10 @@ class SimulatedRobot {
   // contains them, meshes and ellipsoids their bounding sphere.
   std::vector<BodyCapsule> BodyCapsules() const;
 
+  // robot.yaml's posture `name` (RobotIo joint order) with the joints named in `joints` set to
+  // their values: a mission's start pose. Throws std::invalid_argument naming a joint the robot
+  // does not have.
+  Eigen::VectorXd Posture(const std::string& name, const std::map<std::string, double>& joints) const;
   // Places the robot in a joint configuration (RobotIo joint order) and resets the controller.
   void SetJointPositions(const Eigen::VectorXd& q);
 

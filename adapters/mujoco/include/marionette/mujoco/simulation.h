@@ -44,6 +44,10 @@ class Simulation {
   int GeomId(std::string_view name) const;
   int CameraId(std::string_view name) const;
 
+  // Moves body `name` to (x, y, z) in its parent's frame (the model's body_pos): for laying out
+  // a world before it runs; Forward() or Reset() after. Throws as BodyId.
+  void PlaceBody(std::string_view name, double x, double y, double z);
+
   // Number of MuJoCo warnings raised so far (a load-time warning counts as one) and a
   // one-line description ("" if none).
   int WarningCount() const;

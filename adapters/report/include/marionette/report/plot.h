@@ -46,6 +46,10 @@ struct PlotSpec {
   std::optional<std::array<double, 2>> y_range;  // [min, max]; empty = autoscale
 };
 
+// A spec plotted against the CSV's time column "t", with the x label "time [s]" (series and
+// intervals still to add).
+PlotSpec TimePlot(std::string title, std::string y_label);
+
 // Draws `spec` from `csv` into a width x height pixel PNG.
 void WritePlotPng(const std::filesystem::path& csv, const PlotSpec& spec,
                   const std::filesystem::path& png, int width = 900, int height = 500);
