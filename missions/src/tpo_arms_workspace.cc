@@ -48,11 +48,10 @@ class ArmsWorkspace final : public Mission {
     // The mirrored move: lift (and push or pull) both hands together, as when placing a box.
     std::uniform_real_distribution<double> lift(0.10, 0.16), push(-0.08, 0.08);
     mirror_right = targets[1][2] + Eigen::Vector3d(push(rng), 0.0, lift(rng));
-    mjModel* m = sim.model();
     for (int k = 0; k < 3; ++k) {
       for (int side = 0; side < 2; ++side) {
-        const int b = sim.BodyId(std::string(side == 0 ? "left" : "right") + "_target_" + std::to_string(k));
-        for (int i = 0; i < 3; ++i) m->body_pos[3 * b + i] = targets[side][k][i];
+        const Eigen::Vector3d& p = targets[side][k];
+        sim.PlaceBody(std::string(side == 0 ? "left" : "right") + "_target_" + std::to_string(k), p.x(), p.y(), p.z());
       }
     }
     sim.Forward();

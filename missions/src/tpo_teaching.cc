@@ -34,11 +34,9 @@ class Teaching final : public Mission {
         Eigen::Vector3d(0.58, -0.18, 0.95), Eigen::Vector3d(0.58, -0.42, 0.95),
         Eigen::Vector3d(0.70, -0.42, 0.98), Eigen::Vector3d(0.70, -0.18, 0.98)};
     std::array<Eigen::Vector3d, kTargets> targets;
-    mjModel* m = sim.model();
     for (int k = 0; k < kTargets; ++k) {
       targets[k] = nominal[k] + Eigen::Vector3d(jitter(rng), jitter(rng), 0.5 * jitter(rng));
-      const int b = sim.BodyId("teach_target_" + std::to_string(k));
-      for (int i = 0; i < 3; ++i) m->body_pos[3 * b + i] = targets[k][i];
+      sim.PlaceBody("teach_target_" + std::to_string(k), targets[k].x(), targets[k].y(), targets[k].z());
     }
     sim.Forward();
     robot.SetJointPositions(robot.config().Posture("home"));
