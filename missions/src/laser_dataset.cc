@@ -46,11 +46,13 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   // Photographs: read once; those that cannot be used (not colour, corrupt) are skipped and
   // named in the summary.
   std::vector<RgbImage> photos;
+  std::vector<std::string> photo_names;  // file names, for the labels
   if (!o.backgrounds.empty()) {
     for (const auto& file : ListImages(o.backgrounds)) {
       try {
         // Crops are a third to all of the photograph: twice the output size keeps every detail.
         photos.push_back(ShrinkToFit(ReadRgbImage(file), 2 * o.width, 2 * o.height));
+        photo_names.push_back(file.filename().string());
       } catch (const std::exception& e) {
         summary.skipped.push_back(e.what());
       }
@@ -66,13 +68,18 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
     RgbImage image, background;  // the image, and (with a spot) the same without it
     bool has_spot = false;
     double u = 0, v = 0, sigma = 1, distance = -1;
-    std::string surface = "none", source;
+    std::string surface = "none", source, photo_name;
     const double pick = U(0, 1);
     const bool photo = pick < photo_share;
     if (photo || pick < photo_share + o.procedural_fraction) {
       source = photo ? "photo" : "procedural";
-      image = photo ? PhotoBackground(photos[rng() % photos.size()], o.width, o.height, &rng)
-                    : ProceduralBackground(o.width, o.height, &rng);
+      if (photo) {
+        const std::size_t which = rng() % photos.size();
+        image = PhotoBackground(photos[which], o.width, o.height, &rng);
+        photo_name = photo_names[which];
+      } else {
+        image = ProceduralBackground(o.width, o.height, &rng);
+      }
       background = image;
       if (U(0, 1) >= o.no_spot_fraction) {
         // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleSpotContrast) means the
@@ -158,6 +165,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
                             {"distance_m", distance > 0 ? nlohmann::json(distance) : nlohmann::json(nullptr)},
                             {"surface", surface},
                             {"source", source}};
+    if (!photo_name.empty()) entry["background"] = photo_name;  // which photograph
     images.push_back(entry);
     if (has_spot) {
       const double r = std::max(2.0, 2.5 * sigma);

@@ -49,7 +49,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
   if (options.max_images > 0 && static_cast<int>(labels.size()) > options.max_images) labels.resize(options.max_images);
   struct PerDetector {
     Tally all;
-    std::map<std::string, Tally> by_distance, by_surface;
+    std::map<std::string, Tally> by_distance, by_surface, by_background;  // by_background: per photograph
     double seconds = 0;
   };
   std::vector<PerDetector> results(detectors.size());
@@ -97,6 +97,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
       count(results[k].all);
       count(results[k].by_distance[label.has_spot ? DistanceBand(label.distance_m) : "no_spot"]);
       count(results[k].by_surface[label.has_spot ? label.surface : "no_spot"]);
+      if (!label.background.empty()) count(results[k].by_background[label.background]);
     }
   }
   nlohmann::json out = {{"dataset", dir.string()},     {"images", evaluated},
@@ -108,6 +109,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
     j["ms_per_frame"] = evaluated == 0 ? 0.0 : 1000.0 * results[k].seconds / evaluated;
     for (auto& [band, t] : results[k].by_distance) j["by_distance"][band] = t.Json();
     for (auto& [surface, t] : results[k].by_surface) j["by_surface"][surface] = t.Json();
+    for (auto& [photo, t] : results[k].by_background) j["by_background"][photo] = t.Json();
     per[detectors[k]->name()] = j;
   }
   out["detectors"] = per;

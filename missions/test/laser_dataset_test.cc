@@ -112,8 +112,9 @@ TEST(LaserDataset, WritesCocoLabelsAndReadsThemBack) {
   EXPECT_TRUE(r["by_surface"].contains("no_spot"));
 }
 
-// Photographs as backgrounds: every image from them is a crop of one of them (its pixels are
-// the photo's colours, here a blue-green texture), unusable files are skipped and named.
+// Photographs as backgrounds: every image from them is a crop of one of them, named in its label
+// (its pixels are the photo's colours, here a blue-green texture), unusable files are skipped
+// and named.
 TEST(LaserDataset, UsesPhotographsAsBackgroundsAndSkipsUnusableOnes) {
   const fs::path photos = fs::temp_directory_path() / "marionette_laser_dataset_photos";
   const fs::path dir = fs::temp_directory_path() / "marionette_laser_dataset_photo_test";
@@ -149,6 +150,7 @@ TEST(LaserDataset, UsesPhotographsAsBackgroundsAndSkipsUnusableOnes) {
   EXPECT_GE(s.with_spot, 3);
   for (const LaserLabel& l : ReadLaserDataset(dir)) {
     EXPECT_EQ(l.source, "photo");
+    EXPECT_EQ(l.background, "room.png");
     const RgbImage image = ReadRgbImage(dir / l.file);
     // Away from the spot, the photo's colours (exposure and white balance vary): red stays low.
     long red = 0, pixels = 0;
@@ -160,6 +162,14 @@ TEST(LaserDataset, UsesPhotographsAsBackgroundsAndSkipsUnusableOnes) {
       }
     EXPECT_LT(static_cast<double>(red) / pixels, 45.0) << l.file;
   }
+  // Evaluation by photograph: all 12 images under the one photo's name, spot or not.
+  ScriptedDetector scripted(ReadLaserDataset(dir));
+  const nlohmann::json evaluation = EvaluateSpotDetectors(dir, {&scripted});
+  const auto& per_photo = evaluation["detectors"]["scripted"]["by_background"];
+  ASSERT_TRUE(per_photo.contains("room.png")) << per_photo.dump();
+  EXPECT_EQ(per_photo.size(), 1u);
+  EXPECT_EQ(per_photo["room.png"]["images_with_spot"].get<int>() + per_photo["room.png"]["images_without_spot"].get<int>(), 12)
+      << per_photo.dump();
   // A directory without a usable photograph is an error naming it.
   fs::remove(photos / "room.png");
   try {

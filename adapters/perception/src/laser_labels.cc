@@ -37,6 +37,7 @@ std::vector<LaserLabel> ReadLaserDataset(const std::filesystem::path& dir) {
     if (e.contains("distance_m") && e["distance_m"].is_number()) l.distance_m = e["distance_m"].get<double>();
     l.surface = e.value("surface", "unknown");
     l.source = e.value("source", "unknown");
+    l.background = e.value("background", "");
     l.width = e.value("width", 0);
     l.height = e.value("height", 0);
     labels.push_back(l);

@@ -16,6 +16,7 @@ struct LaserLabel {
   double distance_m = -1.0;    // -1: unknown
   std::string surface;
   std::string source;
+  std::string background;  // the photograph it was cut from (file name); empty when not a photo
   int width = 0, height = 0;
 };
 // Reads annotations.json; throws std::runtime_error naming the file and the field when the
