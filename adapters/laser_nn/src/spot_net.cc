@@ -38,6 +38,45 @@ torch::Tensor VerifierNetImpl::forward(torch::Tensor x) {
   return f2->forward(x).squeeze(1);
 }
 
+namespace {
+
+// The mean colour of cell (cx, cy).
+void CellMean(const RgbImageView& img, int cx, int cy, float mean[3]) {
+  float sum[3] = {0, 0, 0};
+  int n = 0;
+  for (int v = cy * kCell; v < std::min(img.height, (cy + 1) * kCell); ++v) {
+    const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + cx * kCell) * 3;
+    for (int u = cx * kCell; u < std::min(img.width, (cx + 1) * kCell); ++u, p += 3, ++n)
+      for (int c = 0; c < 3; ++c) sum[c] += p[c];
+  }
+  for (int c = 0; c < 3; ++c) mean[c] = n ? sum[c] / n : 0.f;
+}
+
+}  // namespace
+
+void CellBackground(const RgbImageView& img, int cx, int cy, float bg[3]) {
+  const int gw = (img.width + kCell - 1) / kCell, gh = (img.height + kCell - 1) / kCell;
+  float values[3][8];
+  int n = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = cx + dx, ny = cy + dy;
+      if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= gw || ny >= gh) continue;
+      float m[3];
+      CellMean(img, nx, ny, m);
+      for (int c = 0; c < 3; ++c) values[c][n] = m[c];
+      ++n;
+    }
+  if (n == 0) {  // a one-cell image: its own mean
+    CellMean(img, cx, cy, bg);
+    return;
+  }
+  for (int c = 0; c < 3; ++c) {
+    std::sort(values[c], values[c] + n);
+    bg[c] = n % 2 ? values[c][n / 2] : 0.5f * (values[c][n / 2 - 1] + values[c][n / 2]);
+  }
+}
+
 torch::Tensor CellFeatures(const RgbImageView& img) {
   const int gw = (img.width + kCell - 1) / kCell, gh = (img.height + kCell - 1) / kCell;
   torch::Tensor f = torch::zeros({kFeatures, gh, gw});
@@ -70,12 +109,15 @@ torch::Tensor CellFeatures(const RgbImageView& img) {
 }
 
 void CellCentre(const RgbImageView& img, int cx, int cy, int* bu, int* bv) {
+  float bg[3];
+  CellBackground(img, cx, cy, bg);
   float best = -1;
   *bu = std::min(img.width - 1, cx * kCell + kCell / 2);
   *bv = std::min(img.height - 1, cy * kCell + kCell / 2);
   for (int v = cy * kCell; v < std::min(img.height, (cy + 1) * kCell); ++v)
     for (int u = cx * kCell; u < std::min(img.width, (cx + 1) * kCell); ++u) {
-      const float s = SpotLikeness(img.rgb + (static_cast<long>(v) * img.width + u) * 3);
+      const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + u) * 3;
+      const float s = std::max(SpotLikeness(p), AddedLikeness(p, bg));
       if (s > best) best = s, *bu = u, *bv = v;
     }
 }
@@ -132,7 +174,23 @@ Region SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, flo
   const int ua = std::max(0, wu - kHalf), ub = std::min(img.width - 1, wu + kHalf);
   const int va = std::max(0, wv - kHalf), vb = std::min(img.height - 1, wv + kHalf);
   if (u0 < ua || u0 > ub || v0 < va || v0 > vb) return Region::kNone;
-  auto like = [&](int u, int v) { return SpotLikeness(img.rgb + (static_cast<long>(v) * img.width + u) * 3); };
+  // The window's background colour: per channel, the median of its border.
+  float bg[3];
+  {
+    std::vector<std::uint8_t> channel;
+    for (int c = 0; c < 3; ++c) {
+      channel.clear();
+      auto at = [&](int u, int v) { channel.push_back(img.rgb[(static_cast<long>(v) * img.width + u) * 3 + c]); };
+      for (int u = ua; u <= ub; ++u) at(u, va), at(u, vb);
+      for (int v = va + 1; v < vb; ++v) at(ua, v), at(ub, v);
+      std::nth_element(channel.begin(), channel.begin() + channel.size() / 2, channel.end());
+      bg[c] = channel[channel.size() / 2];
+    }
+  }
+  auto like = [&](int u, int v) {
+    const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + u) * 3;
+    return std::max(SpotLikeness(p), AddedLikeness(p, bg));
+  };
   std::vector<float> border;
   for (int u = ua; u <= ub; ++u) border.push_back(like(u, va)), border.push_back(like(u, vb));
   for (int v = va + 1; v < vb; ++v) border.push_back(like(ua, v)), border.push_back(like(ub, v));

@@ -67,9 +67,34 @@ inline float SpotLikeness(const std::uint8_t* p) {
   return std::max(0.0f, red) + white * (r > 200.f ? 1.f : 0.f);
 }
 
-// Stage-A input: [8, ceil(H/8), ceil(W/8)] floats in [0, 1].
+// The light a pixel adds over a local background colour `bg` (per channel, 0..255): the red it
+// adds beyond the mean of the green and blue it adds, plus the white it adds (the least of the
+// three). SpotLikeness alone is blind where the surface's colour hides the spot's: a spot on a
+// green or cyan surface whose core is whitish but not clipped is neither red-dominant nor white,
+// yet it adds ~100 to every channel over its surroundings. Where the verifier's patch is
+// centred (CellCentre, Centroid) the larger of the two counts (not their sum: a red surface
+// against a grey surround "adds" red and would outweigh a white core on it). As stage-A
+// features and a verifier channel they were tried too: default-mix recall no better, and three
+// times the false positives on photographs, whose highlights add white.
+inline float AddedRedness(const std::uint8_t* p, const float* bg) {
+  return std::max(0.0f, (p[0] - bg[0]) - 0.5f * ((p[1] - bg[1]) + (p[2] - bg[2])));
+}
+inline float AddedWhite(const std::uint8_t* p, const float* bg) {
+  return std::max(0.0f, std::min(p[0] - bg[0], std::min(p[1] - bg[1], p[2] - bg[2])));
+}
+inline float AddedLikeness(const std::uint8_t* p, const float* bg) { return AddedRedness(p, bg) + AddedWhite(p, bg); }
+
+// The background colour around cell (cx, cy): per channel, the median of its (up to 8)
+// neighbour cells' mean colours. The cell itself is left out (a small spot does not lighten
+// its own background); a spot larger than a cell lightens its neighbours too, and then the
+// added light is small and SpotLikeness carries the spot, as it always has.
+void CellBackground(const RgbImageView& image, int cx, int cy, float bg[3]);
+
+// Stage-A input: [8, ceil(H/8), ceil(W/8)] floats in [0, 1]: per cell the max and mean of
+// R, G, B and the max redness and whiteness (SpotLikeness's two terms).
 torch::Tensor CellFeatures(const RgbImageView& image);
-// The most spot-like pixel in cell (cx, cy).
+// The most spot-like pixel in cell (cx, cy): the larger of SpotLikeness and AddedLikeness over
+// CellBackground.
 void CellCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 
 // A 64x64 RGB patch of the image centred at (u, v) (pixel (32, 32) of the patch), black outside
@@ -83,8 +108,9 @@ torch::Tensor PatchInput(const std::vector<RawPatch>& patches);
 torch::Tensor PatchInput(const torch::Tensor& raw_u8);  // [N, 64, 64, 3] uint8
 
 // Sub-pixel centre: the excess-weighted centroid of the pixels connected to (u, v) whose
-// spot-likeness is above half-way from the local background to (u, v)'s, within 32 px (a clipped
-// core with its red ring is taken whole).
+// spot-likeness (the larger of SpotLikeness and AddedLikeness over the window's background
+// colour) is above half-way from the local background to (u, v)'s, within 32 px (a clipped core
+// with its red ring is taken whole).
 void Centroid(const RgbImageView& image, int u, int v, double* cu, double* cv);
 
 // Where the verifier looks for cell (cx, cy): the centroid (Centroid) grown from the cell's most

@@ -6,11 +6,15 @@
 //   3. stage B (verifier) on the patches, with the 8 flips/rotations;
 //   4. the threshold, calibrated on the held-out seventh of the images.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include <ATen/Parallel.h>
 
@@ -61,6 +65,35 @@ class FlushDenormalsOnAllThreads {
     });
   }
 };
+
+// Calls body(i, rng) for every i in [0, n) on `threads` threads (libtorch calls inside are
+// fine: the tensors are the thread's own), each i with its own random stream drawn from (seed,
+// i), so what is made does not depend on the thread count or on the order the threads run in.
+// Each thread flushes denormals (the nets run inside). The first exception is rethrown.
+template <class Body>
+void ForEachImage(std::size_t n, int threads, std::uint64_t seed, const Body& body) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    const FlushDenormals flush;
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + i);
+        body(i, rng);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = n;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
 
 // One optimiser step on `loss`; returns its value.
 double Step(torch::optim::Optimizer& opt, const torch::Tensor& loss) {
@@ -262,9 +295,11 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   if (train.empty()) throw std::invalid_argument("laser train: the datasets hold no images");
 
   // 1. Stage A.
-  std::vector<CellExample> examples;
-  examples.reserve(train.size());
-  for (const LabelledImage& item : train) examples.push_back(MakeCellExample(ReadRgbImage(item.file), item.label, rng));
+  // Images are read (and mined below) on all threads: reading is most of the time otherwise.
+  std::vector<CellExample> examples(train.size());
+  ForEachImage(train.size(), o.num_threads, o.seed, [&](std::size_t i, std::mt19937_64& image_rng) {
+    examples[i] = MakeCellExample(ReadRgbImage(train[i].file), train[i].label, image_rng);
+  });
   say("loaded " + std::to_string(examples.size()) + " training images");
   ProposalNet proposal;
   const double loss_a = TrainProposal(proposal, examples, o.epochs_a, rng, say);
@@ -272,10 +307,15 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   proposal->eval();
 
   // 2. Stage-B patches.
+  std::vector<PatchSet> per_image(train.size());
+  ForEachImage(train.size(), o.num_threads, o.seed + 1, [&](std::size_t i, std::mt19937_64& image_rng) {
+    MinePatches(proposal, ReadRgbImage(train[i].file).view(), train[i].label, image_rng, &per_image[i]);
+  });
   PatchSet patches;
-  for (const LabelledImage& item : train) {
-    const RgbImage image = ReadRgbImage(item.file);
-    MinePatches(proposal, image.view(), item.label, rng, &patches);
+  for (PatchSet& set : per_image) {
+    patches.patches.insert(patches.patches.end(), set.patches.begin(), set.patches.end());
+    patches.labels.insert(patches.labels.end(), set.labels.begin(), set.labels.end());
+    set = {};
   }
   const long positives = std::count(patches.labels.begin(), patches.labels.end(), 1.0f);
   say("mined " + std::to_string(patches.patches.size()) + " patches, " + std::to_string(positives) + " with a spot");

@@ -72,6 +72,23 @@ TEST(SpotNet, TrainsSavesLoadsAndDetects) {
   }
 }
 
+TEST(SpotNet, TrainingOnTwoThreadsNamesACorruptImageAndWritesNothing) {
+  const fs::path data = TinyDataset();
+  std::ofstream(data / "images/5.png", std::ios::trunc) << "not a png";
+  SpotNetTrainingOptions o;
+  o.datasets = {data};
+  o.out = data / "spotnet.pt";
+  o.epochs_a = o.epochs_b = 1;
+  o.num_threads = 2;  // images are read on both threads: the worker's error reaches the caller
+  try {
+    TrainSpotNet(o);
+    FAIL() << "expected an error for the corrupt image";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("5.png"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.out));
+}
+
 TEST(SpotNet, ProposalsAreCentredOnTheSpotNotOnTheRingOfALargeClippedOne) {
   // A near, bright spot: clipped white core, red ring; its most spot-like pixels lie on the ring.
   const int w = 200, h = 120;
@@ -92,6 +109,39 @@ TEST(SpotNet, ProposalsAreCentredOnTheSpotNotOnTheRingOfALargeClippedOne) {
       ++cells;
     }
   EXPECT_GE(cells, 4);
+}
+
+TEST(SpotNet, SeesAWhitishSpotOnAGreenSurfaceByTheLightItAdds) {
+  // A small spot on a green surface, whitish but not clipped (as seen in the datasets): neither
+  // red-dominant nor white, so SpotLikeness is zero on every pixel of it.
+  const int w = 160, h = 96;
+  RgbImage image;
+  image.width = w;
+  image.height = h;
+  image.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+  std::mt19937_64 rng(2);
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+    const int n = static_cast<int>(rng() % 13) - 6;
+    image.rgb[i] = static_cast<std::uint8_t>(35 + n), image.rgb[i + 1] = static_cast<std::uint8_t>(122 + n);
+    image.rgb[i + 2] = static_cast<std::uint8_t>(86 + n);
+  }
+  const double su = 83.4, sv = 45.6;  // in cell (10, 5), 3.4 px and 5.6 px from its corner
+  for (int v = 40; v < 52; ++v)
+    for (int u = 78; u < 90; ++u) {
+      const double a = std::exp(-0.5 * ((u - su) * (u - su) + (v - sv) * (v - sv)) / (1.1 * 1.1));
+      std::uint8_t* p = image.rgb.data() + (static_cast<std::size_t>(v) * w + u) * 3;
+      const double added[3] = {145, 115, 120};
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(std::min(255.0, p[c] + a * added[c]));
+    }
+  const std::uint8_t* core = image.rgb.data() + (static_cast<std::size_t>(46) * w + 83) * 3;
+  ASSERT_EQ(spotnet::SpotLikeness(core), 0.0f);  // the case this test is about
+
+  int u, v;
+  spotnet::ProposalCentre(image.view(), 10, 5, &u, &v);
+  EXPECT_LE(std::hypot(u - su, v - sv), 1.0);
+  double cu, cv;
+  spotnet::Centroid(image.view(), 84, 46, &cu, &cv);
+  EXPECT_LE(std::hypot(cu - su, cv - sv), 0.5);
 }
 
 TEST(SpotNet, BadWeightFilesAreExplained) {
