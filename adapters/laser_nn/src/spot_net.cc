@@ -52,8 +52,7 @@ void CellMean(const RgbImageView& img, int cx, int cy, float mean[3]) {
   for (int c = 0; c < 3; ++c) mean[c] = n ? sum[c] / n : 0.f;
 }
 
-}  // namespace
-
+// The background colour around cell (cx, cy) (see CellCentre).
 void CellBackground(const RgbImageView& img, int cx, int cy, float bg[3]) {
   const int gw = (img.width + kCell - 1) / kCell, gh = (img.height + kCell - 1) / kCell;
   float values[3][8];
@@ -76,6 +75,8 @@ void CellBackground(const RgbImageView& img, int cx, int cy, float bg[3]) {
     bg[c] = n % 2 ? values[c][n / 2] : 0.5f * (values[c][n / 2 - 1] + values[c][n / 2]);
   }
 }
+
+}  // namespace
 
 torch::Tensor CellFeatures(const RgbImageView& img) {
   const int gw = (img.width + kCell - 1) / kCell, gh = (img.height + kCell - 1) / kCell;

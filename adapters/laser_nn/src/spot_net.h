@@ -76,25 +76,18 @@ inline float SpotLikeness(const std::uint8_t* p) {
 // against a grey surround "adds" red and would outweigh a white core on it). As stage-A
 // features and a verifier channel they were tried too: default-mix recall no better, and three
 // times the false positives on photographs, whose highlights add white.
-inline float AddedRedness(const std::uint8_t* p, const float* bg) {
-  return std::max(0.0f, (p[0] - bg[0]) - 0.5f * ((p[1] - bg[1]) + (p[2] - bg[2])));
+inline float AddedLikeness(const std::uint8_t* p, const float* bg) {
+  const float dr = p[0] - bg[0], dg = p[1] - bg[1], db = p[2] - bg[2];
+  return std::max(0.0f, dr - 0.5f * (dg + db)) + std::max(0.0f, std::min(dr, std::min(dg, db)));
 }
-inline float AddedWhite(const std::uint8_t* p, const float* bg) {
-  return std::max(0.0f, std::min(p[0] - bg[0], std::min(p[1] - bg[1], p[2] - bg[2])));
-}
-inline float AddedLikeness(const std::uint8_t* p, const float* bg) { return AddedRedness(p, bg) + AddedWhite(p, bg); }
-
-// The background colour around cell (cx, cy): per channel, the median of its (up to 8)
-// neighbour cells' mean colours. The cell itself is left out (a small spot does not lighten
-// its own background); a spot larger than a cell lightens its neighbours too, and then the
-// added light is small and SpotLikeness carries the spot, as it always has.
-void CellBackground(const RgbImageView& image, int cx, int cy, float bg[3]);
 
 // Stage-A input: [8, ceil(H/8), ceil(W/8)] floats in [0, 1]: per cell the max and mean of
 // R, G, B and the max redness and whiteness (SpotLikeness's two terms).
 torch::Tensor CellFeatures(const RgbImageView& image);
 // The most spot-like pixel in cell (cx, cy): the larger of SpotLikeness and AddedLikeness over
-// CellBackground.
+// the cell's background colour (per channel, the median of its up to 8 neighbour cells' means;
+// the cell itself is left out, so a small spot does not lighten its own background; a spot
+// larger than a cell lightens its neighbours too, and then SpotLikeness carries it).
 void CellCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 
 // A 64x64 RGB patch of the image centred at (u, v) (pixel (32, 32) of the patch), black outside
