@@ -175,28 +175,24 @@ Region SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, flo
   const int ua = std::max(0, wu - kHalf), ub = std::min(img.width - 1, wu + kHalf);
   const int va = std::max(0, wv - kHalf), vb = std::min(img.height - 1, wv + kHalf);
   if (u0 < ua || u0 > ub || v0 < va || v0 > vb) return Region::kNone;
+  // The median of f(u, v) over the window's border.
+  std::vector<float> border;
+  auto border_median = [&](const auto& f) {
+    border.clear();
+    for (int u = ua; u <= ub; ++u) border.push_back(f(u, va)), border.push_back(f(u, vb));
+    for (int v = va + 1; v < vb; ++v) border.push_back(f(ua, v)), border.push_back(f(ub, v));
+    std::nth_element(border.begin(), border.begin() + border.size() / 2, border.end());
+    return border[border.size() / 2];
+  };
   // The window's background colour: per channel, the median of its border.
   float bg[3];
-  {
-    std::vector<std::uint8_t> channel;
-    for (int c = 0; c < 3; ++c) {
-      channel.clear();
-      auto at = [&](int u, int v) { channel.push_back(img.rgb[(static_cast<long>(v) * img.width + u) * 3 + c]); };
-      for (int u = ua; u <= ub; ++u) at(u, va), at(u, vb);
-      for (int v = va + 1; v < vb; ++v) at(ua, v), at(ub, v);
-      std::nth_element(channel.begin(), channel.begin() + channel.size() / 2, channel.end());
-      bg[c] = channel[channel.size() / 2];
-    }
-  }
+  for (int c = 0; c < 3; ++c)
+    bg[c] = border_median([&](int u, int v) { return static_cast<float>(img.rgb[(static_cast<long>(v) * img.width + u) * 3 + c]); });
   auto like = [&](int u, int v) {
     const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + u) * 3;
     return std::max(SpotLikeness(p), AddedLikeness(p, bg));
   };
-  std::vector<float> border;
-  for (int u = ua; u <= ub; ++u) border.push_back(like(u, va)), border.push_back(like(u, vb));
-  for (int v = va + 1; v < vb; ++v) border.push_back(like(ua, v)), border.push_back(like(ub, v));
-  std::nth_element(border.begin(), border.begin() + border.size() / 2, border.end());
-  const float background = border[border.size() / 2];
+  const float background = border_median(like);
   const float peak = like(u0, v0);
   if (!(peak > background)) return Region::kNone;
   const float half = background + level * (peak - background);
