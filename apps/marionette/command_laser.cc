@@ -30,9 +30,11 @@ constexpr const char* kUsage = R"(usage:
       with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
       DIR/annotations.json (COCO).
   marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N | --epochs-a A --epochs-b B]
-                         [--seed S] [--threads T]
+                         [--seed S] [--threads T] [--init WEIGHTS]
       trains SpotNet (the NN detector) on CPU (defaults: 12 proposal and 12 verifier epochs, 2
-      threads); default FILE: DATA/models/spotnet.pt (the weights the detector loads).
+      threads); default FILE: DATA/models/spotnet.pt (the weights the detector loads). With
+      --init, fine-tunes those weights instead (e.g. the shipped ones on your own rooms;
+      --epochs-a 0 keeps their proposal stage).
   marionette laser eval --dataset DIR [--detector nn|hsv|all] [--weights FILE] [--max-images N]
       precision, recall, F1, false-positive rate on images without a spot, median/95 % pixel
       error, ms per frame; by distance and surface; detectors side by side (JSON).
@@ -61,7 +63,10 @@ int Train(const Args& args) {
   if (args.Has("--epochs")) o.epochs_a = o.epochs_b = static_cast<int>(args.GetInt("--epochs", 1));
   o.epochs_a = static_cast<int>(args.GetInt("--epochs-a", o.epochs_a));
   o.epochs_b = static_cast<int>(args.GetInt("--epochs-b", o.epochs_b));
-  if (o.epochs_a < 1 || o.epochs_b < 1) throw std::invalid_argument("--epochs, --epochs-a, --epochs-b must be >= 1");
+  if (args.Has("--init")) o.init = args.Get("--init");
+  if (o.epochs_b < 1 || o.epochs_a < (o.init.empty() ? 1 : 0))
+    throw std::invalid_argument(o.init.empty() ? "--epochs, --epochs-a, --epochs-b must be >= 1"
+                                               : "--epochs-b must be >= 1 and --epochs-a >= 0 (0: keep stage A of --init)");
   const long seed = args.GetInt("--seed", 1);
   if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
   o.seed = static_cast<std::uint64_t>(seed);
@@ -156,7 +161,7 @@ int Detect(const Args& args) {
 int RunLaserCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos",
                                  "--dataset", "--detector", "--max-images", "--images", "--weights", "--data",
-                                 "--epochs", "--epochs-a", "--epochs-b", "--threads"},
+                                 "--epochs", "--epochs-a", "--epochs-b", "--threads", "--init"},
                           {});
   if (args.help || args.positional.size() != 1) {
     std::cout << kUsage;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace marionette::spotnet {
 
@@ -36,6 +38,29 @@ torch::Tensor VerifierNetImpl::forward(torch::Tensor x) {
   x = torch::max_pool2d(torch::relu(c3->forward(x)), 2);
   x = torch::relu(f1->forward(x.flatten(1)));
   return f2->forward(x).squeeze(1);
+}
+
+double LoadWeights(const std::filesystem::path& file, ProposalNet& proposal, VerifierNet& verifier) {
+  if (!std::filesystem::is_regular_file(file))
+    throw std::runtime_error(file.string() + ": no such weights file (train with `marionette laser train`)");
+  try {
+    torch::serialize::InputArchive root, a, b;
+    root.load_from(file.string());
+    root.read("proposal", a);
+    root.read("verifier", b);
+    proposal->load(a);
+    verifier->load(b);
+    double threshold = 0.5;  // older weights have none
+    try {
+      torch::Tensor t;
+      root.read("threshold", t);
+      threshold = t.item<double>();
+    } catch (const std::exception&) {
+    }
+    return threshold;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": not SpotNet weights (" + std::string(e.what()).substr(0, 200) + ")");
+  }
 }
 
 namespace {

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 #include "marionette/core/laser/spot_detector.h"
@@ -35,6 +36,11 @@ struct VerifierNetImpl : torch::nn::Module {
   torch::nn::Linear f1{nullptr}, f2{nullptr};
 };
 TORCH_MODULE(VerifierNet);
+
+// Reads weights written by TrainSpotNet into the two nets; returns the stored threshold (0.5
+// for weights that have none). Throws std::runtime_error naming the file when it is missing or
+// not SpotNet weights.
+double LoadWeights(const std::filesystem::path& file, ProposalNet& proposal, VerifierNet& verifier);
 
 // While alive, the calling thread treats denormal floats as zero (x86 FTZ/DAZ; a no-op
 // elsewhere) and restores its previous mode afterwards. Trained weights drift towards tiny values

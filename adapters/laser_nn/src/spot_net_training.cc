@@ -5,6 +5,8 @@
 //      plus matched spot/no-spot pairs and pasted distractors (spot_net_patches.h);
 //   3. stage B (verifier) on the patches, with the 8 flips/rotations;
 //   4. the threshold, calibrated on the held-out seventh of the images.
+// Fine-tuning (options.init) starts both nets from given weights at a third of the learning
+// rates; with no stage-A epochs, step 1 is skipped and the given stage A mines step 2.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -128,9 +130,10 @@ CellExample MakeCellExample(RgbImage image, const LaserLabel& label, std::mt1993
 // Per-cell binary cross-entropy on crops: around each spot (at a random place in the crop) and
 // one at random per image and epoch. The spot's cell is the target; its 8 neighbours are left
 // out of the loss (a proposal next to the spot is not wrong, see Proposals()).
-double TrainProposal(ProposalNet& proposal, const std::vector<CellExample>& examples, int epochs, std::mt19937_64& rng,
-                     const std::function<void(const std::string&)>& say) {
-  torch::optim::Adam opt(proposal->parameters(), torch::optim::AdamOptions(2e-3));
+// `lr_scale` < 1 fine-tunes.
+double TrainProposal(ProposalNet& proposal, const std::vector<CellExample>& examples, int epochs, double lr_scale,
+                     std::mt19937_64& rng, const std::function<void(const std::string&)>& say) {
+  torch::optim::Adam opt(proposal->parameters(), torch::optim::AdamOptions(2e-3 * lr_scale));
   const torch::Tensor pos_weight = torch::full({1}, 20.0);
   struct Crop {
     std::size_t example;
@@ -139,7 +142,7 @@ double TrainProposal(ProposalNet& proposal, const std::vector<CellExample>& exam
   double loss_mean = 0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
     if (epoch == (2 * epochs) / 3)
-      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(5e-4);
+      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(5e-4 * lr_scale);
     std::vector<Crop> crops;
     for (std::size_t i = 0; i < examples.size(); ++i) {
       const int gh = static_cast<int>(examples[i].features.size(1)), gw = static_cast<int>(examples[i].features.size(2));
@@ -236,18 +239,18 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
   AddDistractor(BrightSurface(&rng), &rng, out, /*glints=*/false);
 }
 
-double TrainVerifier(VerifierNet& verifier, const PatchSet& set, int epochs, std::mt19937_64& rng,
+double TrainVerifier(VerifierNet& verifier, const PatchSet& set, int epochs, double lr_scale, std::mt19937_64& rng,
                      const std::function<void(const std::string&)>& say) {
   const long n = static_cast<long>(set.patches.size());
   torch::Tensor raw = torch::empty({n, kRawPatch, kRawPatch, 3}, torch::kUInt8);
   for (long i = 0; i < n; ++i)
     std::memcpy(raw.data_ptr<std::uint8_t>() + i * static_cast<long>(sizeof(RawPatch)), set.patches[i].data(), sizeof(RawPatch));
   const torch::Tensor labels = torch::tensor(set.labels);
-  torch::optim::Adam opt(verifier->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(1e-5));
+  torch::optim::Adam opt(verifier->parameters(), torch::optim::AdamOptions(1e-3 * lr_scale).weight_decay(1e-5));
   double loss_mean = 0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
     if (epoch == (2 * epochs) / 3)
-      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(3e-4);
+      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(3e-4 * lr_scale);
     const torch::Tensor perm = torch::randperm(n);
     double sum = 0;
     int batches = 0;
@@ -273,7 +276,9 @@ double TrainVerifier(VerifierNet& verifier, const PatchSet& set, int epochs, std
 std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<void(const std::string&)>& log) {
   if (o.datasets.empty()) throw std::invalid_argument("laser train: at least one --dataset DIR");
   if (o.out.empty()) throw std::invalid_argument("laser train: --out FILE is required");
-  if (o.epochs_a < 1 || o.epochs_b < 1) throw std::invalid_argument("laser train: epochs must be >= 1");
+  if (o.epochs_b < 1 || o.epochs_a < (o.init.empty() ? 1 : 0))
+    throw std::invalid_argument(o.init.empty() ? "laser train: epochs must be >= 1"
+                                               : "laser train: stage-B epochs must be >= 1, stage-A epochs >= 0");
   torch::manual_seed(o.seed);
   torch::set_num_threads(std::max(1, o.num_threads));
   const FlushDenormalsOnAllThreads fast_floats;
@@ -294,16 +299,25 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
     for (const LaserLabel& label : ReadLaserDataset(dir)) (index++ % 7 == 3 ? held_out : train).push_back({dir / label.file, label});
   if (train.empty()) throw std::invalid_argument("laser train: the datasets hold no images");
 
-  // 1. Stage A.
-  // Images are read (and mined below) on all threads: reading is most of the time otherwise.
-  std::vector<CellExample> examples(train.size());
-  ForEachImage(train.size(), o.num_threads, o.seed, [&](std::size_t i, std::mt19937_64& image_rng) {
-    examples[i] = MakeCellExample(ReadRgbImage(train[i].file), train[i].label, image_rng);
-  });
-  say("loaded " + std::to_string(examples.size()) + " training images");
+  // 1. Stage A. From `init`: both nets start from its weights, at the learning rates a
+  // training from scratch ends with (a third of its first).
   ProposalNet proposal;
-  const double loss_a = TrainProposal(proposal, examples, o.epochs_a, rng, say);
-  examples = {};
+  VerifierNet verifier;
+  const double lr_scale = o.init.empty() ? 1.0 : 0.3;
+  if (!o.init.empty()) {
+    LoadWeights(o.init, proposal, verifier);
+    say("starting from " + o.init.string());
+  }
+  double loss_a = 0;
+  if (o.epochs_a > 0) {
+    // Images are read (and mined below) on all threads: reading is most of the time otherwise.
+    std::vector<CellExample> examples(train.size());
+    ForEachImage(train.size(), o.num_threads, o.seed, [&](std::size_t i, std::mt19937_64& image_rng) {
+      examples[i] = MakeCellExample(ReadRgbImage(train[i].file), train[i].label, image_rng);
+    });
+    say("loaded " + std::to_string(examples.size()) + " training images");
+    loss_a = TrainProposal(proposal, examples, o.epochs_a, lr_scale, rng, say);
+  }
   proposal->eval();
 
   // 2. Stage-B patches.
@@ -321,8 +335,8 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   say("mined " + std::to_string(patches.patches.size()) + " patches, " + std::to_string(positives) + " with a spot");
 
   // 3. Stage B.
-  VerifierNet verifier;
-  const double loss_b = TrainVerifier(verifier, patches, o.epochs_b, rng, say);
+  verifier->train();
+  const double loss_b = TrainVerifier(verifier, patches, o.epochs_b, lr_scale, rng, say);
   const long n_patches = static_cast<long>(patches.patches.size());
   patches = {};
   verifier->eval();

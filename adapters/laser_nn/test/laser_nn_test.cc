@@ -42,13 +42,19 @@ fs::path TinyDataset() {
   return dir;
 }
 
-TEST(SpotNet, TrainsSavesLoadsAndDetects) {
-  const fs::path data = TinyDataset();
+// Training options for the tiny dataset at `data`: weights to data/out, `epochs` per stage.
+SpotNetTrainingOptions TinyTraining(const fs::path& data, const std::string& out, int epochs, int threads) {
   SpotNetTrainingOptions o;
   o.datasets = {data};
-  o.out = data / "spotnet.pt";
-  o.epochs_a = o.epochs_b = 2;
-  o.num_threads = 1;
+  o.out = data / out;
+  o.epochs_a = o.epochs_b = epochs;
+  o.num_threads = threads;
+  return o;
+}
+
+TEST(SpotNet, TrainsSavesLoadsAndDetects) {
+  const fs::path data = TinyDataset();
+  const SpotNetTrainingOptions o = TinyTraining(data, "spotnet.pt", 2, 1);
   int lines = 0;
   const std::string summary = TrainSpotNet(o, [&](const std::string&) { ++lines; });
   EXPECT_NE(summary.find("\"images\": 21"), std::string::npos) << summary;  // 24, every 7th held out
@@ -75,11 +81,8 @@ TEST(SpotNet, TrainsSavesLoadsAndDetects) {
 TEST(SpotNet, TrainingOnTwoThreadsNamesACorruptImageAndWritesNothing) {
   const fs::path data = TinyDataset();
   std::ofstream(data / "images/5.png", std::ios::trunc) << "not a png";
-  SpotNetTrainingOptions o;
-  o.datasets = {data};
-  o.out = data / "spotnet.pt";
-  o.epochs_a = o.epochs_b = 1;
-  o.num_threads = 2;  // images are read on both threads: the worker's error reaches the caller
+  // Images are read on both threads: the worker's error reaches the caller.
+  const SpotNetTrainingOptions o = TinyTraining(data, "spotnet.pt", 1, 2);
   try {
     TrainSpotNet(o);
     FAIL() << "expected an error for the corrupt image";
@@ -87,6 +90,49 @@ TEST(SpotNet, TrainingOnTwoThreadsNamesACorruptImageAndWritesNothing) {
     EXPECT_NE(std::string(e.what()).find("5.png"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(o.out));
+}
+
+// Every parameter of a module, flattened into one vector.
+torch::Tensor Flat(torch::nn::Module& m) {
+  std::vector<torch::Tensor> all;
+  for (const torch::Tensor& p : m.parameters()) all.push_back(p.detach().flatten());
+  return torch::cat(all);
+}
+
+TEST(SpotNet, FineTunesGivenWeightsAndKeepsTheirStageAWithZeroStageAEpochs) {
+  const fs::path data = TinyDataset();
+  const SpotNetTrainingOptions o = TinyTraining(data, "first.pt", 1, 1);
+  TrainSpotNet(o);
+  SpotNetTrainingOptions tune = o;
+  tune.init = o.out;
+  tune.out = data / "tuned.pt";
+  tune.epochs_a = 0;
+  tune.seed = 2;
+  std::vector<std::string> lines;
+  TrainSpotNet(tune, [&](const std::string& line) { lines.push_back(line); });
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find("first.pt"), std::string::npos) << lines.front();
+  spotnet::ProposalNet p1, p2;
+  spotnet::VerifierNet v1, v2;
+  spotnet::LoadWeights(o.out, p1, v1);
+  EXPECT_GE(spotnet::LoadWeights(tune.out, p2, v2), 0.5);  // calibrated again
+  EXPECT_TRUE(torch::equal(Flat(*p1), Flat(*p2)));         // stage A kept
+  const torch::Tensor a = Flat(*v1), b = Flat(*v2);
+  EXPECT_FALSE(torch::equal(a, b));  // stage B trained further, from the given weights:
+  EXPECT_LT((a - b).norm().item<double>(), 0.5 * a.norm().item<double>());  // near them, not afresh
+  // Zero stage-A epochs need weights to start from; a missing start is named.
+  SpotNetTrainingOptions bad = tune;
+  bad.init.clear();
+  EXPECT_THROW(TrainSpotNet(bad), std::invalid_argument);
+  bad.init = data / "missing.pt";
+  bad.out = data / "never.pt";
+  try {
+    TrainSpotNet(bad);
+    FAIL() << "expected an error for the missing weights";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.pt"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(bad.out));
 }
 
 TEST(SpotNet, ProposalsAreCentredOnTheSpotNotOnTheRingOfALargeClippedOne) {
