@@ -299,8 +299,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
     for (const LaserLabel& label : ReadLaserDataset(dir)) (index++ % 7 == 3 ? held_out : train).push_back({dir / label.file, label});
   if (train.empty()) throw std::invalid_argument("laser train: the datasets hold no images");
 
-  // 1. Stage A. From `init`: both nets start from its weights, at the learning rates a
-  // training from scratch ends with (a third of its first).
+  // 1. Stage A. From `init`: both nets start from its weights, at a third of the learning rates.
   ProposalNet proposal;
   VerifierNet verifier;
   const double lr_scale = o.init.empty() ? 1.0 : 0.3;
@@ -335,7 +334,6 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   say("mined " + std::to_string(patches.patches.size()) + " patches, " + std::to_string(positives) + " with a spot");
 
   // 3. Stage B.
-  verifier->train();
   const double loss_b = TrainVerifier(verifier, patches, o.epochs_b, lr_scale, rng, say);
   const long n_patches = static_cast<long>(patches.patches.size());
   patches = {};

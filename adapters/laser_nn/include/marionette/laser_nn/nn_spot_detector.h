@@ -62,17 +62,19 @@ struct SpotNetTrainingOptions {
   std::filesystem::path out;                    // weights file
   int epochs_a = 12, epochs_b = 12;  // stage A (proposal), stage B (verifier)
   // Fine-tuning: start both nets from these weights (e.g. the shipped ones, on images of your own
-  // rooms) at the learning rates training ends with. epochs_a = 0 keeps stage A as it is (its
-  // images are then not even read for it); stage B's patches are still mined with it.
+  // rooms) at a third of the learning rates (about those a training from scratch ends with).
+  // epochs_a = 0 keeps stage A as it is (its images are then not even read for it); stage B's
+  // patches are still mined with it.
   std::filesystem::path init;
   std::uint64_t seed = 1;
   int num_threads = 2;
 };
 
-// Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh, on which it then calibrates the
-// detection threshold (the confidence 98.5 % of the spot-free held-out images stay below, never
-// below 0.5) and reports recall, false-positive rate and how often the spot is proposed. Reproducible from the seed (same data, same
-// threads). Progress lines go to `log`. Returns a JSON summary.
+// Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh,
+// on which it then calibrates the detection threshold (the confidence 98.5 % of the spot-free
+// held-out images stay below, never below 0.5) and reports recall, false-positive rate and how
+// often the spot is proposed. Reproducible from the seed (same data, same threads). Progress
+// lines go to `log`. Returns a JSON summary.
 std::string TrainSpotNet(const SpotNetTrainingOptions& options, const std::function<void(const std::string&)>& log = {});
 
 }  // namespace marionette
