@@ -78,18 +78,23 @@ TEST(SpotNet, TrainsSavesLoadsAndDetects) {
   }
 }
 
+// Training with `o` fails with an E whose message names `name`, and writes no weights.
+template <class E>
+void ExpectTrainingErrorNaming(const SpotNetTrainingOptions& o, const std::string& name) {
+  try {
+    TrainSpotNet(o);
+    FAIL() << "expected an error naming " << name;
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.out));
+}
+
 TEST(SpotNet, TrainingOnTwoThreadsNamesACorruptImageAndWritesNothing) {
   const fs::path data = TinyDataset();
   std::ofstream(data / "images/5.png", std::ios::trunc) << "not a png";
   // Images are read on both threads: the worker's error reaches the caller.
-  const SpotNetTrainingOptions o = TinyTraining(data, "spotnet.pt", 1, 2);
-  try {
-    TrainSpotNet(o);
-    FAIL() << "expected an error for the corrupt image";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("5.png"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(fs::exists(o.out));
+  ExpectTrainingErrorNaming<std::exception>(TinyTraining(data, "spotnet.pt", 1, 2), "5.png");
 }
 
 // Every parameter of a module, flattened into one vector.
@@ -126,13 +131,7 @@ TEST(SpotNet, FineTunesGivenWeightsAndKeepsTheirStageAWithZeroStageAEpochs) {
   EXPECT_THROW(TrainSpotNet(bad), std::invalid_argument);
   bad.init = data / "missing.pt";
   bad.out = data / "never.pt";
-  try {
-    TrainSpotNet(bad);
-    FAIL() << "expected an error for the missing weights";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.pt"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(fs::exists(bad.out));
+  ExpectTrainingErrorNaming<std::runtime_error>(bad, "missing.pt");
 }
 
 TEST(SpotNet, ProposalsAreCentredOnTheSpotNotOnTheRingOfALargeClippedOne) {
