@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Collects the photographs SpotNet's shipped weights were trained on as backgrounds into one
 # directory (symbolic links), from Debian 12 packages: the OpenCV examples' photos (opencv-doc),
-# the KDE, MATE and UKUI wallpapers (photos of nature, rooms and things, and some graphics).
+# the KDE, MATE, UKUI and Lomiri wallpapers (photos of nature, rooms and things, and some graphics).
 # Usage: scripts/collect_backgrounds.sh OUT_DIR [--install] [--root DIR]
-#   --install   apt-get install the four packages first (as root or through sudo)
+#   --install   apt-get install the five packages first (as root or through sudo)
 #   --root DIR  look under DIR instead of / (packages unpacked with `dpkg -x`)
 # Then: marionette laser dataset --out D --count N --backgrounds OUT_DIR --photos 0.5 --procedural 0.2
 set -euo pipefail
-PACKAGES=(opencv-doc plasma-workspace-wallpapers mate-backgrounds ukui-wallpapers)
+PACKAGES=(opencv-doc plasma-workspace-wallpapers mate-backgrounds ukui-wallpapers lomiri-wallpapers)
 out="" root="" install=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -46,7 +46,7 @@ for d in "$root"/usr/share/wallpapers/*/contents; do
   done < <(find "$d" -path "$d/images*" -type f -o -path "$d/images*" -type l)
   [ -n "$best" ] && link "$best" "kde_$(basename "$(dirname "$d")").${best##*.}"
 done
-# MATE and UKUI backgrounds.
+# MATE, UKUI and Lomiri backgrounds.
 while IFS= read -r f; do is_image "$f" && link "$f" "bg_$(basename "$f")"; done < <(find "$root"/usr/share/backgrounds -type f 2>/dev/null | sort)
 # OpenCV's example photos, without its synthetic test images (charts, text, digits, logos).
 skip=" chessboard digits gradient opencv-logo ml pca_test1 detect_blob ellipses imageTextN imageTextR text_defocus aloeGT
