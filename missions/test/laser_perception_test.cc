@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "marionette/core/laser/spot_appearance.h"
 #include "marionette/core/laser/spot_depth.h"
 #include "marionette/core/laser/spot_tracker.h"
 #include "marionette/laser_nn/nn_spot_detector.h"
@@ -88,6 +89,54 @@ TEST_F(LaserPerception, NoSpotIsReportedWithTheLaserOffDespiteTheRedDistractors)
     const RgbdFrame frame = Frame(std::nullopt, &rng);
     const SpotDetection d = detector_->Detect(RgbImageView{1280, 720, frame.rgb.data()});
     EXPECT_FALSE(d.detected) << "false spot at (" << d.u << ", " << d.v << "), confidence " << d.confidence;
+  }
+}
+
+// A camera of more pixels (here the frame scaled up 2.5 times, 3200x1800) sees the same spot as
+// many times larger: the detector also searches such images scaled down to the resolution it
+// was trained at, and reports the spot in the large image's pixels.
+TEST_F(LaserPerception, NetworkFindsTheSpotInAnImageOfMorePixelsAtTheSamePlace) {
+  std::mt19937_64 rng(24);
+  const Eigen::Vector3d person(0.1, 0.5, 1.4);
+  const Eigen::Vector3d targets[] = {{1.0, 0.2, 1.3}, {1.0, -0.35, 0.95}, {1.0, 0.0, 1.1}};
+  constexpr double kScale = 2.5;
+  for (const Eigen::Vector3d& at : targets) {
+    const auto hit = CastLaser(sim_->model(), sim_->data(), AimLaser(person, at));
+    ASSERT_TRUE(hit);
+    std::optional<DrawnSpot> drawn;
+    const RgbdFrame frame = Frame(hit, &rng, &drawn);
+    ASSERT_TRUE(drawn);
+    const RgbImage large = ResizeImage(RgbImageView{1280, 720, frame.rgb.data()}, 3200, 1800);
+    const SpotDetection d = detector_->Detect(large.view());
+    ASSERT_TRUE(d.detected) << "spot at " << at.transpose() << " confidence " << d.confidence;
+    const Eigen::Vector2d expected = (drawn->pixel.array() + 0.5) * kScale - 0.5;
+    EXPECT_LT(std::hypot(d.u - expected.x(), d.v - expected.y()), 2.0 * kScale) << "spot at " << at.transpose();
+  }
+  // Without the spot, the large image is spot-free at every scale searched.
+  const RgbdFrame frame = Frame(std::nullopt, &rng);
+  const SpotDetection d = detector_->Detect(ResizeImage(RgbImageView{1280, 720, frame.rgb.data()}, 3200, 1800).view());
+  EXPECT_FALSE(d.detected) << "false spot at (" << d.u << ", " << d.v << "), confidence " << d.confidence;
+}
+
+// A near spot seen by a 12-megapixel camera: 45 px across its core, larger than anything the
+// network looks at in one patch; found at the scaled-down level, reported in full-size pixels.
+TEST_F(LaserPerception, NetworkFindsALargeSpotInATwelveMegapixelImage) {
+  const int w = 4000, h = 3000;
+  std::mt19937_64 rng(25);
+  for (const Eigen::Vector2d centre : {Eigen::Vector2d(1234.5, 987.25), Eigen::Vector2d(3100.75, 2400.5)}) {
+    RgbImage image;
+    image.width = w;
+    image.height = h;
+    image.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+      const int n = static_cast<int>(rng() % 9) - 4;
+      image.rgb[i] = static_cast<std::uint8_t>(150 + n), image.rgb[i + 1] = static_cast<std::uint8_t>(145 + n);
+      image.rgb[i + 2] = static_cast<std::uint8_t>(135 + n);
+    }
+    CompositeSpot(image.rgb.data(), w, h, centre, 18.0, 3.0, SpotAppearance{});
+    const SpotDetection d = detector_->Detect(image.view());
+    ASSERT_TRUE(d.detected) << "confidence " << d.confidence;
+    EXPECT_LT(std::hypot(d.u - centre.x(), d.v - centre.y()), 6.0) << "at (" << d.u << ", " << d.v << ")";
   }
 }
 

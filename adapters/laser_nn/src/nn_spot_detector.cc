@@ -1,8 +1,11 @@
 #include "marionette/laser_nn/nn_spot_detector.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 #include <stdexcept>
 
+#include "marionette/perception/image_io.h"
 #include "spot_net.h"
 
 namespace marionette {
@@ -17,6 +20,8 @@ struct NnSpotDetector::Impl {
 NnSpotDetector::NnSpotDetector(const std::filesystem::path& weights, const NnSpotDetectorParams& params)
     : impl_(std::make_unique<Impl>()), params_(params) {
   if (params.top_k < 1) throw std::invalid_argument("nn detector: top_k must be >= 1");
+  if (params.multiscale_above_pixels < 0 || (params.multiscale_above_pixels > 0 && params.reference_pixels < kCell * kCell))
+    throw std::invalid_argument("nn detector: multiscale_above_pixels must be >= 0 and reference_pixels >= 64");
   threshold_ = LoadWeights(weights, impl_->proposal, impl_->verifier);
   impl_->proposal->eval();
   impl_->verifier->eval();
@@ -31,6 +36,23 @@ SpotDetection NnSpotDetector::Detect(const RgbImageView& image) {
   torch::NoGradGuard no_grad;
   const FlushDenormals fast_floats;
   SpotDetection d = Run(impl_->proposal, impl_->verifier, image, params_.top_k);
+  const double pixels = static_cast<double>(image.width) * image.height;
+  if (params_.multiscale_above_pixels > 0 && pixels > params_.multiscale_above_pixels) {
+    const double to_reference = std::sqrt(params_.reference_pixels / pixels);
+    std::vector<double> scales{to_reference};
+    if (to_reference < 1.0 / 3.0) scales.push_back(std::sqrt(to_reference));
+    for (const double s : scales) {
+      const int w = std::max(kCell, static_cast<int>(std::lround(image.width * s)));
+      const int h = std::max(kCell, static_cast<int>(std::lround(image.height * s)));
+      const RgbImage small = ResizeImage(image, w, h);
+      const SpotDetection ds = Run(impl_->proposal, impl_->verifier, small.view(), params_.top_k);
+      if (!(ds.confidence > d.confidence)) continue;
+      // Back to this image's pixels (pixel centres scale about the corner, u + 0.5).
+      d = ds;
+      d.u = (ds.u + 0.5) * image.width / w - 0.5;
+      d.v = (ds.v + 0.5) * image.height / h - 0.5;
+    }
+  }
   d.detected = d.confidence >= threshold_;
   return d;
 }
