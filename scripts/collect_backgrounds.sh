@@ -4,7 +4,9 @@
 # the KDE, MATE, UKUI and Lomiri wallpapers (photos of nature, rooms and things, and some graphics).
 # Usage: scripts/collect_backgrounds.sh OUT_DIR [--install] [--root DIR]
 #   --install   apt-get install the five packages first (as root or through sudo)
-#   --root DIR  look under DIR instead of / (packages unpacked with `dpkg -x`)
+#   --root DIR  look under DIR instead of / (packages unpacked with `dpkg -x`; lomiri-wallpapers
+#               holds one picture, its photos are in lomiri-wallpapers-16.04 and -20.04, which
+#               it depends on: unpack those too)
 # Then: marionette laser dataset --out D --count N --backgrounds OUT_DIR --photos 0.5 --procedural 0.2
 set -euo pipefail
 PACKAGES=(opencv-doc plasma-workspace-wallpapers mate-backgrounds ukui-wallpapers lomiri-wallpapers)
