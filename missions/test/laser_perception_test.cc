@@ -123,7 +123,7 @@ TEST_F(LaserPerception, NetworkFindsTheSpotInAnImageOfMorePixelsAtTheSamePlace) 
 TEST_F(LaserPerception, NetworkFindsALargeSpotInATwelveMegapixelImage) {
   const int w = 4000, h = 3000;
   std::mt19937_64 rng(25);
-  for (const Eigen::Vector2d centre : {Eigen::Vector2d(1234.5, 987.25), Eigen::Vector2d(3100.75, 2400.5)}) {
+  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(1234.5, 987.25), Eigen::Vector2d(3100.75, 2400.5)}) {
     RgbImage image;
     image.width = w;
     image.height = h;

@@ -1,5 +1,4 @@
-// Training SpotNet from laser datasets (nn_spot_detector.h). A quarter of the training images
-// are scaled up 1.25-2.5 times as they are read (ReadTrainingImage), in both stages.
+// Training SpotNet from laser datasets (nn_spot_detector.h).
 //   1. stage A (proposal) on the cell features of every training image;
 //   2. stage-B patches, mined with the trained stage A where the detector will look: the best
 //      proposals of every training image (positives at the spot, hard negatives elsewhere),
@@ -111,26 +110,6 @@ std::string EpochLine(char stage, int epoch, int epochs, double loss) {
          std::to_string(loss);
 }
 
-// One training image as read, or (a quarter of them) scaled up 1.25-2.5 times, its label with
-// it: a camera of more pixels sees the same spot larger and its surfaces smoother per pixel
-// (the detector also searches large images scaled down, but not those of up to 1.5 times
-// 1280x720's pixels, and its full-size level must not fire on what scaling up makes look like a
-// spot). Smaller cameras are in the datasets themselves (`laser dataset --width 640`), where
-// the generator checks each spot is still visible; scaling down here would keep labels of
-// spots it made too faint to see.
-std::pair<RgbImage, LaserLabel> ReadTrainingImage(const LabelledImage& item, std::mt19937_64& rng) {
-  RgbImage image = ReadRgbImage(item.file);
-  LaserLabel label = item.label;
-  if (std::uniform_real_distribution<double>(0, 1)(rng) < 0.25) {
-    const double s = std::exp(std::uniform_real_distribution<double>(std::log(1.25), std::log(2.5))(rng));
-    const int w = static_cast<int>(std::lround(image.width * s)), h = static_cast<int>(std::lround(image.height * s));
-    label.u = (label.u + 0.5) * w / image.width - 0.5;
-    label.v = (label.v + 0.5) * h / image.height - 0.5;
-    image = ResizeImage(image.view(), w, h);
-  }
-  return {std::move(image), std::move(label)};
-}
-
 // Stage-A example of one training image: its own spot, if any, and (most images) a few more
 // pasted in.
 CellExample MakeCellExample(RgbImage image, const LaserLabel& label, std::mt19937_64& rng) {
@@ -227,15 +206,12 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
   }
   std::vector<RawPatch> negatives;
   bool positive = false;
-  // Proposals this near the spot are it (4 px at 1280 px width, more in larger images: their
-  // spots are larger).
-  const double radius = kPositiveRadiusPx * std::max(1.0, view.width / 1280.0);
   for (const auto& [u, v] : centres) {
     const double d = label.has_spot ? std::hypot(u - label.u, v - label.v) : 1e9;
-    if (d <= radius) {
+    if (d <= kPositiveRadiusPx) {
       out->Add(CutPatch(view, u, v), 1.0f);
       positive = true;
-    } else if (d > 3.0 * radius && static_cast<int>(negatives.size()) < kHardNegatives) {
+    } else if (d > 3.0 * kPositiveRadiusPx && static_cast<int>(negatives.size()) < kHardNegatives) {
       negatives.push_back(CutPatch(view, u, v));
       out->Add(negatives.back(), 0.0f);
     }
@@ -245,7 +221,7 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
     int u, v;
     ProposalCentre(view, std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell),
                std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, (view.height - 1) / kCell), &u, &v);
-    if (std::hypot(u - label.u, v - label.v) <= radius) out->Add(CutPatch(view, u, v), 1.0f);
+    if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx) out->Add(CutPatch(view, u, v), 1.0f);
   }
   // Backgrounds for synthetic patches: random places away from the spot, and hard negatives.
   std::vector<RawPatch> backgrounds;
@@ -336,8 +312,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
     // Images are read (and mined below) on all threads: reading is most of the time otherwise.
     std::vector<CellExample> examples(train.size());
     ForEachImage(train.size(), o.num_threads, o.seed, [&](std::size_t i, std::mt19937_64& image_rng) {
-      auto [image, label] = ReadTrainingImage(train[i], image_rng);
-      examples[i] = MakeCellExample(std::move(image), label, image_rng);
+      examples[i] = MakeCellExample(ReadRgbImage(train[i].file), train[i].label, image_rng);
     });
     say("loaded " + std::to_string(examples.size()) + " training images");
     loss_a = TrainProposal(proposal, examples, o.epochs_a, lr_scale, rng, say);
@@ -347,8 +322,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   // 2. Stage-B patches.
   std::vector<PatchSet> per_image(train.size());
   ForEachImage(train.size(), o.num_threads, o.seed + 1, [&](std::size_t i, std::mt19937_64& image_rng) {
-    const auto [image, label] = ReadTrainingImage(train[i], image_rng);
-    MinePatches(proposal, image.view(), label, image_rng, &per_image[i]);
+    MinePatches(proposal, ReadRgbImage(train[i].file).view(), train[i].label, image_rng, &per_image[i]);
   });
   PatchSet patches;
   for (PatchSet& set : per_image) {

@@ -78,8 +78,7 @@ struct SpotNetTrainingOptions {
   int num_threads = 2;
 };
 
-// Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh
-// (a quarter of them scaled up 1.25-2.5 times as they are read, as a camera of more pixels sees),
+// Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh,
 // on which it then calibrates the detection threshold (the confidence 98.5 % of the spot-free
 // held-out images stay below, never below 0.5) and reports recall, false-positive rate and how
 // often the spot is proposed. Reproducible from the seed (same data, same threads). Progress
