@@ -118,7 +118,7 @@ TEST_F(LaserPerception, NetworkFindsTheSpotInAnImageOfMorePixelsAtTheSamePlace) 
   EXPECT_FALSE(d.detected) << "false spot at (" << d.u << ", " << d.v << "), confidence " << d.confidence;
 }
 
-// A near spot seen by a 12-megapixel camera: 45 px across its core, larger than anything the
+// A near spot seen by a 12-megapixel camera: its core about 40 px across, larger than anything the
 // network looks at in one patch; found at the scaled-down level, reported in full-size pixels.
 TEST_F(LaserPerception, NetworkFindsALargeSpotInATwelveMegapixelImage) {
   const int w = 4000, h = 3000;

@@ -107,11 +107,7 @@ RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height) {
   const double f = std::min(static_cast<double>(max_width) / std::max(1, image.width),
                             static_cast<double>(max_height) / std::max(1, image.height));
   if (f >= 1.0 || image.rgb.empty()) return image;
-  const cv::Mat in = WrapConst(image);
-  cv::Mat small;
-  cv::resize(in, small, cv::Size(std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f))), 0, 0,
-             cv::INTER_AREA);
-  return FromMat(small);
+  return ResizeImage(image.view(), std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f)));
 }
 
 RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19937_64* rng) {

@@ -40,9 +40,9 @@ struct NnSpotDetectorParams {
   int num_threads = 1;    // libtorch intra-op threads
   // Images of more pixels than `multiscale_above_pixels` are also searched scaled down (area
   // averaging) to about `reference_pixels` (the 1280x720 it was trained at), and halfway there
-  // when that is under a third of their size; the most confident level decides. A
-  // high-resolution camera sees the same spot as many times larger, and its surfaces smoother
-  // per pixel, as the images trained on; its native level still finds spots that are small there.
+  // when that is under a third of their size; the most confident level decides. A camera of
+  // more pixels sees the same spot as many times larger than the images trained on, and its
+  // surfaces smoother per pixel; the full-size level still finds spots that are small there.
   // 0 turns this off.
   long multiscale_above_pixels = 1382400;  // 1.5 x 1280 x 720
   long reference_pixels = 921600;          // 1280 x 720
