@@ -20,6 +20,7 @@
 #include "marionette/mujoco/simulation.h"
 #include "marionette/laser_sim/laser_pointer.h"
 #include "marionette/laser_sim/laser_spot_drawing.h"
+#include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
 #include "marionette/render/offscreen_renderer.h"
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "marionette/perception/image_io.h"
+#include "marionette/perception/image_augment.h"
 #include "spot_net.h"
 
 namespace marionette {

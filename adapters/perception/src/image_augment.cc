@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace marionette {
 namespace {
@@ -101,6 +102,16 @@ RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng) {
   const int blur = I(0, 3) * 2 + 1;
   if (blur > 1) cv::GaussianBlur(img, img, cv::Size(blur, blur), 0);
   return FromMat(img);
+}
+
+RgbImage ResizeImage(const RgbImageView& image, int width, int height) {
+  if (!image.rgb || image.width < 1 || image.height < 1 || width < 1 || height < 1)
+    throw std::invalid_argument("ResizeImage: empty image or size");
+  const cv::Mat in(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb));
+  const bool shrinks = static_cast<long>(width) * height < static_cast<long>(image.width) * image.height;
+  cv::Mat out;
+  cv::resize(in, out, cv::Size(width, height), 0, 0, shrinks ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return FromMat(out);
 }
 
 RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height) {

@@ -58,18 +58,4 @@ std::vector<std::filesystem::path> ListImages(const std::filesystem::path& direc
   return out;
 }
 
-RgbImage ResizeImage(const RgbImageView& image, int width, int height) {
-  if (!image.rgb || image.width < 1 || image.height < 1 || width < 1 || height < 1)
-    throw std::invalid_argument("ResizeImage: empty image or size");
-  const cv::Mat in(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb));
-  const bool shrinks = static_cast<long>(width) * height < static_cast<long>(image.width) * image.height;
-  cv::Mat out;
-  cv::resize(in, out, cv::Size(width, height), 0, 0, shrinks ? cv::INTER_AREA : cv::INTER_LINEAR);
-  RgbImage result;
-  result.width = out.cols;
-  result.height = out.rows;
-  result.rgb.assign(out.data, out.data + out.total() * 3);
-  return result;
-}
-
 }  // namespace marionette

@@ -22,6 +22,9 @@ RgbImage ProceduralBackground(int width, int height, std::mt19937_64* rng);
 // crop of that aspect ratio), scaled, mirrored at random, with a random exposure and white
 // balance (gain 0.6-1.3, per-channel 0.9-1.1) — a camera looking at a part of that scene.
 RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19937_64* rng);
+// `image` resampled to width x height (>= 1 each): area averaging where it shrinks (what a
+// coarser sensor integrates), bilinear where it grows.
+RgbImage ResizeImage(const RgbImageView& image, int width, int height);
 // `image` scaled down (area averaging) to fit within max_width x max_height, aspect kept; as it
 // is when it already fits (a 5K wallpaper need not stay in memory at full size).
 RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height);

@@ -26,8 +26,5 @@ void WriteRgbImage(const std::filesystem::path& path, const RgbImage& image, int
 // The .png/.jpg/.jpeg files of a directory (not recursive), sorted by name. Throws when the
 // directory does not exist.
 std::vector<std::filesystem::path> ListImages(const std::filesystem::path& directory);
-// `image` resampled to width x height (>= 1 each): area averaging where it shrinks (what a
-// coarser sensor integrates), bilinear where it grows.
-RgbImage ResizeImage(const RgbImageView& image, int width, int height);
 
 }  // namespace marionette
