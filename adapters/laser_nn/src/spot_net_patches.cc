@@ -22,24 +22,20 @@ RgbImage ToImage(const RawPatch& p) {
 
 void FromImage(const RgbImage& image, RawPatch* p) { std::memcpy(p->data(), image.rgb.data(), p->size()); }
 
-// Paints `colour` over the pixels of a shape, anti-aliased (coverage by 4x4 supersampling);
-// `inside(x, y)` tells whether a sub-pixel point (patch pixel coordinates) is in the shape.
-template <class Inside>
-void Paint(RawPatch* p, const double colour[3], const Inside& inside) {
+// Opaque disc with anti-aliased edge (coverage by 4x4 supersampling).
+void DrawDisc(RawPatch* p, double cu, double cv, double radius, const double colour[3]) {
   for (int y = 0; y < kRawPatch; ++y)
     for (int x = 0; x < kRawPatch; ++x) {
-      int covered = 0;
-      for (int s = 0; s < 16; ++s) covered += inside(x + (s % 4 + 0.5) / 4 - 0.5, y + (s / 4 + 0.5) / 4 - 0.5);
-      if (!covered) continue;
-      const double a = covered / 16.0;
+      int inside = 0;
+      for (int s = 0; s < 16; ++s) {
+        const double dx = x + (s % 4 + 0.5) / 4 - 0.5 - cu, dy = y + (s / 4 + 0.5) / 4 - 0.5 - cv;
+        inside += dx * dx + dy * dy <= radius * radius;
+      }
+      if (!inside) continue;
+      const double a = inside / 16.0;
       std::uint8_t* px = p->data() + (y * kRawPatch + x) * 3;
       for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::lround((1 - a) * px[c] + a * colour[c]));
     }
-}
-
-// Opaque disc with anti-aliased edge.
-void DrawDisc(RawPatch* p, double cu, double cv, double radius, const double colour[3]) {
-  Paint(p, colour, [&](double x, double y) { return (x - cu) * (x - cu) + (y - cv) * (y - cv) <= radius * radius; });
 }
 
 // Additive white light (a specular glint), slightly tinted, Gaussian.
@@ -155,48 +151,6 @@ std::vector<std::pair<double, double>> PasteSpots(RgbImage* image, double clear_
     }
   }
   return visible;
-}
-
-void DrawObject(RawPatch* p, std::mt19937_64* rng, bool under_centre) {
-  double colour[3];
-  const double kind = U(rng, 0, 1);
-  if (kind < 0.55) colour[0] = U(rng, 150, 255), colour[1] = U(rng, 0, 80), colour[2] = U(rng, 0, 80);         // red paint
-  else if (kind < 0.75) colour[0] = U(rng, 70, 150), colour[1] = U(rng, 0, 40), colour[2] = U(rng, 0, 45);     // dark red
-  else if (kind < 0.85) colour[0] = U(rng, 200, 255), colour[1] = U(rng, 90, 170), colour[2] = U(rng, 60, 170);  // orange, pink
-  else for (double& c : colour) c = U(rng, 0, 255);
-  const double c0 = kRawPatch / 2;  // the patch centre (CutPatch), pixel coordinates
-  const double angle = U(rng, 0, 2 * M_PI), cs = std::cos(angle), sn = std::sin(angle);
-  const double shape = U(rng, 0, 1);
-  if (shape < 0.5) {  // a disc (a ball, a lid, an LED's housing)
-    const double r = U(rng, 2.5, 16.0);
-    const double d = under_centre ? U(rng, 0.0, 0.7) * r : r + U(rng, 3.0, 14.0);
-    const double cu = c0 + d * cs, cv = c0 + d * sn;
-    Paint(p, colour, [&](double x, double y) { return (x - cu) * (x - cu) + (y - cv) * (y - cv) <= r * r; });
-  } else if (shape < 0.8) {  // a bar (a cable, a tape line) or a straight edge (a box), any direction
-    // `across`: the distance along (cs, sn) from the centre; the object is painted where
-    // across is in [lo, hi] (an edge: hi unbounded).
-    const bool edge = U(rng, 0, 1) < 0.4;
-    const double width = U(rng, 3.0, 16.0);
-    const double lo = under_centre ? -U(rng, 0.3, 0.7) * width : U(rng, 3.0, 14.0);
-    const double hi = edge ? 1e9 : lo + width;
-    Paint(p, colour, [&](double x, double y) {
-      const double across = (x - c0) * cs + (y - c0) * sn;
-      return across >= lo && across <= hi;
-    });
-  } else {  // a ring or an arc of one, through the centre or passing beside it
-    const double r = U(rng, 6.0, 30.0), half = U(rng, 1.0, 4.0), gap = U(rng, 3.0, 12.0);
-    const bool inside = r > 2 * half + gap + 1 && U(rng, 0, 1) < 0.5;  // the centre within the ring
-    const double d = under_centre ? r + U(rng, -0.7, 0.7) * half : inside ? r - half - gap : r + half + gap;
-    const double cu = c0 + d * cs, cv = c0 + d * sn;
-    Paint(p, colour, [&](double x, double y) { return std::abs(std::hypot(x - cu, y - cv) - r) <= half; });
-  }
-}
-
-void AddSpotBesideObject(const RawPatch& background, std::mt19937_64* rng, PatchSet* out) {
-  RawPatch base = background;
-  DrawObject(&base, rng, U(rng, 0, 1) < 0.35);
-  AddMatchedPair(base, rng, out);
-  AddDistractor(base, rng, out);
 }
 
 bool AddMatchedPair(const RawPatch& background, std::mt19937_64* rng, PatchSet* out) {

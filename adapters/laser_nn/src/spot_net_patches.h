@@ -4,7 +4,6 @@
 //     spot pasted at its centre (spot_appearance.h, random size, brightness, halo, tint) and
 //     once without; the verifier can only tell them apart by the spot itself, not by the
 //     background — what makes it carry over to backgrounds it has never seen;
-//   - the same pairs with a (mostly red) object drawn beside the centre or under it;
 //   - distractors pasted onto backgrounds as negatives: LEDs (opaque saturated dots: they
 //     cover the background, a spot only adds light), white specular glints (additive, no red
 //     halo);
@@ -31,15 +30,6 @@ struct PatchSet {
 // Adds a spot/no-spot pair made from `background` (both degraded alike). Returns false (adds
 // nothing) when no visible spot could be drawn on it (a background already at full scale).
 bool AddMatchedPair(const RawPatch& background, std::mt19937_64* rng, PatchSet* out);
-// Draws an opaque object on a patch, red most often (a red ball, box edge, cable or arc; dark
-// red, orange, pink; sometimes any colour): beside the centre (its edge 3-14 px away), or, when
-// `under_centre`, covering it.
-void DrawObject(RawPatch* p, std::mt19937_64* rng, bool under_centre);
-// On `background` with an object drawn on it (DrawObject), beside the centre or under it: a
-// matched pair (AddMatchedPair) and a distractor (AddDistractor). A spot next to or on a red
-// object is still a spot; a red object's edge next to the centre, or a glint or LED beside
-// one, is not.
-void AddSpotBesideObject(const RawPatch& background, std::mt19937_64* rng, PatchSet* out);
 // Adds `background` with an LED or (when `glints`) a glint at its centre, degraded, as a
 // negative.
 void AddDistractor(const RawPatch& background, std::mt19937_64* rng, PatchSet* out, bool glints = true);

@@ -232,9 +232,6 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
   }
   for (std::size_t i = 0; i < negatives.size() && i < 2; ++i) backgrounds.push_back(negatives[i]);
   for (const RawPatch& b : backgrounds) AddMatchedPair(b, &rng, out);
-  // Spots beside and on red objects (in scenes they sit near red distractors), and the objects
-  // without them.
-  if (!backgrounds.empty()) AddSpotBesideObject(backgrounds[rng() % backgrounds.size()], &rng, out);
   if (!backgrounds.empty()) AddDistractor(backgrounds[rng() % backgrounds.size()], &rng, out);
   // White on white: two pairs and an LED on plain bright surfaces (no glints there: a matte
   // board has none, and a clipped white core with a faint pink ring would be one).

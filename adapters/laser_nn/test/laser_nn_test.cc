@@ -12,7 +12,6 @@
 #include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
 #include "../src/spot_net.h"
-#include "../src/spot_net_patches.h"
 
 namespace marionette {
 namespace {
@@ -188,41 +187,6 @@ TEST(SpotNet, SeesAWhitishSpotOnAGreenSurfaceByTheLightItAdds) {
   double cu, cv;
   spotnet::Centroid(image.view(), 84, 46, &cu, &cv);
   EXPECT_LE(std::hypot(cu - su, cv - sv), 0.5);
-}
-
-TEST(SpotNet, TrainingObjectsLieBesideOrUnderThePatchCentreAsAsked) {
-  // Drawn alike (same draws) on a black and a white patch: where the two differ by 255 the
-  // object is absent, where they agree it covers the pixel fully.
-  for (int seed = 0; seed < 300; ++seed) {
-    for (const bool under : {false, true}) {
-      spotnet::RawPatch black{}, white{};
-      white.fill(255);
-      std::mt19937_64 a(seed), b(seed);
-      spotnet::DrawObject(&black, &a, under);
-      spotnet::DrawObject(&white, &b, under);
-      auto gap = [&](int x, int y) {  // 255 x (1 - coverage) of pixel (x, y), the largest over channels
-        int g = 0;
-        for (int c = 0; c < 3; ++c) {
-          const int i = (y * spotnet::kRawPatch + x) * 3 + c;
-          g = std::max(g, white[i] - black[i]);
-        }
-        return g;
-      };
-      int covered = 0;
-      for (int i = 0; i < spotnet::kRawPatch * spotnet::kRawPatch; ++i) covered += gap(i % spotnet::kRawPatch, i / spotnet::kRawPatch) == 0;
-      EXPECT_GT(covered, 0) << "seed " << seed << " under " << under;  // something was drawn
-      const int c = spotnet::kRawPatch / 2;
-      if (under) {
-        EXPECT_LE(gap(c, c), 128) << "seed " << seed << ": the centre at least half covered";
-      } else {
-        for (int y = c - 2; y <= c + 2; ++y)  // the pixels wholly within 3 px of the centre untouched
-          for (int x = c - 2; x <= c + 2; ++x)
-            if ((x - c) * (x - c) + (y - c) * (y - c) <= 5) {
-              EXPECT_EQ(gap(x, y), 255) << "seed " << seed << " pixel " << x << "," << y;
-            }
-      }
-    }
-  }
 }
 
 TEST(SpotNet, BadWeightFilesAreExplained) {
