@@ -35,11 +35,12 @@ constexpr const char* kUsage = R"(usage:
       threads); default FILE: DATA/models/spotnet.pt (the weights the detector loads). With
       --init, fine-tunes those weights instead (e.g. the shipped ones on your own rooms;
       --epochs-a 0 keeps their proposal stage).
-  marionette laser eval --dataset DIR [--detector nn|hsv|all] [--weights FILE] [--max-images N]
+  marionette laser eval --dataset DIR [--detector nn|hsv|all] [--weights FILE] [--threshold T] [--max-images N]
       precision, recall, F1, false-positive rate on images without a spot, median/95 % pixel
       error, ms per frame; by distance and surface; detectors side by side (JSON).
-  marionette laser detect --images DIR --out FILE.json [--detector nn|hsv] [--weights FILE]
+  marionette laser detect --images DIR --out FILE.json [--detector nn|hsv] [--weights FILE] [--threshold T]
       one entry per .png/.jpg in DIR: {"image", "detected", "u", "v", "confidence"}.
+      --threshold: SpotNet's confidence for "detected" (default: the one stored with its weights).
 )";
 
 std::filesystem::path WeightsPath(const Args& args) {
@@ -47,9 +48,20 @@ std::filesystem::path WeightsPath(const Args& args) {
   return ResolveDataDir(args.Get("--data")) / "models" / "spotnet.pt";
 }
 
+// SpotNet's parameters: `--threshold T` (0..1) in place of the threshold stored with the weights.
+NnSpotDetectorParams NnParams(const Args& args) {
+  NnSpotDetectorParams params;
+  if (args.Has("--threshold")) {
+    params.threshold = args.GetDouble("--threshold", -1.0);
+    if (!(params.threshold >= 0.0 && params.threshold <= 1.0))
+      throw std::invalid_argument("--threshold " + args.Get("--threshold") + ": expected a confidence in [0, 1]");
+  }
+  return params;
+}
+
 std::unique_ptr<SpotDetector> MakeDetector(const std::string& name, const Args& args) {
   if (name == "hsv") return std::make_unique<HsvSpotDetector>();
-  if (name == "nn") return std::make_unique<NnSpotDetector>(WeightsPath(args));
+  if (name == "nn") return std::make_unique<NnSpotDetector>(WeightsPath(args), NnParams(args));
   throw std::invalid_argument("--detector " + name + ": expected nn or hsv");
 }
 
@@ -160,7 +172,7 @@ int Detect(const Args& args) {
 
 int RunLaserCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos",
-                                 "--dataset", "--detector", "--max-images", "--images", "--weights", "--data",
+                                 "--dataset", "--detector", "--max-images", "--images", "--weights", "--data", "--threshold",
                                  "--epochs", "--epochs-a", "--epochs-b", "--threads", "--init"},
                           {});
   if (args.help || args.positional.size() != 1) {

@@ -163,6 +163,16 @@ TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
   EXPECT_NE(nn.err.find("tiny.png"), std::string::npos) << nn.err;
   EXPECT_NE(nn.err.find("broken.png"), std::string::npos) << nn.err;
   EXPECT_EQ(json::parse(std::ifstream(out)).size(), 4u);
+  // --threshold decides "detected" in place of the weights' own (0: every image); out of
+  // [0, 1] it is an error naming the option.
+  for (const double t : {0.0, 1.0}) {
+    const Output at = RunCli("laser detect --images " + images.string() + " --out " + out.string() + " --threshold " + std::to_string(t));
+    ASSERT_EQ(at.status, 0) << at.err;
+    for (const auto& e : json::parse(std::ifstream(out))) EXPECT_EQ(e["detected"].get<bool>(), e["confidence"].get<double>() >= t) << e;
+  }
+  const Output wrong = RunCli("laser detect --images " + images.string() + " --out " + out.string() + " --threshold 1.5");
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_NE(wrong.err.find("--threshold 1.5"), std::string::npos) << wrong.err;
   std::filesystem::remove(images / "tiny.png");
   // Evaluation: an image whose size is not the labelled one is skipped and listed.
   const std::string second = json::parse(std::ifstream(dir / "annotations.json"))["images"][1]["file_name"];
