@@ -22,11 +22,13 @@ namespace {
 
 constexpr const char* kUsage = R"(usage:
   marionette laser dataset --out DIR --count N [--seed S] [--width W --height H]
-                           [--procedural F] [--no-spot F] [--backgrounds DIR [--photos F]]
+                           [--procedural F] [--no-spot F] [--backgrounds DIR [--photos F]] [--objects DIR]
       rendered laser scenes (whiteboard, wood, fabric, dark, glossy, painted, walls, floor; table
       tops seen at grazing angles with small objects pointed at; lighting, exposure, distances
       0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds; with --backgrounds,
-      a fraction F (default 0.3) on crops of the photographs in DIR (your own room);
+      a fraction F (default 0.3) on crops of the photographs in DIR (your own room); with
+      --objects, cut-out object pictures (PNGs with transparency) pasted into the photo and
+      procedural images as clutter, the spot on one of them in ~40 % of those with a spot;
       with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
       DIR/annotations.json (COCO).
   marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N | --epochs-a A --epochs-b B]
@@ -102,13 +104,16 @@ int Dataset(const Args& args) {
   o.no_spot_fraction = args.GetDouble("--no-spot", 0.3);
   if (args.Has("--backgrounds")) o.backgrounds = args.Get("--backgrounds");
   o.photo_fraction = args.GetDouble("--photos", 0.3);
+  if (args.Has("--objects")) o.objects = args.Get("--objects");
   const LaserDatasetSummary s = GenerateLaserDataset(o, [&](int i) {
     if ((i + 1) % 100 == 0) std::cerr << "laser dataset: " << i + 1 << "/" << o.count << " images\n";
   });
   nlohmann::json j = {{"out", o.out_dir.string()}, {"images", s.images}, {"with_spot", s.with_spot},
                       {"without_spot", s.without_spot}, {"per_surface", s.per_surface}, {"seconds", s.seconds}};
   if (!o.backgrounds.empty()) j["photos"] = s.photos, j["skipped_photos"] = s.skipped;
+  if (!o.objects.empty()) j["objects"] = s.objects, j["skipped_objects"] = s.skipped_objects;
   for (const std::string& why : s.skipped) std::cerr << "laser dataset: skipped background " << why << "\n";
+  for (const std::string& why : s.skipped_objects) std::cerr << "laser dataset: skipped object " << why << "\n";
   std::cout << j.dump(2) << "\n";
   return 0;
 }
@@ -171,7 +176,7 @@ int Detect(const Args& args) {
 }  // namespace
 
 int RunLaserCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos",
+  const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos", "--objects",
                                  "--dataset", "--detector", "--max-images", "--images", "--weights", "--data", "--threshold",
                                  "--epochs", "--epochs-a", "--epochs-b", "--threads", "--init"},
                           {});

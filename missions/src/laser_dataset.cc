@@ -61,6 +61,24 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       throw std::invalid_argument("laser dataset: --backgrounds " + o.backgrounds.string() + ": no usable colour photograph");
   }
   summary.photos = static_cast<int>(photos.size());
+  // Object pictures: read once, kept at most 600 px on their longer side (they are pasted at
+  // most 480 px large).
+  std::vector<RgbaImage> objects;
+  if (!o.objects.empty()) {
+    for (const auto& file : ListImages(o.objects)) {
+      try {
+        RgbaImage object = ShrinkToFit(ReadRgbaImage(file), 600, 600);
+        objects.push_back(std::move(object));
+      } catch (const std::exception& e) {
+        summary.skipped_objects.push_back(e.what());
+      }
+    }
+    if (objects.empty())
+      throw std::invalid_argument("laser dataset: --objects " + o.objects.string() +
+                                  ": no usable object picture (expected PNGs with transparency)" +
+                                  (summary.skipped_objects.empty() ? std::string() : "; " + summary.skipped_objects.front()));
+  }
+  summary.objects = static_cast<int>(objects.size());
   const double photo_share = photos.empty() ? 0.0 : o.photo_fraction;
   nlohmann::json images = nlohmann::json::array(), annotations = nlohmann::json::array();
   const double scale = o.width / 1280.0;
@@ -69,6 +87,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
     bool has_spot = false;
     double u = 0, v = 0, sigma = 1, distance = -1;
     std::string surface = "none", source, photo_name;
+    int pasted = -1;  // objects pasted into this image (-1: none were offered)
     const double pick = U(0, 1);
     const bool photo = pick < photo_share;
     if (photo || pick < photo_share + o.procedural_fraction) {
@@ -80,13 +99,40 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
       } else {
         image = ProceduralBackground(o.width, o.height, &rng);
       }
+      std::vector<std::pair<int, int>> on_objects;  // a fully covered pixel of each pasted object
+      if (!objects.empty()) {
+        pasted = 0;
+        for (int k = static_cast<int>(rng() % 5); k > 0; --k) {
+          const RgbaImage& object = objects[rng() % objects.size()];
+          ObjectPlacement placement;
+          placement.u = U(0, o.width);
+          placement.v = U(0, o.height);
+          const double native = 1.5 * std::max(object.width, object.height);
+          placement.size_px = std::min(native, std::exp(U(std::log(24.0), std::log(480.0))) * scale);
+          placement.mirror = rng() % 2;
+          placement.quarter_turns = static_cast<int>(rng() % 4);
+          placement.gain = U(0.6, 1.2);
+          std::pair<int, int> opaque;
+          if (!PasteObject(&image, object, placement, &opaque, rng())) continue;
+          ++pasted;
+          if (opaque.first >= 0) on_objects.push_back(opaque);
+        }
+      }
       background = image;
       if (U(0, 1) >= o.no_spot_fraction) {
         // A spot somewhere, drawn on a copy: too faint to see (kMinVisibleSpotContrast) means the
-        // person tries again, up to a few times, else the image has no spot.
+        // person tries again, up to a few times, else the image has no spot. With objects in the
+        // image, the first try is on one of them 40 % of the time.
+        const bool aim_at_object = !on_objects.empty() && U(0, 1) < 0.4;
         for (int attempt = 0; attempt < 4 && !has_spot; ++attempt) {
           RgbImage drawn = background;
-          const double su = U(2, o.width - 3), sv = U(2, o.height - 3);
+          double su = U(2, o.width - 3), sv = U(2, o.height - 3);
+          const bool on_object = aim_at_object && attempt == 0;
+          if (on_object) {
+            const auto [ou, ov] = on_objects[rng() % on_objects.size()];
+            su = std::clamp(ou + U(-0.5, 0.5), 2.0, o.width - 3.0);
+            sv = std::clamp(ov + U(-0.5, 0.5), 2.0, o.height - 3.0);
+          }
           const double ssigma = std::max(0.6, std::exp(U(std::log(0.6), std::log(7.0))) * scale);
           const SpotAppearance appearance = RandomSpotAppearance(rng);
           const int contrast = CompositeSpot(drawn.rgb.data(), drawn.width, drawn.height, Eigen::Vector2d(su, sv), ssigma,
@@ -95,7 +141,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
           image = std::move(drawn);
           has_spot = true;
           u = su, v = sv, sigma = ssigma;
-          surface = source;
+          surface = on_object ? "object" : source;
         }
       }
     } else {
@@ -166,6 +212,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
                             {"surface", surface},
                             {"source", source}};
     if (!photo_name.empty()) entry["background"] = photo_name;  // which photograph
+    if (pasted >= 0) entry["objects"] = pasted;                 // object pictures pasted in
     images.push_back(entry);
     if (has_spot) {
       const double r = std::max(2.0, 2.5 * sigma);

@@ -184,6 +184,87 @@ TEST(LaserDataset, UsesPhotographsAsBackgroundsAndSkipsUnusableOnes) {
   EXPECT_THROW(GenerateLaserDataset(o), std::invalid_argument);
 }
 
+// Object pictures pasted into the photo images: each label says how many; about 40 % of the spots
+// lie on one (surface "object", the disc's red under them); a picture without transparency is
+// skipped and named; a directory without any usable one is an error naming it.
+TEST(LaserDataset, PastesObjectPicturesAndAimsSomeSpotsAtThem) {
+  const fs::path photos = fs::temp_directory_path() / "marionette_laser_dataset_obj_photos";
+  const fs::path objects = fs::temp_directory_path() / "marionette_laser_dataset_objects";
+  const fs::path dir = fs::temp_directory_path() / "marionette_laser_dataset_obj_test";
+  for (const fs::path& p : {photos, objects, dir}) fs::remove_all(p);
+  fs::create_directories(photos);
+  fs::create_directories(objects);
+  RgbImage photo;
+  photo.width = 400;
+  photo.height = 300;
+  photo.rgb.assign(400 * 300 * 3, 0);
+  for (std::size_t i = 0; i < photo.rgb.size(); i += 3) photo.rgb[i] = 20, photo.rgb[i + 1] = 110, photo.rgb[i + 2] = 140;
+  WriteRgbImage(photos / "room.png", photo);
+  RgbaImage disc;  // a dark red disc, 300 px, on transparency
+  disc.width = disc.height = 300;
+  disc.rgba.assign(300 * 300 * 4, 0);
+  for (int v = 0; v < 300; ++v)
+    for (int u = 0; u < 300; ++u)
+      if (std::hypot(u - 150, v - 150) < 148) {
+        std::uint8_t* p = &disc.rgba[(v * 300 + u) * 4];
+        p[0] = 120, p[1] = 10, p[2] = 10, p[3] = 255;
+      }
+  WriteRgbaImage(objects / "disc.png", disc);
+  WriteRgbImage(objects / "opaque.png", photo);
+  LaserDatasetOptions o;
+  o.out_dir = dir;
+  o.count = 40;
+  o.seed = 9;
+  o.width = 640;
+  o.height = 360;
+  o.backgrounds = photos;
+  o.photo_fraction = 1.0;
+  o.procedural_fraction = 0.0;
+  o.objects = objects;
+  const LaserDatasetSummary s = GenerateLaserDataset(o);
+  EXPECT_EQ(s.objects, 1);
+  ASSERT_EQ(s.skipped_objects.size(), 1u);
+  EXPECT_NE(s.skipped_objects[0].find("opaque.png"), std::string::npos) << s.skipped_objects[0];
+  nlohmann::json coco;
+  std::ifstream(dir / "annotations.json") >> coco;
+  int with_objects = 0;
+  for (const auto& e : coco["images"]) {
+    ASSERT_TRUE(e.contains("objects")) << e.dump();
+    with_objects += e["objects"].get<int>() > 0;
+  }
+  EXPECT_GT(with_objects, 20);
+  int on_object = 0;
+  for (const LaserLabel& l : ReadLaserDataset(dir)) {
+    if (l.surface != "object") continue;
+    ++on_object;
+    // Around the spot (a bright one can wash out a few px), the disc: dark red, little blue,
+    // where the photo has much (light a spot adds cannot take blue away).
+    const RgbImage image = ReadRgbImage(dir / l.file);
+    int disc_beside = 0;
+    for (int r = 3; r <= 40; r += 2)
+      for (int k = 0; k < 8; ++k) {
+        const int u = static_cast<int>(std::lround(l.u + r * std::cos(k * M_PI / 4)));
+        const int v = static_cast<int>(std::lround(l.v + r * std::sin(k * M_PI / 4)));
+        if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
+        const std::uint8_t* p = &image.rgb[(v * image.width + u) * 3];
+        disc_beside += p[2] < 45 && p[0] > 50;
+      }
+    EXPECT_GE(disc_beside, 1) << l.file;
+  }
+  EXPECT_GE(on_object, 3);
+  EXPECT_LT(on_object, s.with_spot);
+  // Without usable pictures: an error naming the directory.
+  fs::remove(objects / "disc.png");
+  try {
+    GenerateLaserDataset(o);
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(objects.string()), std::string::npos) << e.what();
+  }
+  o.objects = objects / "missing";
+  EXPECT_THROW(GenerateLaserDataset(o), std::runtime_error);
+}
+
 TEST(LaserDataset, RejectsBadOptionsAndMissingLabels) {
   LaserDatasetOptions o;
   o.out_dir = fs::temp_directory_path() / "marionette_laser_dataset_bad";

@@ -121,6 +121,21 @@ RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height) {
   return ResizeImage(image.view(), std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f)));
 }
 
+RgbaImage ShrinkToFit(const RgbaImage& image, int max_width, int max_height) {
+  const double f = std::min(static_cast<double>(max_width) / std::max(1, image.width),
+                            static_cast<double>(max_height) / std::max(1, image.height));
+  if (f >= 1.0 || image.rgba.empty()) return image;
+  const cv::Mat in(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
+  cv::Mat out;
+  cv::resize(in, out, cv::Size(std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f))), 0, 0,
+             cv::INTER_AREA);
+  RgbaImage r;
+  r.width = out.cols;
+  r.height = out.rows;
+  r.rgba.assign(out.data, out.data + out.total() * 4);
+  return r;
+}
+
 RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19937_64* rng) {
   auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); };
   if (photo.width < 1 || photo.height < 1 || width < 1 || height < 1) {
@@ -146,6 +161,36 @@ RgbImage PhotoBackground(const RgbImage& photo, int width, int height, std::mt19
   const cv::Scalar balance(gain * U(0.9, 1.1), gain * U(0.9, 1.1), gain * U(0.9, 1.1));
   cv::multiply(img, balance, img);
   return FromMat(img);
+}
+
+bool PasteObject(RgbImage* image, const RgbaImage& object, const ObjectPlacement& p, std::pair<int, int>* opaque_pixel,
+                 std::uint64_t pick_seed) {
+  if (opaque_pixel) *opaque_pixel = {-1, -1};
+  if (!image || image->rgb.empty() || object.width < 1 || object.height < 1 || !(p.size_px >= 1) || !std::isfinite(p.u) ||
+      !std::isfinite(p.v))
+    return false;
+  cv::Mat m = cv::Mat(object.height, object.width, CV_8UC4, const_cast<std::uint8_t*>(object.rgba.data())).clone();
+  if (p.mirror) cv::flip(m, m, 1);
+  for (int t = 0; t < ((p.quarter_turns % 4) + 4) % 4; ++t) cv::rotate(m, m, cv::ROTATE_90_CLOCKWISE);
+  const double f = p.size_px / std::max(m.cols, m.rows);
+  const int w = std::max(1, static_cast<int>(std::lround(m.cols * f))), h = std::max(1, static_cast<int>(std::lround(m.rows * f)));
+  cv::resize(m, m, cv::Size(w, h), 0, 0, f < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  const int x0 = static_cast<int>(std::lround(p.u - 0.5 * w)), y0 = static_cast<int>(std::lround(p.v - 0.5 * h));
+  const cv::Rect inside = cv::Rect(x0, y0, w, h) & cv::Rect(0, 0, image->width, image->height);
+  if (inside.empty()) return false;
+  std::mt19937_64 pick(pick_seed);
+  long opaque = 0;
+  for (int y = inside.y; y < inside.y + inside.height; ++y)
+    for (int x = inside.x; x < inside.x + inside.width; ++x) {
+      const std::uint8_t* o = m.ptr<std::uint8_t>(y - y0) + 4 * (x - x0);
+      const double a = o[3] / 255.0;
+      if (a <= 0) continue;
+      std::uint8_t* px = image->rgb.data() + (static_cast<long>(y) * image->width + x) * 3;
+      for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(std::lround((1 - a) * px[c] + a * p.gain * o[c]), 0L, 255L));
+      // Reservoir sampling: each fully covered pixel is kept with equal chance.
+      if (opaque_pixel && o[3] >= 230 && pick() % static_cast<std::uint64_t>(++opaque) == 0) *opaque_pixel = {x, y};
+    }
+  return true;
 }
 
 }  // namespace marionette

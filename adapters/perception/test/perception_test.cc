@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "marionette/perception/hsv_spot_detector.h"
+#include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
 
 namespace marionette {
@@ -84,6 +85,99 @@ TEST(ImageIo, RoundTripsAndExplainsBadFiles) {
   ASSERT_EQ(listed.size(), 3u);  // a.png, corrupt.jpg, grey.png (sorted); not notes.txt
   EXPECT_EQ(listed[0].filename(), "a.png");
   EXPECT_THROW(ListImages(dir / "missing"), std::runtime_error);
+}
+
+// A red disc on a transparent square: the object picture `laser dataset --objects` pastes.
+RgbaImage RedDiscObject(int side) {
+  RgbaImage o;
+  o.width = o.height = side;
+  o.rgba.assign(static_cast<std::size_t>(side) * side * 4, 0);
+  for (int v = 0; v < side; ++v)
+    for (int u = 0; u < side; ++u)
+      if (std::hypot(u + 0.5 - side / 2.0, v + 0.5 - side / 2.0) < side / 2.0 - 1) {
+        std::uint8_t* p = &o.rgba[(static_cast<std::size_t>(v) * side + u) * 4];
+        p[0] = 220, p[1] = 20, p[2] = 10, p[3] = 255;
+      }
+  return o;
+}
+
+TEST(ImageIo, ReadsObjectPicturesWithTransparencyAndRejectsOthers) {
+  const auto dir = std::filesystem::temp_directory_path() / "marionette_image_io_rgba_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const RgbaImage disc = RedDiscObject(20);
+  WriteRgbaImage(dir / "disc.png", disc);
+  const RgbaImage back = ReadRgbaImage(dir / "disc.png");
+  EXPECT_EQ(back.width, 20);
+  EXPECT_EQ(back.rgba, disc.rgba);  // RGBA order kept
+  EXPECT_THROW(WriteRgbaImage(dir / "disc.jpg", disc), std::runtime_error);
+  auto expect_error = [&](const std::filesystem::path& file, const std::string& what) {
+    try {
+      ReadRgbaImage(file);
+      ADD_FAILURE() << "no error for " << file;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  WriteRgbImage(dir / "opaque.png", Grey(8, 8, 50));
+  expect_error(dir / "opaque.png", "no alpha channel");
+  cv::imwrite((dir / "grey.png").string(), cv::Mat(10, 10, CV_8UC1, cv::Scalar(100)));
+  expect_error(dir / "grey.png", "grey-scale");
+  WriteRgbaImage(dir / "empty.png", RgbaImage{4, 4, std::vector<std::uint8_t>(64, 0)});
+  expect_error(dir / "empty.png", "fully transparent");
+}
+
+// Pasted objects cover what is under their opaque pixels, leave the rest, and name a pixel they
+// cover; scaled, turned and outside the image as asked.
+TEST(ImageAugment, PastesObjectsWithTheirTransparency) {
+  RgbImage img = Grey(100, 80, 100);
+  const RgbaImage disc = RedDiscObject(20);
+  ObjectPlacement at;
+  at.u = 30, at.v = 40, at.size_px = 40;  // scaled 2x: radius ~18 px
+  std::pair<int, int> covered;
+  ASSERT_TRUE(PasteObject(&img, disc, at, &covered, 7));
+  auto px = [&](int u, int v) { return &img.rgb[(static_cast<std::size_t>(v) * img.width + u) * 3]; };
+  EXPECT_GT(px(30, 40)[0], 200);
+  EXPECT_LT(px(30, 40)[1], 40);
+  EXPECT_EQ(px(30, 40 + 19)[0], 100);  // just outside the scaled disc: transparent there
+  EXPECT_EQ(px(1, 1)[0], 100);         // corner of the square: transparent
+  EXPECT_EQ(px(80, 40)[0], 100);       // far away: untouched
+  ASSERT_GE(covered.first, 0);
+  EXPECT_LT(std::hypot(covered.first - 30, covered.second - 40), 19.0);
+  EXPECT_GT(px(covered.first, covered.second)[0], 200);
+  // The same seed picks the same pixel.
+  RgbImage again = Grey(100, 80, 100);
+  std::pair<int, int> covered_again;
+  PasteObject(&again, disc, at, &covered_again, 7);
+  EXPECT_EQ(covered, covered_again);
+  // Exposure: gain 0.5 halves its colour.
+  RgbImage dim = Grey(100, 80, 100);
+  at.gain = 0.5;
+  PasteObject(&dim, disc, at);
+  EXPECT_NEAR(dim.rgb[(40 * 100 + 30) * 3], 110, 2);
+  // A half-disc object (left half opaque) mirrored covers the right half instead.
+  RgbaImage half = disc;
+  for (int v = 0; v < 20; ++v)
+    for (int u = 10; u < 20; ++u) half.rgba[(v * 20 + u) * 4 + 3] = 0;
+  RgbImage mirrored = Grey(100, 80, 100);
+  ObjectPlacement m;
+  m.u = 50, m.v = 40, m.size_px = 20, m.mirror = true;
+  PasteObject(&mirrored, half, m);
+  EXPECT_EQ(mirrored.rgb[(40 * 100 + 45) * 3], 100);
+  EXPECT_GT(mirrored.rgb[(40 * 100 + 55) * 3], 200);
+  RgbImage turned = Grey(100, 80, 100);  // a quarter turn clockwise: the left half goes to the top
+  m.mirror = false, m.quarter_turns = 1;
+  PasteObject(&turned, half, m);
+  EXPECT_GT(turned.rgb[(35 * 100 + 50) * 3], 200);
+  EXPECT_EQ(turned.rgb[(45 * 100 + 50) * 3], 100);
+  // Entirely outside: nothing pasted, nothing covered.
+  RgbImage untouched = Grey(100, 80, 100);
+  ObjectPlacement away;
+  away.u = -200, away.v = 40, away.size_px = 30;
+  EXPECT_FALSE(PasteObject(&untouched, disc, away, &covered));
+  EXPECT_EQ(covered.first, -1);
+  EXPECT_EQ(untouched.rgb, Grey(100, 80, 100).rgb);
 }
 
 }  // namespace

@@ -194,6 +194,13 @@ TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
   const Output bad = RunCli("laser detect --images " + images.string() + " --out " + out.string() + " --detector yolo");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("--detector yolo"), std::string::npos) << bad.err;
+  // --objects: a directory of pictures without transparency is an error naming it; the pictures
+  // skipped are named (the dataset's own images are opaque).
+  const Output opaque = RunCli("laser dataset --out " + (dir / "with_objects").string() + " --count 2 --width 320 --height 180 --objects " +
+                               images.string());
+  EXPECT_EQ(opaque.status, 1);
+  EXPECT_NE(opaque.err.find("--objects " + images.string()), std::string::npos) << opaque.err;
+  EXPECT_NE(opaque.err.find("no alpha channel"), std::string::npos) << opaque.err;
 }
 
 }  // namespace

@@ -15,6 +15,12 @@
 // Photographs (`backgrounds`: a directory of .png/.jpg colour photos, e.g. of the room the robot
 // works in) serve as 2D backgrounds for a `photo_fraction` of the images: random crops, scales,
 // mirroring, exposure (image_augment.h), a spot drawn with the same model.
+// Object pictures (`objects`: a directory of PNGs with transparency, each a photographed thing cut
+// out: fruit, tools, toys, animals) are pasted into the photo and procedural images, 0-4 each, at
+// random places, sizes (24-480 px at 1280 px width, at most 1.5x the picture's own), turns,
+// mirroring and exposure: real clutter with real glints on shiny red things; in about 40 % of
+// those with a spot it is drawn onto one of them (surface "object"). Rendered scenes are left
+// as they are (their spot is part of the render).
 
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +41,7 @@ struct LaserDatasetOptions {
   double procedural_fraction = 0.3;  // images on 2D procedural backgrounds
   std::filesystem::path backgrounds;  // directory of photographs; empty: none
   double photo_fraction = 0.3;        // images on those photographs (when given)
+  std::filesystem::path objects;      // directory of cut-out object pictures (RGBA PNG); empty: none
   double no_spot_fraction = 0.3;     // images without a spot (>= 0.25 by the dataset's contract)
 };
 
@@ -43,6 +50,8 @@ struct LaserDatasetSummary {
   std::map<std::string, int> per_surface;
   int photos = 0;                     // photographs used as backgrounds
   std::vector<std::string> skipped;   // "FILE: reason" for each photograph that could not be used
+  int objects = 0;                     // object pictures used
+  std::vector<std::string> skipped_objects;  // "FILE: reason" for each that could not be used
   double seconds = 0.0;
 };
 
