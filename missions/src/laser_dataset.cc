@@ -67,8 +67,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   if (!o.objects.empty()) {
     for (const auto& file : ListImages(o.objects)) {
       try {
-        RgbaImage object = ShrinkToFit(ReadRgbaImage(file), 600, 600);
-        objects.push_back(std::move(object));
+        objects.push_back(ShrinkToFit(ReadRgbaImage(file), 600, 600));
       } catch (const std::exception& e) {
         summary.skipped_objects.push_back(e.what());
       }

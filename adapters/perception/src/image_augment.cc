@@ -24,6 +24,11 @@ RgbImage FromMat(const cv::Mat& m) {
   return out;
 }
 
+// The scale at which a width x height image just fits within max_width x max_height.
+double FitFactor(int width, int height, int max_width, int max_height) {
+  return std::min(static_cast<double>(max_width) / std::max(1, width), static_cast<double>(max_height) / std::max(1, height));
+}
+
 }  // namespace
 
 void MotionBlur(RgbImage* image, double length, double angle) {
@@ -115,15 +120,13 @@ RgbImage ResizeImage(const RgbImageView& image, int width, int height) {
 }
 
 RgbImage ShrinkToFit(const RgbImage& image, int max_width, int max_height) {
-  const double f = std::min(static_cast<double>(max_width) / std::max(1, image.width),
-                            static_cast<double>(max_height) / std::max(1, image.height));
+  const double f = FitFactor(image.width, image.height, max_width, max_height);
   if (f >= 1.0 || image.rgb.empty()) return image;
   return ResizeImage(image.view(), std::max(1, static_cast<int>(image.width * f)), std::max(1, static_cast<int>(image.height * f)));
 }
 
 RgbaImage ShrinkToFit(const RgbaImage& image, int max_width, int max_height) {
-  const double f = std::min(static_cast<double>(max_width) / std::max(1, image.width),
-                            static_cast<double>(max_height) / std::max(1, image.height));
+  const double f = FitFactor(image.width, image.height, max_width, max_height);
   if (f >= 1.0 || image.rgba.empty()) return image;
   const cv::Mat in(image.height, image.width, CV_8UC4, const_cast<std::uint8_t*>(image.rgba.data()));
   cv::Mat out;
