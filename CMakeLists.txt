@@ -33,4 +33,7 @@ if(MARIONETTE_BUILD_TESTS)
   # The training-photo collector (scripts/collect_backgrounds.sh) on a made-up package tree.
   add_test(NAME collect_backgrounds_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test/collect_backgrounds_test.sh)
   set_tests_properties(collect_backgrounds_test PROPERTIES LABELS "unit")
+  # The object-picture collector (scripts/collect_objects.sh), likewise.
+  add_test(NAME collect_objects_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test/collect_objects_test.sh)
+  set_tests_properties(collect_objects_test PROPERTIES LABELS "unit")
 endif()

@@ -10,21 +10,8 @@
 # Then: marionette laser dataset --out D --count N --backgrounds OUT_DIR --photos 0.5 --procedural 0.2
 set -euo pipefail
 PACKAGES=(opencv-doc plasma-workspace-wallpapers mate-backgrounds ukui-wallpapers lomiri-wallpapers)
-out="" root="" install=0
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --install) install=1 ;;
-    --root) root="${2:?--root needs a directory}"; shift ;;
-    -*) echo "collect_backgrounds.sh: unknown option $1" >&2; exit 2 ;;
-    *) out="$1" ;;
-  esac
-  shift
-done
-[ -n "$out" ] || { echo "usage: scripts/collect_backgrounds.sh OUT_DIR [--install] [--root DIR]" >&2; exit 2; }
-if [ "$install" = 1 ]; then
-  sudo_cmd=""; [ "$(id -u)" = 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get install -y --no-install-recommends "${PACKAGES[@]}"
-fi
+. "$(dirname "$0")/collect_common.sh"
+collect_parse collect_backgrounds.sh "${PACKAGES[@]}" -- "$@"
 mkdir -p "$out"
 count=0
 link() {  # link FILE NAME: only real photos of some size (not the 13-byte links of wallpaper sizes)

@@ -8,21 +8,8 @@
 #   --root DIR  look under DIR instead of / (the package unpacked with `dpkg -x`)
 # Then: marionette laser dataset --out D --count N --backgrounds PHOTOS --photos 0.5 --objects OUT_DIR
 set -euo pipefail
-out="" root="" install=0
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --install) install=1 ;;
-    --root) root="${2:?--root needs a directory}"; shift ;;
-    -*) echo "collect_objects.sh: unknown option $1" >&2; exit 2 ;;
-    *) out="$1" ;;
-  esac
-  shift
-done
-[ -n "$out" ] || { echo "usage: scripts/collect_objects.sh OUT_DIR [--install] [--root DIR]" >&2; exit 2; }
-if [ "$install" = 1 ]; then
-  sudo_cmd=""; [ "$(id -u)" = 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get install -y --no-install-recommends tuxpaint-stamps-default
-fi
+. "$(dirname "$0")/collect_common.sh"
+collect_parse collect_objects.sh tuxpaint-stamps-default -- "$@"
 stamps="$root/usr/share/tuxpaint/stamps"
 [ -d "$stamps" ] || { echo "collect_objects.sh: $stamps not found (install tuxpaint-stamps-default, or --install)" >&2; exit 1; }
 mkdir -p "$out"

@@ -112,6 +112,20 @@ TEST(LaserDataset, WritesCocoLabelsAndReadsThemBack) {
   EXPECT_TRUE(r["by_surface"].contains("no_spot"));
 }
 
+// A dataset of `count` width x height images, all on crops of the photographs in `photos`.
+LaserDatasetOptions PhotosOnly(const fs::path& out, const fs::path& photos, int count, std::uint64_t seed, int width, int height) {
+  LaserDatasetOptions o;
+  o.out_dir = out;
+  o.count = count;
+  o.seed = seed;
+  o.width = width;
+  o.height = height;
+  o.backgrounds = photos;
+  o.photo_fraction = 1.0;
+  o.procedural_fraction = 0.0;
+  return o;
+}
+
 // Photographs as backgrounds: every image from them is a crop of one of them, named in its label
 // (its pixels are the photo's colours, here a blue-green texture), unusable files are skipped
 // and named.
@@ -134,15 +148,7 @@ TEST(LaserDataset, UsesPhotographsAsBackgroundsAndSkipsUnusableOnes) {
     }
   WriteRgbImage(photos / "room.png", photo);
   std::ofstream(photos / "broken.jpg") << "not a jpeg";
-  LaserDatasetOptions o;
-  o.out_dir = dir;
-  o.count = 12;
-  o.seed = 5;
-  o.width = 320;
-  o.height = 180;
-  o.backgrounds = photos;
-  o.photo_fraction = 1.0;
-  o.procedural_fraction = 0.0;
+  LaserDatasetOptions o = PhotosOnly(dir, photos, 12, 5, 320, 180);
   const LaserDatasetSummary s = GenerateLaserDataset(o);
   EXPECT_EQ(s.photos, 1);
   ASSERT_EQ(s.skipped.size(), 1u);
@@ -211,15 +217,7 @@ TEST(LaserDataset, PastesObjectPicturesAndAimsSomeSpotsAtThem) {
       }
   WriteRgbaImage(objects / "disc.png", disc);
   WriteRgbImage(objects / "opaque.png", photo);
-  LaserDatasetOptions o;
-  o.out_dir = dir;
-  o.count = 40;
-  o.seed = 9;
-  o.width = 640;
-  o.height = 360;
-  o.backgrounds = photos;
-  o.photo_fraction = 1.0;
-  o.procedural_fraction = 0.0;
+  LaserDatasetOptions o = PhotosOnly(dir, photos, 40, 9, 640, 360);
   o.objects = objects;
   const LaserDatasetSummary s = GenerateLaserDataset(o);
   EXPECT_EQ(s.objects, 1);
