@@ -23,6 +23,7 @@ namespace {
 constexpr const char* kUsage = R"(usage:
   marionette laser dataset --out DIR --count N [--seed S] [--width W --height H]
                            [--procedural F] [--no-spot F] [--backgrounds DIR [--photos F]] [--objects DIR]
+                           [--spot-brightness B]
       rendered laser scenes (whiteboard, wood, fabric, dark, glossy, painted, walls, floor; table
       tops seen at grazing angles with small objects pointed at; lighting, exposure, distances
       0.3-3 m, red objects, LEDs, glints) and procedural 2D backgrounds; with --backgrounds,
@@ -30,7 +31,8 @@ constexpr const char* kUsage = R"(usage:
       --objects, cut-out object pictures (PNGs with transparency) pasted into the photo and
       procedural images as clutter, the spot on one of them in ~40 % of those with a spot;
       with motion blur, sensor noise and JPEG artefacts; >= 25 % without a spot; labels in
-      DIR/annotations.json (COCO).
+      DIR/annotations.json (COCO). --spot-brightness B (0.1-100, default 1): every spot's light
+      times B (a stronger pointer, a dimmer room: far spots become clipped white dots).
   marionette laser train --dataset DIR[,DIR...] [--out FILE] [--epochs N | --epochs-a A --epochs-b B]
                          [--seed S] [--threads T] [--init WEIGHTS]
       trains SpotNet (the NN detector) on CPU (defaults: 12 proposal and 12 verifier epochs, 2
@@ -102,6 +104,7 @@ int Dataset(const Args& args) {
   o.height = static_cast<int>(args.GetInt("--height", 720));
   o.procedural_fraction = args.GetDouble("--procedural", 0.3);
   o.no_spot_fraction = args.GetDouble("--no-spot", 0.3);
+  o.spot_brightness = args.GetDouble("--spot-brightness", 1.0);
   if (args.Has("--backgrounds")) o.backgrounds = args.Get("--backgrounds");
   o.photo_fraction = args.GetDouble("--photos", 0.3);
   if (args.Has("--objects")) o.objects = args.Get("--objects");
@@ -176,7 +179,7 @@ int Detect(const Args& args) {
 }  // namespace
 
 int RunLaserCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos", "--objects",
+  const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos", "--objects", "--spot-brightness",
                                  "--dataset", "--detector", "--max-images", "--images", "--weights", "--data", "--threshold",
                                  "--epochs", "--epochs-a", "--epochs-b", "--threads", "--init"},
                           {});

@@ -32,6 +32,8 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
     throw std::invalid_argument("laser dataset: the fraction of photo images must be in [0, 1], and with the procedural ones at most 1");
   if (o.no_spot_fraction < 0.25 || o.no_spot_fraction > 0.9)
     throw std::invalid_argument("laser dataset: the fraction of images without a spot must be in [0.25, 0.9]");
+  if (!(o.spot_brightness >= 0.1 && o.spot_brightness <= 100))
+    throw std::invalid_argument("laser dataset: the spot brightness must be in [0.1, 100] (1: the default pointer and room)");
   const auto start = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.out_dir / "images");
   std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 1);
@@ -41,6 +43,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
   scene.height = o.height;
   // The generator's own no-spot images plus the few where no visible spot could be placed.
   scene.no_spot_fraction = o.no_spot_fraction;
+  scene.spot_brightness = o.spot_brightness;
   LaserSceneGenerator generator(scene, o.seed);
   LaserDatasetSummary summary;
   // Photographs: read once; those that cannot be used (not colour, corrupt) are skipped and
@@ -135,7 +138,7 @@ LaserDatasetSummary GenerateLaserDataset(const LaserDatasetOptions& o, const std
           const double ssigma = std::max(0.6, std::exp(U(std::log(0.6), std::log(7.0))) * scale);
           const SpotAppearance appearance = RandomSpotAppearance(rng);
           const int contrast = CompositeSpot(drawn.rgb.data(), drawn.width, drawn.height, Eigen::Vector2d(su, sv), ssigma,
-                                             std::exp(U(std::log(0.4), std::log(6.0))), appearance);
+                                             o.spot_brightness * std::exp(U(std::log(0.4), std::log(6.0))), appearance);
           if (contrast < kMinVisibleSpotContrast) continue;
           image = std::move(drawn);
           has_spot = true;

@@ -2,6 +2,7 @@
 // arithmetic, checked with a detector that answers from a script.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -261,6 +262,52 @@ TEST(LaserDataset, PastesObjectPicturesAndAimsSomeSpotsAtThem) {
   }
   o.objects = objects / "missing";
   EXPECT_THROW(GenerateLaserDataset(o), std::runtime_error);
+}
+
+// The share of a dataset's spots whose centre is clipped in red (the brightest channel of its
+// 3x3 pixels at full scale), read from the written images.
+double ClippedSpotShare(const fs::path& dir) {
+  int spots = 0, clipped = 0;
+  for (const LaserLabel& l : ReadLaserDataset(dir)) {
+    if (!l.has_spot) continue;
+    ++spots;
+    const RgbImage image = ReadRgbImage(dir / l.file);
+    int red = 0;
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du) {
+        const int u = std::clamp(static_cast<int>(std::lround(l.u)) + du, 0, image.width - 1);
+        const int v = std::clamp(static_cast<int>(std::lround(l.v)) + dv, 0, image.height - 1);
+        red = std::max(red, static_cast<int>(image.rgb[(static_cast<std::size_t>(v) * image.width + u) * 3]));
+      }
+    clipped += red >= 250;
+  }
+  return spots ? static_cast<double>(clipped) / spots : 0.0;
+}
+
+TEST(LaserDataset, SpotBrightnessScalesEverySpotsLight) {
+  const fs::path root = fs::temp_directory_path() / "marionette_laser_dataset_brightness";
+  fs::remove_all(root);
+  LaserDatasetOptions o;
+  o.count = 24;
+  o.seed = 12;
+  o.width = 320;
+  o.height = 180;
+  o.procedural_fraction = 0.5;  // both kinds: rendered scenes and 2D backgrounds
+  o.out_dir = root / "dim";
+  o.spot_brightness = 0.3;
+  GenerateLaserDataset(o);
+  o.out_dir = root / "bright";
+  o.spot_brightness = 20;
+  const LaserDatasetSummary bright = GenerateLaserDataset(o);
+  EXPECT_GT(bright.with_spot, 8);
+  const double dim_share = ClippedSpotShare(root / "dim"), bright_share = ClippedSpotShare(root / "bright");
+  EXPECT_GT(bright_share, 0.8);
+  EXPECT_GT(bright_share, dim_share + 0.3) << "dim " << dim_share << ", bright " << bright_share;
+  for (const double bad : {0.0, 0.05, 101.0, std::nan("")}) {
+    o.spot_brightness = bad;
+    EXPECT_THROW(GenerateLaserDataset(o), std::invalid_argument) << bad;
+  }
+  fs::remove_all(root);
 }
 
 TEST(LaserDataset, RejectsBadOptionsAndMissingLabels) {

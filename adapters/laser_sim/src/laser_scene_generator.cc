@@ -337,7 +337,7 @@ struct LaserSceneGenerator::Impl {
         const auto hit = CastLaser(model, data, X_WE, pointer);
         if (!hit) continue;
         SpotAppearance appearance = RandomSpotAppearance(rng);
-        appearance.exposure = gain;
+        appearance.exposure = gain * params.spot_brightness;
         // Drawn on a copy: a spot too dim to see (a weak pointer on a black surface) is not a
         // labelled spot; the person tries again.
         std::vector<std::uint8_t> before = sample.frame.rgb;

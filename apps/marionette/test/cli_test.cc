@@ -201,6 +201,9 @@ TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
   EXPECT_EQ(opaque.status, 1);
   EXPECT_NE(opaque.err.find("--objects " + images.string()), std::string::npos) << opaque.err;
   EXPECT_NE(opaque.err.find("no alpha channel"), std::string::npos) << opaque.err;
+  const Output glare = RunCli("laser dataset --out " + (dir / "glare").string() + " --count 2 --spot-brightness 500");
+  EXPECT_EQ(glare.status, 1);
+  EXPECT_NE(glare.err.find("spot brightness must be in [0.1, 100]"), std::string::npos) << glare.err;
 }
 
 }  // namespace

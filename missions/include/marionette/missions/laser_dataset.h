@@ -43,6 +43,7 @@ struct LaserDatasetOptions {
   double photo_fraction = 0.3;        // images on those photographs (when given)
   std::filesystem::path objects;      // directory of cut-out object pictures (RGBA PNG); empty: none
   double no_spot_fraction = 0.3;     // images without a spot (>= 0.25 by the dataset's contract)
+  double spot_brightness = 1.0;      // every spot's light times this (LaserSceneParams::spot_brightness)
 };
 
 struct LaserDatasetSummary {

@@ -25,6 +25,11 @@ struct LaserSceneParams {
   double min_distance_m = 0.3, max_distance_m = 3.0;  // camera to target surface
   double no_spot_fraction = 0.3;                      // images without a visible spot
   int images_per_scene = 6;                           // new world after this many images
+  // The pointer's light relative to the room's as the camera sees it (1: a 1 mW spot at 1 m on
+  // white paper clips the core about three times over). A stronger pointer, a dimmer room or a
+  // camera exposed for the room rather than the spot raise it: far spots are then bright,
+  // clipped dots rather than faint red ones.
+  double spot_brightness = 1.0;
   bool with_depth = false;
 };
 
