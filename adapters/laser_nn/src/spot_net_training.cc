@@ -45,6 +45,10 @@ struct CellExample {
 constexpr int kMineProposals = 16;  // stage-A proposals per training image mined for stage B
 constexpr int kHardNegatives = 10;  // of them, at most this many negatives per image
 constexpr double kPositiveRadiusPx = 4.0;
+// Each spot of a training image is cut this many times more, a pixel or two off centre: the
+// image's own spot (the true look: geometry, surface, camera) is rarer than the hard negatives
+// and the synthetic pairs, and the proposal centre can be off a pixel or two on a large spot.
+constexpr int kPositiveJitterCopies = 2;
 constexpr int kCropCellsX = 40, kCropCellsY = 24;  // stage-A training crops (320x192 px)
 
 // While alive, every libtorch intra-op thread (and the caller, one of them) flushes denormals
@@ -206,10 +210,18 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
   }
   std::vector<RawPatch> negatives;
   bool positive = false;
+  auto add_positive = [&](int u, int v) {
+    out->Add(CutPatch(view, u, v), 1.0f);
+    for (int i = 0; i < kPositiveJitterCopies; ++i) {
+      int du = 0, dv = 0;
+      while (du == 0 && dv == 0) du = static_cast<int>(rng() % 5) - 2, dv = static_cast<int>(rng() % 5) - 2;
+      out->Add(CutPatch(view, u + du, v + dv), 1.0f);
+    }
+  };
   for (const auto& [u, v] : centres) {
     const double d = label.has_spot ? std::hypot(u - label.u, v - label.v) : 1e9;
     if (d <= kPositiveRadiusPx) {
-      out->Add(CutPatch(view, u, v), 1.0f);
+      add_positive(u, v);
       positive = true;
     } else if (d > 3.0 * kPositiveRadiusPx && static_cast<int>(negatives.size()) < kHardNegatives) {
       negatives.push_back(CutPatch(view, u, v));
@@ -221,7 +233,7 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
     int u, v;
     ProposalCentre(view, std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell),
                std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, (view.height - 1) / kCell), &u, &v);
-    if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx) out->Add(CutPatch(view, u, v), 1.0f);
+    if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx) add_positive(u, v);
   }
   // Backgrounds for synthetic patches: random places away from the spot, and hard negatives.
   std::vector<RawPatch> backgrounds;
