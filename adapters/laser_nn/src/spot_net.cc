@@ -192,9 +192,14 @@ namespace {
 
 enum class Region { kSpot, kNone, kLeaks };
 
+// What a centroid weighs a pixel by: its spot-likeness (the larger of SpotLikeness and
+// AddedLikeness over the window's background), or its brightness (R + G + B).
+enum class Weigh { kLikeness, kBrightness };
+
 // One pass of Centroid() with the window centred at (wu, wv), flood-filled from (u0, v0), the
-// pixels above `level` of the way from the background to (u0, v0)'s spot-likeness.
-Region SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, float level, double* cu, double* cv) {
+// pixels above `level` of the way from the background to (u0, v0)'s weight.
+Region SpotCentroid(const RgbImageView& img, Weigh weigh, int u0, int v0, int wu, int wv, float level, double* cu,
+                    double* cv) {
   constexpr int kHalf = 32;
   constexpr int kSide = 2 * kHalf + 1;
   const int ua = std::max(0, wu - kHalf), ub = std::min(img.width - 1, wu + kHalf);
@@ -215,6 +220,7 @@ Region SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, flo
     bg[c] = border_median([&](int u, int v) { return static_cast<float>(img.rgb[(static_cast<long>(v) * img.width + u) * 3 + c]); });
   auto like = [&](int u, int v) {
     const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + u) * 3;
+    if (weigh == Weigh::kBrightness) return static_cast<float>(p[0] + p[1] + p[2]);
     return std::max(SpotLikeness(p), AddedLikeness(p, bg));
   };
   const float background = border_median(like);
@@ -252,6 +258,26 @@ Region SpotCentroid(const RgbImageView& img, int u0, int v0, int wu, int wv, flo
   return Region::kSpot;
 }
 
+// Centroid() weighing pixels by `weigh`; false where no region stood out ((u0, v0) kept).
+bool WeighedCentroid(const RgbImageView& img, Weigh weigh, int u0, int v0, double* cu, double* cv) {
+  *cu = u0;
+  *cv = v0;
+  for (const float level : {0.5f, 0.75f, 0.9f}) {
+    double u1, v1;
+    const Region first = SpotCentroid(img, weigh, u0, v0, u0, v0, level, &u1, &v1);
+    if (first == Region::kLeaks) continue;
+    if (first == Region::kNone) return false;
+    *cu = u1;
+    *cv = v1;
+    double u2, v2;
+    if (SpotCentroid(img, weigh, u0, v0, static_cast<int>(std::lround(u1)), static_cast<int>(std::lround(v1)), level, &u2,
+                     &v2) == Region::kSpot)
+      *cu = u2, *cv = v2;
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void Centroid(const RgbImageView& img, int u0, int v0, double* cu, double* cv) {
@@ -261,21 +287,7 @@ void Centroid(const RgbImageView& img, int u0, int v0, double* cu, double* cv) {
   // centred on the first centroid takes the whole spot. A region that reaches the window's edge
   // is not the spot alone but a structure it lies on or touches (a red bar, a light wall the
   // white core blends into): then the pixels nearer the peak (3/4, 9/10 of the way) are taken.
-  *cu = u0;
-  *cv = v0;
-  for (const float level : {0.5f, 0.75f, 0.9f}) {
-    double u1, v1;
-    const Region first = SpotCentroid(img, u0, v0, u0, v0, level, &u1, &v1);
-    if (first == Region::kLeaks) continue;
-    if (first == Region::kNone) return;
-    *cu = u1;
-    *cv = v1;
-    double u2, v2;
-    if (SpotCentroid(img, u0, v0, static_cast<int>(std::lround(u1)), static_cast<int>(std::lround(v1)), level, &u2, &v2) ==
-        Region::kSpot)
-      *cu = u2, *cv = v2;
-    return;
-  }
+  WeighedCentroid(img, Weigh::kLikeness, u0, v0, cu, cv);
 }
 
 void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v) {
@@ -286,7 +298,22 @@ void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v) {
   *v = std::clamp(static_cast<int>(std::lround(cv)), 0, image.height - 1);
 }
 
-std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k) {
+bool BrightCentre(const RgbImageView& image, int cx, int cy, int* u, int* v) {
+  int bu = std::min(image.width - 1, cx * kCell), bv = std::min(image.height - 1, cy * kCell);
+  int best = -1;
+  for (int y = cy * kCell; y < std::min(image.height, (cy + 1) * kCell); ++y)
+    for (int x = cx * kCell; x < std::min(image.width, (cx + 1) * kCell); ++x) {
+      const std::uint8_t* p = image.rgb + (static_cast<long>(y) * image.width + x) * 3;
+      if (p[0] + p[1] + p[2] > best) best = p[0] + p[1] + p[2], bu = x, bv = y;
+    }
+  double cu, cv;
+  if (!WeighedCentroid(image, Weigh::kBrightness, bu, bv, &cu, &cv)) return false;
+  *u = std::clamp(static_cast<int>(std::lround(cu)), 0, image.width - 1);
+  *v = std::clamp(static_cast<int>(std::lround(cv)), 0, image.height - 1);
+  return true;
+}
+
+std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k) {
   const torch::Tensor heat = proposal->forward(CellFeatures(image).unsqueeze(0)).flatten();
   const int gw = (image.width + kCell - 1) / kCell;
   // The best cells, no two adjacent (a bright object lights several neighbouring cells; one
@@ -300,20 +327,30 @@ std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImage
     for (long p : picked) adjacent |= std::abs(p % gw - cell % gw) <= 1 && std::abs(p / gw - cell / gw) <= 1;
     if (!adjacent) picked.push_back(cell);
   }
-  std::vector<std::pair<int, int>> centres;
+  std::vector<Proposal> centres;
   for (long cell : picked) {
-    int u, v;
-    ProposalCentre(image, static_cast<int>(cell % gw), static_cast<int>(cell / gw), &u, &v);
-    centres.emplace_back(u, v);
+    const int cx = static_cast<int>(cell % gw), cy = static_cast<int>(cell / gw);
+    Proposal p, b;
+    ProposalCentre(image, cx, cy, &p.u, &p.v);
+    centres.push_back(p);
+    b.bright = true;
+    if (BrightCentre(image, cx, cy, &b.u, &b.v) && std::hypot(b.u - p.u, b.v - p.v) > kSecondReadingPx) centres.push_back(b);
   }
   return centres;
 }
 
+void ProposalCentroid(const RgbImageView& image, const Proposal& p, double* cu, double* cv) {
+  if (p.bright)
+    WeighedCentroid(image, Weigh::kBrightness, p.u, p.v, cu, cv);
+  else
+    Centroid(image, p.u, p.v, cu, cv);
+}
+
 SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k) {
-  const std::vector<std::pair<int, int>> centres = Proposals(proposal, image, top_k);
+  const std::vector<Proposal> centres = Proposals(proposal, image, top_k);
   std::vector<RawPatch> patches;
   patches.reserve(centres.size());
-  for (const auto& [u, v] : centres) patches.push_back(CutPatch(image, u, v));
+  for (const Proposal& c : centres) patches.push_back(CutPatch(image, c.u, c.v));
   const torch::Tensor input = PatchInput(patches);
   const torch::Tensor p = torch::sigmoid(verifier->forward(input));
   const int best = static_cast<int>(p.argmax().item<long>());
@@ -327,7 +364,7 @@ SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageVi
     const torch::Tensor views = torch::cat({x, x.flip({3}), x.flip({2}), x.flip({2, 3}), t, t.flip({3}), t.flip({2}), t.flip({2, 3})});
     d.confidence = torch::sigmoid(verifier->forward(views.contiguous()).mean()).item<float>();
   }
-  Centroid(image, centres[best].first, centres[best].second, &d.u, &d.v);
+  ProposalCentroid(image, centres[best], &d.u, &d.v);
   return d;
 }
 

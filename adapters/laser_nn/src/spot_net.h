@@ -117,8 +117,26 @@ void Centroid(const RgbImageView& image, int u, int v, double* cu, double* cv);
 // up to ~10 px from the centre: the patch is centred on the spot itself, in training and use.
 void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 
-// The best `top_k` stage-A cells, each at its ProposalCentre, best first.
-std::vector<std::pair<int, int>> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k);
+// A second reading of cell (cx, cy): the centroid of the brightness (R + G + B) region grown from
+// its brightest pixel, as Centroid grows spot-likeness. Where a surface is red to full scale (a
+// red or orange object, the pink glow of a near spot), spot-likeness is flat over it and its
+// centroid lands beside the spot, up to 15 px; the spot's own light is still the brightest
+// there. False where no region stands out.
+bool BrightCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
+constexpr double kSecondReadingPx = 3.0;  // a cell's BrightCentre is verified too where this far from its ProposalCentre
+
+// Where the verifier looks: a pixel, and which reading of its cell found it.
+struct Proposal {
+  int u = 0, v = 0;
+  bool bright = false;  // BrightCentre's reading (else ProposalCentre's)
+};
+// The best `top_k` stage-A cells (no two adjacent), each at its ProposalCentre and, where it
+// differs (kSecondReadingPx), its BrightCentre after it; best cells first.
+std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k);
+
+// The sub-pixel centre of the spot found at proposal `p`: Centroid, or for a bright reading the
+// same grown by brightness (spot-likeness would drift back onto the glow).
+void ProposalCentroid(const RgbImageView& image, const Proposal& p, double* cu, double* cv);
 
 // The whole detector: proposals, the best `top_k` cells verified (the best one, where not
 // clear-cut, again in its 8 orientations), centroid of the best. Sets u, v, confidence (not

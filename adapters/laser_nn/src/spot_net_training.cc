@@ -1,7 +1,8 @@
 // Training SpotNet from laser datasets (nn_spot_detector.h).
 //   1. stage A (proposal) on the cell features of every training image;
 //   2. stage-B patches, mined with the trained stage A where the detector will look: the best
-//      proposals of every training image (positives at the spot, hard negatives elsewhere),
+//      proposals of every training image, each cell at both of its readings where they differ
+//      (positives at the spot, hard negatives elsewhere),
 //      plus matched spot/no-spot pairs and pasted distractors (spot_net_patches.h);
 //   3. stage B (verifier) on the patches, with the 8 flips/rotations;
 //   4. the threshold, calibrated on the held-out seventh of the images.
@@ -43,12 +44,12 @@ struct CellExample {
 };
 
 constexpr int kMineProposals = 16;  // stage-A proposals per training image mined for stage B
-constexpr int kHardNegatives = 10;  // of them, at most this many negatives per image
+constexpr int kHardNegatives = 14;  // of them, at most this many negatives per image
 constexpr double kPositiveRadiusPx = 4.0;
 // Each spot of a training image is cut this many times more, a pixel or two off centre: the
 // image's own spot (the true look: geometry, surface, camera) is rarer than the hard negatives
 // and the synthetic pairs, and the proposal centre can be off a pixel or two on a large spot.
-constexpr int kPositiveJitterCopies = 2;
+constexpr int kPositiveJitterCopies = 5;
 constexpr int kCropCellsX = 40, kCropCellsY = 24;  // stage-A training crops (320x192 px)
 
 // While alive, every libtorch intra-op thread (and the caller, one of them) flushes denormals
@@ -203,7 +204,7 @@ double TrainProposal(ProposalNet& proposal, const std::vector<CellExample>& exam
 // its backgrounds.
 void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLabel& label, std::mt19937_64& rng,
                  PatchSet* out) {
-  std::vector<std::pair<int, int>> centres;
+  std::vector<Proposal> centres;
   {
     torch::NoGradGuard no_grad;
     centres = Proposals(proposal, view, kMineProposals);
@@ -218,22 +219,26 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
       out->Add(CutPatch(view, u + du, v + dv), 1.0f);
     }
   };
-  for (const auto& [u, v] : centres) {
-    const double d = label.has_spot ? std::hypot(u - label.u, v - label.v) : 1e9;
+  for (const Proposal& c : centres) {
+    const double d = label.has_spot ? std::hypot(c.u - label.u, c.v - label.v) : 1e9;
     if (d <= kPositiveRadiusPx) {
-      add_positive(u, v);
+      add_positive(c.u, c.v);
       positive = true;
     } else if (d > 3.0 * kPositiveRadiusPx && static_cast<int>(negatives.size()) < kHardNegatives) {
-      negatives.push_back(CutPatch(view, u, v));
+      negatives.push_back(CutPatch(view, c.u, c.v));
       out->Add(negatives.back(), 0.0f);
     }
   }
   // The spot itself, even where stage A did not rank it (so stage B learns it anyway).
   if (label.has_spot && !positive) {
+    const int cx = std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell);
+    const int cy = std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, (view.height - 1) / kCell);
     int u, v;
-    ProposalCentre(view, std::clamp(static_cast<int>(std::lround(label.u)) / kCell, 0, (view.width - 1) / kCell),
-               std::clamp(static_cast<int>(std::lround(label.v)) / kCell, 0, (view.height - 1) / kCell), &u, &v);
-    if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx) add_positive(u, v);
+    ProposalCentre(view, cx, cy, &u, &v);
+    if (std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx)
+      add_positive(u, v);
+    else if (BrightCentre(view, cx, cy, &u, &v) && std::hypot(u - label.u, v - label.v) <= kPositiveRadiusPx)
+      add_positive(u, v);
   }
   // Backgrounds for synthetic patches: random places away from the spot, and hard negatives.
   std::vector<RawPatch> backgrounds;
@@ -365,8 +370,8 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
       const SpotDetection d = Run(proposal, verifier, image.view(), defaults.top_k);
       if (item.label.has_spot) {
         spot_conf.emplace_back(d.confidence, std::hypot(d.u - item.label.u, d.v - item.label.v) <= radius);
-        for (const auto& [u, v] : Proposals(proposal, image.view(), defaults.top_k))
-          if (std::hypot(u - item.label.u, v - item.label.v) <= radius) {
+        for (const Proposal& c : Proposals(proposal, image.view(), defaults.top_k))
+          if (std::hypot(c.u - item.label.u, c.v - item.label.v) <= radius) {
             ++proposed;
             break;
           }

@@ -156,6 +156,41 @@ TEST(SpotNet, ProposalsAreCentredOnTheSpotNotOnTheRingOfALargeClippedOne) {
   EXPECT_GE(cells, 4);
 }
 
+TEST(SpotNet, ASecondReadingFindsANearSpotInItsOwnRedGlow) {
+  // A near pointer: the clipped core sits in a wide halo that is itself red to full scale, so
+  // spot-likeness is flat over the glow and its centroid may land beside the core; brightness
+  // still peaks on the core.
+  const int w = 200, h = 120;
+  RgbImage image;
+  image.width = w;
+  image.height = h;
+  for (int i = 0; i < w * h; ++i) image.rgb.insert(image.rgb.end(), {185, 190, 205});
+  const Eigen::Vector2d centre(97.6, 58.3);
+  SpotAppearance look;
+  look.halo_scale = 5.0;
+  look.halo_fraction = 0.8;
+  CompositeSpot(image.rgb.data(), w, h, centre, 3.0, 8.0, look);
+  int cells = 0, beside = 0;
+  for (int cy = 0; cy < h / spotnet::kCell; ++cy)
+    for (int cx = 0; cx < w / spotnet::kCell; ++cx) {
+      const Eigen::Vector2d cell((cx + 0.5) * spotnet::kCell, (cy + 0.5) * spotnet::kCell);
+      if ((cell - centre).norm() > 12.0) continue;
+      int u, v;
+      spotnet::ProposalCentre(image.view(), cx, cy, &u, &v);
+      beside += (Eigen::Vector2d(u, v) - centre).norm() > 4.0;
+      ASSERT_TRUE(spotnet::BrightCentre(image.view(), cx, cy, &u, &v)) << "cell " << cx << "," << cy;
+      EXPECT_LE((Eigen::Vector2d(u, v) - centre).norm(), 1.5) << "cell " << cx << "," << cy;
+      ++cells;
+    }
+  EXPECT_GE(cells, 4);
+  EXPECT_GE(beside, 1);  // the case this test is about: the first reading lands beside the spot
+  // On a plain surface nothing stands out: no second reading.
+  RgbImage plain = image;
+  std::fill(plain.rgb.begin(), plain.rgb.end(), 120);
+  int u, v;
+  EXPECT_FALSE(spotnet::BrightCentre(plain.view(), 3, 3, &u, &v));
+}
+
 TEST(SpotNet, SeesAWhitishSpotOnAGreenSurfaceByTheLightItAdds) {
   // A small spot on a green surface, whitish but not clipped (as seen in the datasets): neither
   // red-dominant nor white, so SpotLikeness is zero on every pixel of it.

@@ -8,10 +8,12 @@
 //      a bright 2-pixel spot survives max pooling. A 4-layer fully convolutional net (16
 //      channels, one dilated layer for context) scores every cell; the best `top_k` cells, no
 //      two adjacent, are proposed.
-//   B. verification: around each proposal's most spot-like pixel, a small CNN (3 conv layers,
-//      24-64 channels) looks at the 32x32 centre at full resolution and the 64x64 surroundings
-//      at half resolution (each as RGB + spot-likeness) and says whether it is a laser spot or a
-//      distractor (LED, red object, glint).
+//   B. verification: around each proposal's most spot-like pixel — and, where it differs, its
+//      brightest region's centroid (on a surface red to full scale, or in a near spot's own
+//      pink glow, spot-likeness is flat and its centroid can land beside the spot) — a small
+//      CNN (3 conv layers, 24-64 channels) looks at the 32x32 centre at full resolution and the
+//      64x64 surroundings at half resolution (each as RGB + spot-likeness) and says whether it
+//      is a laser spot or a distractor (LED, red object, glint).
 // The location is the centroid of the spot's pixels around the best verified one (sub-pixel;
 // a clipped white core in its red ring is taken whole). Confidence = stage B's probability;
 // where that is not clear-cut (0.02-0.995), the mean logit of the best patch in all 8
@@ -36,7 +38,7 @@ struct NnSpotDetectorParams {
   // < 0: the threshold calibrated at training time and stored with the weights (the confidence
   // that 98.5 % of the held-out spot-free images stay below).
   double threshold = -1.0;
-  int top_k = 8;          // stage-B candidates per image
+  int top_k = 8;          // stage-A cells verified per image (one or two patches each)
   int num_threads = 1;    // libtorch intra-op threads
   // Images of more pixels than `multiscale_above_pixels` are also searched scaled down (area
   // averaging) to about `reference_pixels` (the 1280x720 it was trained at), and halfway there
