@@ -313,7 +313,7 @@ bool BrightCentre(const RgbImageView& image, int cx, int cy, int* u, int* v) {
   return true;
 }
 
-std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k) {
+std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k, int second_readings) {
   const torch::Tensor heat = proposal->forward(CellFeatures(image).unsqueeze(0)).flatten();
   const int gw = (image.width + kCell - 1) / kCell;
   // The best cells, no two adjacent (a bright object lights several neighbouring cells; one
@@ -328,13 +328,15 @@ std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image
     if (!adjacent) picked.push_back(cell);
   }
   std::vector<Proposal> centres;
-  for (long cell : picked) {
-    const int cx = static_cast<int>(cell % gw), cy = static_cast<int>(cell / gw);
+  for (std::size_t i = 0; i < picked.size(); ++i) {
+    const int cx = static_cast<int>(picked[i] % gw), cy = static_cast<int>(picked[i] / gw);
     Proposal p, b;
     ProposalCentre(image, cx, cy, &p.u, &p.v);
     centres.push_back(p);
     b.bright = true;
-    if (BrightCentre(image, cx, cy, &b.u, &b.v) && std::hypot(b.u - p.u, b.v - p.v) > kSecondReadingPx) centres.push_back(b);
+    if (static_cast<int>(i) < second_readings && BrightCentre(image, cx, cy, &b.u, &b.v) &&
+        std::hypot(b.u - p.u, b.v - p.v) > kSecondReadingPx)
+      centres.push_back(b);
   }
   return centres;
 }
@@ -347,7 +349,7 @@ void ProposalCentroid(const RgbImageView& image, const Proposal& p, double* cu, 
 }
 
 SpotDetection Run(ProposalNet& proposal, VerifierNet& verifier, const RgbImageView& image, int top_k) {
-  const std::vector<Proposal> centres = Proposals(proposal, image, top_k);
+  const std::vector<Proposal> centres = Proposals(proposal, image, top_k, kSecondReadings);
   std::vector<RawPatch> patches;
   patches.reserve(centres.size());
   for (const Proposal& c : centres) patches.push_back(CutPatch(image, c.u, c.v));

@@ -124,15 +124,20 @@ void ProposalCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 // there. False where no region stands out.
 bool BrightCentre(const RgbImageView& image, int cx, int cy, int* u, int* v);
 constexpr double kSecondReadingPx = 3.0;  // a cell's BrightCentre is verified too where this far from its ProposalCentre
+// How many of the best cells the detector reads twice. The spots the second reading finds are in
+// stage A's best two cells 33 times in 40 (default mixes); further down it mostly found
+// highlights on glossy red paint in photographs, and each patch costs ~0.6 ms.
+constexpr int kSecondReadings = 2;
 
 // Where the verifier looks: a pixel, and which reading of its cell found it.
 struct Proposal {
   int u = 0, v = 0;
   bool bright = false;  // BrightCentre's reading (else ProposalCentre's)
 };
-// The best `top_k` stage-A cells (no two adjacent), each at its ProposalCentre and, where it
-// differs (kSecondReadingPx), its BrightCentre after it; best cells first.
-std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k);
+// The best `top_k` stage-A cells (no two adjacent), each at its ProposalCentre and, for the best
+// `second_readings` of them where it differs (kSecondReadingPx), its BrightCentre after it; best
+// cells first.
+std::vector<Proposal> Proposals(ProposalNet& proposal, const RgbImageView& image, int top_k, int second_readings);
 
 // The sub-pixel centre of the spot found at proposal `p`: Centroid, or for a bright reading the
 // same grown by brightness (spot-likeness would drift back onto the glow).

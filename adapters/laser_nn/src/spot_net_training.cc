@@ -207,7 +207,7 @@ void MinePatches(ProposalNet& proposal, const RgbImageView& view, const LaserLab
   std::vector<Proposal> centres;
   {
     torch::NoGradGuard no_grad;
-    centres = Proposals(proposal, view, kMineProposals);
+    centres = Proposals(proposal, view, kMineProposals, kMineProposals);  // every cell read twice: more hard negatives
   }
   std::vector<RawPatch> negatives;
   bool positive = false;
@@ -370,7 +370,7 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
       const SpotDetection d = Run(proposal, verifier, image.view(), defaults.top_k);
       if (item.label.has_spot) {
         spot_conf.emplace_back(d.confidence, std::hypot(d.u - item.label.u, d.v - item.label.v) <= radius);
-        for (const Proposal& c : Proposals(proposal, image.view(), defaults.top_k))
+        for (const Proposal& c : Proposals(proposal, image.view(), defaults.top_k, kSecondReadings))
           if (std::hypot(c.u - item.label.u, c.v - item.label.v) <= radius) {
             ++proposed;
             break;

@@ -8,8 +8,8 @@
 //      a bright 2-pixel spot survives max pooling. A 4-layer fully convolutional net (16
 //      channels, one dilated layer for context) scores every cell; the best `top_k` cells, no
 //      two adjacent, are proposed.
-//   B. verification: around each proposal's most spot-like pixel — and, where it differs, its
-//      brightest region's centroid (on a surface red to full scale, or in a near spot's own
+//   B. verification: around each proposal's most spot-like pixel — and, for the best two cells
+//      where it differs, their brightest region's centroid (on a surface red to full scale, or in a near spot's own
 //      pink glow, spot-likeness is flat and its centroid can land beside the spot) — a small
 //      CNN (3 conv layers, 24-64 channels) looks at the 32x32 centre at full resolution and the
 //      64x64 surroundings at half resolution (each as RGB + spot-likeness) and says whether it
