@@ -214,9 +214,9 @@ Region SpotCentroid(const RgbImageView& img, Weigh weigh, int u0, int v0, int wu
     std::nth_element(border.begin(), border.begin() + border.size() / 2, border.end());
     return border[border.size() / 2];
   };
-  // The window's background colour: per channel, the median of its border.
-  float bg[3];
-  for (int c = 0; c < 3; ++c)
+  // The window's background colour: per channel, the median of its border (spot-likeness only).
+  float bg[3] = {0, 0, 0};
+  for (int c = 0; c < 3 && weigh == Weigh::kLikeness; ++c)
     bg[c] = border_median([&](int u, int v) { return static_cast<float>(img.rgb[(static_cast<long>(v) * img.width + u) * 3 + c]); });
   auto like = [&](int u, int v) {
     const std::uint8_t* p = img.rgb + (static_cast<long>(v) * img.width + u) * 3;
