@@ -24,6 +24,7 @@ add_library(marionette_core
   src/laser/robot_body_filter.cc
   src/laser/spot_appearance.cc
   src/laser/spot_pipeline.cc
+  src/laser/operating_point.cc
   src/geometry/camera_intrinsics.cc
   src/locomanip/action_request.cc
   src/locomanip/capability_controller.cc

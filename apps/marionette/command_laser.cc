@@ -1,5 +1,6 @@
-// `marionette laser dataset|eval|detect`: laser-spot detector datasets, side-by-side
-// evaluation, and detection on a directory of images (wiring only).
+// `marionette laser dataset|train|eval|detect|calibrate`: laser-spot detector datasets,
+// training, side-by-side evaluation, detection on a directory of images, and choosing SpotNet's
+// operating point on validation images (wiring only).
 
 #include <fstream>
 #include <iostream>
@@ -45,6 +46,12 @@ constexpr const char* kUsage = R"(usage:
   marionette laser detect --images DIR --out FILE.json [--detector nn|hsv] [--weights FILE] [--threshold T]
       one entry per .png/.jpg in DIR: {"image", "detected", "u", "v", "confidence"}.
       --threshold: SpotNet's confidence for "detected" (default: the one stored with its weights).
+  marionette laser calibrate --dataset DIR[,DIR...] [--weights FILE] [--false-positives F] [--out FILE]
+      chooses SpotNet's operating point on labelled images it was not trained on (your own
+      validation set): the lowest threshold (at least 0.5) that at most a fraction F (default
+      0.015) of the spot-free images reach; prints recall and false-positive rate there, at the
+      stored threshold and at 0.3-0.95, overall and per dataset (JSON); with --out, writes the
+      weights with that threshold stored (FILE may be the --weights file itself).
 )";
 
 std::filesystem::path WeightsPath(const Args& args) {
@@ -176,12 +183,55 @@ int Detect(const Args& args) {
   return 0;
 }
 
+nlohmann::json PointJson(const OperatingPoint& p) {
+  return {{"threshold", p.threshold}, {"recall", p.recall}, {"false_positive_rate", p.false_positive_rate},
+          {"images_with_spot", p.spots}, {"images_without_spot", p.spot_free}};
+}
+
+int Calibrate(const Args& args) {
+  if (!args.Has("--dataset")) throw std::invalid_argument("laser calibrate: --dataset DIR[,DIR...] is required");
+  const double budget = args.GetDouble("--false-positives", kSpotNetCalibrationFalsePositives);
+  if (!(budget >= 0.0 && budget < 1.0))
+    throw std::invalid_argument("--false-positives " + args.Get("--false-positives") + ": expected a fraction in [0, 1)");
+  std::vector<std::string> dirs;
+  std::stringstream list(args.Get("--dataset"));
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) dirs.push_back(item);
+  if (dirs.empty()) throw std::invalid_argument("laser calibrate: --dataset names no directory");
+  const std::filesystem::path weights = WeightsPath(args);
+  NnSpotDetector detector(weights);
+  std::vector<ScoredImage> all;
+  std::vector<std::pair<std::string, std::vector<ScoredImage>>> per_dataset;
+  for (const std::string& dir : dirs) {
+    nlohmann::json skipped;
+    std::vector<ScoredImage> scored = ScoreSpotDetector(dir, detector, {}, &skipped);
+    for (const auto& s : skipped) std::cerr << "laser calibrate: skipped " << s["reason"].get<std::string>() << "\n";
+    std::cerr << "laser calibrate: " << dir << ": " << scored.size() << " images\n";
+    all.insert(all.end(), scored.begin(), scored.end());
+    per_dataset.emplace_back(dir, std::move(scored));
+  }
+  if (all.empty()) throw std::runtime_error("laser calibrate: " + args.Get("--dataset") + ": no image could be scored");
+  const OperatingPoint chosen = ChooseThreshold(all, budget);
+  nlohmann::json j = {{"weights", weights.string()}, {"false_positive_budget", budget}, {"chosen", PointJson(chosen)},
+                      {"stored", PointJson(EvaluateThreshold(all, detector.threshold()))}};
+  if (chosen.spot_free == 0) std::cerr << "laser calibrate: no spot-free image: the threshold is the floor, 0.5\n";
+  for (const auto& [dir, scored] : per_dataset) j["per_dataset"][dir] = PointJson(EvaluateThreshold(scored, chosen.threshold));
+  for (const double t : {0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95}) j["operating_points"].push_back(PointJson(EvaluateThreshold(all, t)));
+  if (args.Has("--out")) {
+    WriteSpotNetThreshold(weights, chosen.threshold, args.Get("--out"));
+    j["out"] = args.Get("--out");
+    std::cerr << "laser calibrate: threshold " << chosen.threshold << " -> " << args.Get("--out") << "\n";
+  }
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int RunLaserCommand(const std::vector<std::string>& argv) {
   const Args args = Parse(argv, {"--out", "--count", "--seed", "--width", "--height", "--procedural", "--no-spot", "--backgrounds", "--photos", "--objects", "--spot-brightness",
                                  "--dataset", "--detector", "--max-images", "--images", "--weights", "--data", "--threshold",
-                                 "--epochs", "--epochs-a", "--epochs-b", "--threads", "--init"},
+                                 "--epochs", "--epochs-a", "--epochs-b", "--threads", "--init", "--false-positives"},
                           {});
   if (args.help || args.positional.size() != 1) {
     std::cout << kUsage;
@@ -192,7 +242,8 @@ int RunLaserCommand(const std::vector<std::string>& argv) {
   if (sub == "train") return Train(args);
   if (sub == "eval") return Eval(args);
   if (sub == "detect") return Detect(args);
-  throw std::invalid_argument("laser: unknown subcommand '" + sub + "' (dataset, train, eval, detect)");
+  if (sub == "calibrate") return Calibrate(args);
+  throw std::invalid_argument("laser: unknown subcommand '" + sub + "' (dataset, train, eval, detect, calibrate)");
 }
 
 }  // namespace marionette::cli

@@ -41,23 +41,15 @@ std::string DistanceBand(double d) {
   return "1.5-3m+";
 }
 
-}  // namespace
-
-nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std::vector<SpotDetector*>& detectors,
-                                     const LaserEvaluationOptions& options) {
+// Calls fn(label, image) for each labelled image of `dir` that can be read and has the labelled
+// size; the others are listed in `skipped` with the reason (naming the file).
+template <typename Fn>
+int ForEachLabelledImage(const std::filesystem::path& dir, const LaserEvaluationOptions& options, nlohmann::json& skipped,
+                         const Fn& fn) {
   std::vector<LaserLabel> labels = ReadLaserDataset(dir);
   if (options.max_images > 0 && static_cast<int>(labels.size()) > options.max_images) labels.resize(options.max_images);
-  struct PerDetector {
-    Tally all;
-    std::map<std::string, Tally> by_distance, by_surface, by_background;  // by_background: per photograph
-    double seconds = 0;
-  };
-  std::vector<PerDetector> results(detectors.size());
-  nlohmann::json skipped = nlohmann::json::array();
   int evaluated = 0;
   for (const LaserLabel& label : labels) {
-    // An unreadable image, or one whose size is not the labelled one (its labels would not
-    // apply), is skipped and listed with the reason.
     RgbImage image;
     try {
       image = ReadRgbImage(dir / label.file);
@@ -73,6 +65,23 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
       continue;
     }
     ++evaluated;
+    fn(label, image);
+  }
+  return evaluated;
+}
+
+}  // namespace
+
+nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std::vector<SpotDetector*>& detectors,
+                                     const LaserEvaluationOptions& options) {
+  struct PerDetector {
+    Tally all;
+    std::map<std::string, Tally> by_distance, by_surface, by_background;  // by_background: per photograph
+    double seconds = 0;
+  };
+  std::vector<PerDetector> results(detectors.size());
+  nlohmann::json skipped = nlohmann::json::array();
+  const int evaluated = ForEachLabelledImage(dir, options, skipped, [&](const LaserLabel& label, const RgbImage& image) {
     const double radius = options.match_radius_px * image.width / 1280.0;
     for (std::size_t k = 0; k < detectors.size(); ++k) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -99,7 +108,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
       count(results[k].by_surface[label.has_spot ? label.surface : "no_spot"]);
       if (!label.background.empty()) count(results[k].by_background[label.background]);
     }
-  }
+  });
   nlohmann::json out = {{"dataset", dir.string()},     {"images", evaluated},
                          {"skipped", skipped},          {"match_radius_px_at_1280", options.match_radius_px}};
   nlohmann::json per = nlohmann::json::object();
@@ -114,6 +123,19 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
   }
   out["detectors"] = per;
   return out;
+}
+
+std::vector<ScoredImage> ScoreSpotDetector(const std::filesystem::path& dir, SpotDetector& detector,
+                                           const LaserEvaluationOptions& options, nlohmann::json* skipped) {
+  std::vector<ScoredImage> scored;
+  nlohmann::json skips = nlohmann::json::array();
+  ForEachLabelledImage(dir, options, skips, [&](const LaserLabel& label, const RgbImage& image) {
+    const SpotDetection d = detector.Detect(image.view());
+    const double radius = options.match_radius_px * image.width / 1280.0;
+    scored.push_back({d.confidence, label.has_spot, label.has_spot && std::hypot(d.u - label.u, d.v - label.v) <= radius});
+  });
+  if (skipped) *skipped = skips;
+  return scored;
 }
 
 }  // namespace marionette

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "marionette/perception/image_augment.h"
@@ -55,6 +56,15 @@ SpotDetection NnSpotDetector::Detect(const RgbImageView& image) {
   }
   d.detected = d.confidence >= threshold_;
   return d;
+}
+
+void WriteSpotNetThreshold(const std::filesystem::path& weights, double threshold, const std::filesystem::path& out) {
+  if (!(threshold >= 0.0 && threshold <= 1.0))
+    throw std::invalid_argument("SpotNet threshold " + std::to_string(threshold) + ": expected a confidence in [0, 1]");
+  ProposalNet proposal;
+  VerifierNet verifier;
+  LoadWeights(weights, proposal, verifier);
+  SaveWeights(out, proposal, verifier, threshold);
 }
 
 }  // namespace marionette

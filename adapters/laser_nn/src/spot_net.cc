@@ -63,6 +63,17 @@ double LoadWeights(const std::filesystem::path& file, ProposalNet& proposal, Ver
   }
 }
 
+void SaveWeights(const std::filesystem::path& file, ProposalNet& proposal, VerifierNet& verifier, double threshold) {
+  torch::serialize::OutputArchive root, a, b;
+  proposal->save(a);
+  verifier->save(b);
+  root.write("proposal", a);
+  root.write("verifier", b);
+  root.write("threshold", torch::tensor(threshold, torch::kFloat64));
+  std::filesystem::create_directories(file.parent_path().empty() ? "." : file.parent_path());
+  root.save_to(file.string());
+}
+
 namespace {
 
 // The mean colour of cell (cx, cy).

@@ -41,6 +41,8 @@ TORCH_MODULE(VerifierNet);
 // for weights that have none). Throws std::runtime_error naming the file when it is missing or
 // not SpotNet weights.
 double LoadWeights(const std::filesystem::path& file, ProposalNet& proposal, VerifierNet& verifier);
+// Writes both nets and the threshold to `file` (creating its directory); what LoadWeights reads.
+void SaveWeights(const std::filesystem::path& file, ProposalNet& proposal, VerifierNet& verifier, double threshold);
 
 // While alive, the calling thread treats denormal floats as zero (x86 FTZ/DAZ; a no-op
 // elsewhere) and restores its previous mode afterwards. Trained weights drift towards tiny values

@@ -21,6 +21,7 @@
 
 #include <ATen/Parallel.h>
 
+#include "marionette/core/laser/operating_point.h"
 #include "marionette/laser_nn/nn_spot_detector.h"
 #include "marionette/perception/image_io.h"
 #include "marionette/perception/laser_labels.h"
@@ -356,52 +357,36 @@ std::string TrainSpotNet(const SpotNetTrainingOptions& o, const std::function<vo
   patches = {};
   verifier->eval();
 
-  // 4. Threshold on the held-out images: the confidence that ~98.5 % of the spot-free ones stay
-  // below, at least 0.5. Also how often the spot is among stage A's proposals.
+  // 4. Threshold on the held-out images: the lowest at which 1.5 % of the spot-free ones reach
+  // it (ChooseThreshold), at least 0.5. Also how often the spot is among stage A's proposals.
   const NnSpotDetectorParams defaults;
-  std::vector<double> empty_conf;
-  std::vector<std::pair<double, bool>> spot_conf;  // confidence, within 8 px (at 1280 px width)
-  int proposed = 0;
+  std::vector<ScoredImage> scored;
+  int proposed = 0, with_spot = 0;
   {
     torch::NoGradGuard no_grad;
     for (const LabelledImage& item : held_out) {
       const RgbImage image = ReadRgbImage(item.file);
       const double radius = 8.0 * image.width / 1280.0;
       const SpotDetection d = Run(proposal, verifier, image.view(), defaults.top_k);
-      if (item.label.has_spot) {
-        spot_conf.emplace_back(d.confidence, std::hypot(d.u - item.label.u, d.v - item.label.v) <= radius);
-        for (const Proposal& c : Proposals(proposal, image.view(), defaults.top_k, kSecondReadings))
-          if (std::hypot(c.u - item.label.u, c.v - item.label.v) <= radius) {
-            ++proposed;
-            break;
-          }
-      } else {
-        empty_conf.push_back(d.confidence);
-      }
+      const bool on_spot = item.label.has_spot && std::hypot(d.u - item.label.u, d.v - item.label.v) <= radius;
+      scored.push_back({d.confidence, item.label.has_spot, on_spot});
+      if (!item.label.has_spot) continue;
+      ++with_spot;
+      for (const Proposal& c : Proposals(proposal, image.view(), defaults.top_k, kSecondReadings))
+        if (std::hypot(c.u - item.label.u, c.v - item.label.v) <= radius) {
+          ++proposed;
+          break;
+        }
     }
   }
-  std::sort(empty_conf.begin(), empty_conf.end());
-  double threshold = 0.5;
-  if (!empty_conf.empty())
-    threshold = std::max(0.5, std::min(0.999, empty_conf[std::min(empty_conf.size() - 1, empty_conf.size() * 985 / 1000)] + 1e-4));
-  int hits = 0, false_alarms = 0;
-  for (const auto& [c, near] : spot_conf) hits += c >= threshold && near;
-  for (double c : empty_conf) false_alarms += c >= threshold;
-  const double recall = spot_conf.empty() ? 0.0 : static_cast<double>(hits) / spot_conf.size();
-  const double fpr = empty_conf.empty() ? 0.0 : static_cast<double>(false_alarms) / empty_conf.size();
-  const double proposal_recall = spot_conf.empty() ? 0.0 : static_cast<double>(proposed) / spot_conf.size();
+  const OperatingPoint point = ChooseThreshold(scored, kSpotNetCalibrationFalsePositives);
+  const double threshold = point.threshold, recall = point.recall, fpr = point.false_positive_rate;
+  const double proposal_recall = with_spot ? static_cast<double>(proposed) / with_spot : 0.0;
   say("held-out " + std::to_string(held_out.size()) + " images: threshold " + std::to_string(threshold) + ", recall " +
       std::to_string(recall) + ", false-positive rate " + std::to_string(fpr) + ", spot among the proposals " +
       std::to_string(proposal_recall));
 
-  torch::serialize::OutputArchive root, a, b;
-  proposal->save(a);
-  verifier->save(b);
-  root.write("proposal", a);
-  root.write("verifier", b);
-  root.write("threshold", torch::tensor(threshold, torch::kFloat64));
-  std::filesystem::create_directories(o.out.parent_path().empty() ? "." : o.out.parent_path());
-  root.save_to(o.out.string());
+  SaveWeights(o.out, proposal, verifier, threshold);
   std::ostringstream s;
   s << "{\"images\": " << train.size() << ", \"held_out\": " << held_out.size() << ", \"threshold\": " << threshold
     << ", \"held_out_recall\": " << recall << ", \"held_out_false_positive_rate\": " << fpr

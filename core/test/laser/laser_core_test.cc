@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
+#include "marionette/core/laser/operating_point.h"
 #include "marionette/core/laser/robot_body_filter.h"
 #include "marionette/core/laser/spot_appearance.h"
 #include "marionette/core/laser/spot_depth.h"
@@ -213,6 +215,39 @@ TEST(SpotAppearance, LightAddedMeasuresANearSpotOnALightWallThatNoRingAroundItSh
   std::vector<std::uint8_t> faint = wall;
   CompositeSpot(faint.data(), w, h, uv, 0.7, 0.1, SpotAppearance{});
   EXPECT_LT(SpotLightAdded(faint.data(), wall.data(), w, h, uv, 3.0), kMinVisibleSpotContrast);
+}
+
+TEST(OperatingPoint, TheChosenThresholdSpendsExactlyTheFalsePositiveBudget) {
+  // 200 spot-free images with confidences 0.000, 0.005, ..., 0.995; 100 spots, 90 of them
+  // found with confidences spread over 0.6..0.999, 10 detections off the spot at 0.99.
+  std::vector<ScoredImage> images;
+  for (int i = 0; i < 200; ++i) images.push_back({i * 0.005, false, false});
+  for (int i = 0; i < 90; ++i) images.push_back({0.6 + i * 0.0044, true, true});
+  for (int i = 0; i < 10; ++i) images.push_back({0.99, true, false});
+  const OperatingPoint p = ChooseThreshold(images, 0.02);  // 4 of 200 may fire
+  EXPECT_EQ(p.spot_free, 200);
+  EXPECT_EQ(p.spots, 100);
+  EXPECT_NEAR(p.threshold, 0.975 + 1e-4, 1e-9);  // just above the fifth most confident (0.975)
+  EXPECT_DOUBLE_EQ(p.false_positive_rate, 4.0 / 200);
+  // Spots found at >= 0.9751: 0.6 + i 0.0044 >= 0.9751 for i >= 86 -> 4 of 100; off-spot ones never count.
+  EXPECT_DOUBLE_EQ(p.recall, 4.0 / 100);
+  // A looser budget lowers the threshold and finds more; a zero budget sits above every false alarm.
+  const OperatingPoint loose = ChooseThreshold(images, 0.3);
+  EXPECT_LT(loose.threshold, p.threshold);
+  EXPECT_GT(loose.recall, p.recall);
+  EXPECT_LE(loose.false_positive_rate, 0.3);
+  const OperatingPoint strict = ChooseThreshold(images, 0.0);
+  EXPECT_DOUBLE_EQ(strict.false_positive_rate, 0.0);
+  EXPECT_GT(strict.threshold, 0.995);
+  // The floor holds where the budget would allow less; without spot-free images it is the floor.
+  EXPECT_DOUBLE_EQ(ChooseThreshold(images, 0.9, 0.5).threshold, 0.5);
+  EXPECT_DOUBLE_EQ(ChooseThreshold({{0.7, true, true}}, 0.01, 0.4).threshold, 0.4);
+  EXPECT_THROW(ChooseThreshold(images, 1.0), std::invalid_argument);
+  EXPECT_THROW(ChooseThreshold(images, 0.01, 0.9, 0.8), std::invalid_argument);
+  // EvaluateThreshold counts confidence >= threshold.
+  const OperatingPoint at = EvaluateThreshold(images, 0.6025);
+  EXPECT_DOUBLE_EQ(at.recall, 0.89);
+  EXPECT_DOUBLE_EQ(at.false_positive_rate, 79.0 / 200);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "marionette/core/laser/operating_point.h"
 #include "marionette/core/laser/spot_detector.h"
 #include "marionette/missions/laser_dataset.h"
 
@@ -27,5 +28,12 @@ struct LaserEvaluationOptions {
 // or malformed annotations.json.
 nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dataset_dir, const std::vector<SpotDetector*>& detectors,
                                      const LaserEvaluationOptions& options = {});
+
+// The detector's best candidate in every image of the dataset, scored for choosing an operating
+// point (operating_point.h): its confidence whatever the detector's threshold, and whether it
+// lies on the labelled spot (match_radius_px). Images skipped as above are listed in `skipped`
+// when given.
+std::vector<ScoredImage> ScoreSpotDetector(const std::filesystem::path& dataset_dir, SpotDetector& detector,
+                                           const LaserEvaluationOptions& options = {}, nlohmann::json* skipped = nullptr);
 
 }  // namespace marionette

@@ -35,8 +35,9 @@
 namespace marionette {
 
 struct NnSpotDetectorParams {
-  // < 0: the threshold calibrated at training time and stored with the weights (the confidence
-  // that 98.5 % of the held-out spot-free images stay below).
+  // < 0: the threshold stored with the weights: calibrated at training time (the lowest that
+  // at most 1.5 % of the held-out spot-free images reach), or later by `marionette laser
+  // calibrate` on validation images (WriteSpotNetThreshold).
   double threshold = -1.0;
   int top_k = 8;          // stage-A cells verified per image (one or two patches each)
   int num_threads = 1;    // libtorch intra-op threads
@@ -80,9 +81,18 @@ struct SpotNetTrainingOptions {
   int num_threads = 2;
 };
 
+// The false-positive budget training calibrates the threshold to: at most this fraction of the
+// held-out spot-free images reach it (operating_point.h's ChooseThreshold, never below 0.5).
+constexpr double kSpotNetCalibrationFalsePositives = 0.015;
+
+// Copies SpotNet weights `weights` to `out` with `threshold` (in [0, 1]) stored as the one the
+// detector uses by default; `out` may be `weights` itself (rewritten only once it has been read
+// whole). Throws std::runtime_error naming the file when it is not SpotNet weights, and
+// std::invalid_argument for a threshold outside [0, 1].
+void WriteSpotNetThreshold(const std::filesystem::path& weights, double threshold, const std::filesystem::path& out);
+
 // Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh,
-// on which it then calibrates the detection threshold (the confidence 98.5 % of the spot-free
-// held-out images stay below, never below 0.5) and reports recall, false-positive rate and how
+// on which it then calibrates the detection threshold (kSpotNetCalibrationFalsePositives) and reports recall, false-positive rate and how
 // often the spot is proposed. Reproducible from the seed (same data, same threads). Progress
 // lines go to `log`. Returns a JSON summary.
 std::string TrainSpotNet(const SpotNetTrainingOptions& options, const std::function<void(const std::string&)>& log = {});
