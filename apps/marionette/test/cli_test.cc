@@ -206,4 +206,45 @@ TEST(CliLaser, DatasetThenDetectSkipsBadImagesWithAMessage) {
   EXPECT_NE(glare.err.find("spot brightness must be in [0.1, 100]"), std::string::npos) << glare.err;
 }
 
+TEST(CliLaser, CalibrateStoresTheThresholdItChoseWithTheWeights) {
+  const auto dir = std::filesystem::temp_directory_path() / "marionette_cli_calibrate";
+  std::filesystem::remove_all(dir);
+  const Output made = RunCli("laser dataset --out " + dir.string() + " --count 16 --seed 5 --width 320 --height 180");
+  ASSERT_EQ(made.status, 0) << made.err;
+  const auto weights = dir / "calibrated.pt";
+  const Output cal = RunCli("laser calibrate --dataset " + dir.string() + " --false-positives 0 --out " + weights.string());
+  ASSERT_EQ(cal.status, 0) << cal.err;
+  const json j = json::parse(cal.out);
+  const json& chosen = j["chosen"];
+  EXPECT_EQ(chosen["images_with_spot"].get<int>() + chosen["images_without_spot"].get<int>(), 16);
+  const double threshold = chosen["threshold"];
+  EXPECT_GE(threshold, 0.5);
+  EXPECT_LE(threshold, 0.999);
+  // A zero budget: no spot-free image reaches the threshold (unless even the ceiling is reached).
+  if (threshold < 0.999) {
+    EXPECT_EQ(chosen["false_positive_rate"].get<double>(), 0.0) << j;
+  }
+  EXPECT_EQ(j["per_dataset"].size(), 1u);
+  EXPECT_EQ(j["operating_points"].size(), 10u);
+  // The written weights detect with that threshold by default, and find what the stored ones find.
+  const Output eval = RunCli("laser eval --dataset " + dir.string() + " --detector nn --weights " + weights.string());
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_NEAR(json::parse(eval.out)["detectors"]["nn"]["threshold"].get<double>(), threshold, 1e-9);
+  const Output same = RunCli("laser calibrate --dataset " + dir.string() + " --weights " + weights.string());
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_NEAR(json::parse(same.out)["stored"]["threshold"].get<double>(), threshold, 1e-9);
+  EXPECT_EQ(json::parse(same.out)["stored"]["recall"], chosen["recall"]);
+  // Bad input: a budget outside [0, 1), a directory without labels, no --dataset.
+  const Output budget = RunCli("laser calibrate --dataset " + dir.string() + " --false-positives 1.5");
+  EXPECT_EQ(budget.status, 1);
+  EXPECT_NE(budget.err.find("--false-positives 1.5"), std::string::npos) << budget.err;
+  const Output unlabelled = RunCli("laser calibrate --dataset " + (dir / "images").string());
+  EXPECT_EQ(unlabelled.status, 1);
+  EXPECT_NE(unlabelled.err.find("annotations.json"), std::string::npos) << unlabelled.err;
+  const Output missing = RunCli("laser calibrate");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("--dataset"), std::string::npos) << missing.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
