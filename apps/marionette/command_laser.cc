@@ -54,6 +54,15 @@ constexpr const char* kUsage = R"(usage:
       weights with that threshold stored (FILE may be the --weights file itself).
 )";
 
+// The directories of a comma-separated `--dataset` list (empty items dropped).
+std::vector<std::filesystem::path> DatasetDirs(const Args& args) {
+  std::vector<std::filesystem::path> dirs;
+  std::stringstream list(args.Get("--dataset"));
+  for (std::string item; std::getline(list, item, ',');)
+    if (!item.empty()) dirs.push_back(item);
+  return dirs;
+}
+
 std::filesystem::path WeightsPath(const Args& args) {
   if (args.Has("--weights")) return args.Get("--weights");
   return ResolveDataDir(args.Get("--data")) / "models" / "spotnet.pt";
@@ -78,9 +87,7 @@ std::unique_ptr<SpotDetector> MakeDetector(const std::string& name, const Args& 
 
 int Train(const Args& args) {
   SpotNetTrainingOptions o;
-  std::stringstream list(args.Get("--dataset"));
-  for (std::string item; std::getline(list, item, ',');)
-    if (!item.empty()) o.datasets.push_back(item);
+  o.datasets = DatasetDirs(args);
   o.out = WeightsPath(args);
   if (args.Has("--out")) o.out = args.Get("--out");
   if (args.Has("--epochs")) o.epochs_a = o.epochs_b = static_cast<int>(args.GetInt("--epochs", 1));
@@ -193,22 +200,19 @@ int Calibrate(const Args& args) {
   const double budget = args.GetDouble("--false-positives", kSpotNetCalibrationFalsePositives);
   if (!(budget >= 0.0 && budget < 1.0))
     throw std::invalid_argument("--false-positives " + args.Get("--false-positives") + ": expected a fraction in [0, 1)");
-  std::vector<std::string> dirs;
-  std::stringstream list(args.Get("--dataset"));
-  for (std::string item; std::getline(list, item, ',');)
-    if (!item.empty()) dirs.push_back(item);
+  const std::vector<std::filesystem::path> dirs = DatasetDirs(args);
   if (dirs.empty()) throw std::invalid_argument("laser calibrate: --dataset names no directory");
   const std::filesystem::path weights = WeightsPath(args);
   NnSpotDetector detector(weights);
   std::vector<ScoredImage> all;
   std::vector<std::pair<std::string, std::vector<ScoredImage>>> per_dataset;
-  for (const std::string& dir : dirs) {
+  for (const std::filesystem::path& dir : dirs) {
     nlohmann::json skipped;
     std::vector<ScoredImage> scored = ScoreSpotDetector(dir, detector, {}, &skipped);
     for (const auto& s : skipped) std::cerr << "laser calibrate: skipped " << s["reason"].get<std::string>() << "\n";
-    std::cerr << "laser calibrate: " << dir << ": " << scored.size() << " images\n";
+    std::cerr << "laser calibrate: " << dir.string() << ": " << scored.size() << " images\n";
     all.insert(all.end(), scored.begin(), scored.end());
-    per_dataset.emplace_back(dir, std::move(scored));
+    per_dataset.emplace_back(dir.string(), std::move(scored));
   }
   if (all.empty()) throw std::runtime_error("laser calibrate: " + args.Get("--dataset") + ": no image could be scored");
   const OperatingPoint chosen = ChooseThreshold(all, budget);

@@ -41,8 +41,9 @@ std::string DistanceBand(double d) {
   return "1.5-3m+";
 }
 
-// Calls fn(label, image) for each labelled image of `dir` that can be read and has the labelled
-// size; the others are listed in `skipped` with the reason (naming the file).
+// Calls fn(label, image, radius) for each labelled image of `dir` that can be read and has the
+// labelled size (radius: the match radius scaled to its width); the others are listed in
+// `skipped` with the reason (naming the file).
 template <typename Fn>
 int ForEachLabelledImage(const std::filesystem::path& dir, const LaserEvaluationOptions& options, nlohmann::json& skipped,
                          const Fn& fn) {
@@ -65,7 +66,7 @@ int ForEachLabelledImage(const std::filesystem::path& dir, const LaserEvaluation
       continue;
     }
     ++evaluated;
-    fn(label, image);
+    fn(label, image, options.match_radius_px * image.width / 1280.0);
   }
   return evaluated;
 }
@@ -81,8 +82,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
   };
   std::vector<PerDetector> results(detectors.size());
   nlohmann::json skipped = nlohmann::json::array();
-  const int evaluated = ForEachLabelledImage(dir, options, skipped, [&](const LaserLabel& label, const RgbImage& image) {
-    const double radius = options.match_radius_px * image.width / 1280.0;
+  const int evaluated = ForEachLabelledImage(dir, options, skipped, [&](const LaserLabel& label, const RgbImage& image, double radius) {
     for (std::size_t k = 0; k < detectors.size(); ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       const SpotDetection d = detectors[k]->Detect(image.view());
@@ -129,9 +129,8 @@ std::vector<ScoredImage> ScoreSpotDetector(const std::filesystem::path& dir, Spo
                                            const LaserEvaluationOptions& options, nlohmann::json* skipped) {
   std::vector<ScoredImage> scored;
   nlohmann::json skips = nlohmann::json::array();
-  ForEachLabelledImage(dir, options, skips, [&](const LaserLabel& label, const RgbImage& image) {
+  ForEachLabelledImage(dir, options, skips, [&](const LaserLabel& label, const RgbImage& image, double radius) {
     const SpotDetection d = detector.Detect(image.view());
-    const double radius = options.match_radius_px * image.width / 1280.0;
     scored.push_back({d.confidence, label.has_spot, label.has_spot && std::hypot(d.u - label.u, d.v - label.v) <= radius});
   });
   if (skipped) *skipped = skips;

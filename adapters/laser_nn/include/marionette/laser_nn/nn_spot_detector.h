@@ -92,8 +92,8 @@ constexpr double kSpotNetCalibrationFalsePositives = 0.015;
 void WriteSpotNetThreshold(const std::filesystem::path& weights, double threshold, const std::filesystem::path& out);
 
 // Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh,
-// on which it then calibrates the detection threshold (kSpotNetCalibrationFalsePositives) and reports recall, false-positive rate and how
-// often the spot is proposed. Reproducible from the seed (same data, same threads). Progress
+// on which it then calibrates the detection threshold (kSpotNetCalibrationFalsePositives) and
+// reports recall, false-positive rate and how often the spot is proposed. Reproducible from the seed (same data, same threads). Progress
 // lines go to `log`. Returns a JSON summary.
 std::string TrainSpotNet(const SpotNetTrainingOptions& options, const std::function<void(const std::string&)>& log = {});
 
