@@ -36,4 +36,7 @@ if(MARIONETTE_BUILD_TESTS)
   # The object-picture collector (scripts/collect_objects.sh), likewise.
   add_test(NAME collect_objects_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test/collect_objects_test.sh)
   set_tests_properties(collect_objects_test PROPERTIES LABELS "unit")
+  # The independent spot compositor (scripts/composite_spots.py) and `laser eval` on its output.
+  add_test(NAME composite_spots_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test/composite_spots_test.sh $<TARGET_FILE:marionette>)
+  set_tests_properties(composite_spots_test PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)
 endif()

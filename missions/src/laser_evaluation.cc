@@ -77,7 +77,8 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
                                      const LaserEvaluationOptions& options) {
   struct PerDetector {
     Tally all;
-    std::map<std::string, Tally> by_distance, by_surface, by_background;  // by_background: per photograph
+    // by_source: how the image was made (rendered, procedural, photo; a compositing model); by_background: per photograph
+    std::map<std::string, Tally> by_distance, by_surface, by_source, by_background;
     double seconds = 0;
   };
   std::vector<PerDetector> results(detectors.size());
@@ -106,6 +107,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
       count(results[k].all);
       count(results[k].by_distance[label.has_spot ? DistanceBand(label.distance_m) : "no_spot"]);
       count(results[k].by_surface[label.has_spot ? label.surface : "no_spot"]);
+      count(results[k].by_source[label.source]);
       if (!label.background.empty()) count(results[k].by_background[label.background]);
     }
   });
@@ -118,6 +120,7 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
     j["ms_per_frame"] = evaluated == 0 ? 0.0 : 1000.0 * results[k].seconds / evaluated;
     for (auto& [band, t] : results[k].by_distance) j["by_distance"][band] = t.Json();
     for (auto& [surface, t] : results[k].by_surface) j["by_surface"][surface] = t.Json();
+    for (auto& [source, t] : results[k].by_source) j["by_source"][source] = t.Json();
     for (auto& [photo, t] : results[k].by_background) j["by_background"][photo] = t.Json();
     per[detectors[k]->name()] = j;
   }

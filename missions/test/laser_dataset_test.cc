@@ -111,6 +111,13 @@ TEST(LaserDataset, WritesCocoLabelsAndReadsThemBack) {
   EXPECT_DOUBLE_EQ(r["false_positive_rate_no_spot"].get<double>(), 1.0 / s.without_spot);
   EXPECT_NEAR(r["median_error_px"].get<double>(), 1.0, 1e-9);
   EXPECT_TRUE(r["by_surface"].contains("no_spot"));
+  // By source: every image counted once, under how it was made.
+  int by_source_images = 0;
+  for (const auto& [source, t] : r["by_source"].items()) {
+    EXPECT_TRUE(source == "rendered" || source == "procedural" || source == "photo") << source;
+    by_source_images += t["images_with_spot"].get<int>() + t["images_without_spot"].get<int>();
+  }
+  EXPECT_EQ(by_source_images, s.with_spot + s.without_spot);
 }
 
 // A dataset of `count` width x height images, all on crops of the photographs in `photos`.

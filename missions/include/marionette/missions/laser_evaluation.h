@@ -5,7 +5,8 @@
 // A detection is correct when it is within match_radius_px (scaled by image width / 1280) of
 // the labelled centre. Per detector: precision, recall, F1, the false-positive rate on images
 // without a spot, median and 95th-percentile pixel error of the correct detections, ms per
-// frame (detection only, not decoding), and the same split by distance band and by surface.
+// frame (detection only, not decoding), and the same split by distance band, by surface, by
+// source (how the image was made: its labels' "source") and, for photographs, by photograph.
 
 #include <filesystem>
 #include <vector>
