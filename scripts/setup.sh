@@ -22,6 +22,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread     # SpotNet laser-spot detector (libtorch, fast BLAS)
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev   # KDL cross-checks and baseline
   libgtest-dev libgmock-dev             # tests
+  python3-numpy python3-pil             # scripts/composite_spots.py (spots drawn by other models) and its test
   gnuplot-nox                           # plots in mission reports
   ffmpeg                                # mission videos
 )
