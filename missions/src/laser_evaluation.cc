@@ -77,7 +77,8 @@ nlohmann::json EvaluateSpotDetectors(const std::filesystem::path& dir, const std
                                      const LaserEvaluationOptions& options) {
   struct PerDetector {
     Tally all;
-    // by_source: how the image was made (rendered, procedural, photo; a compositing model); by_background: per photograph
+    // by_source: how the image was made (rendered, procedural, photo; a compositing model);
+    // by_background: per photograph.
     std::map<std::string, Tally> by_distance, by_surface, by_source, by_background;
     double seconds = 0;
   };
