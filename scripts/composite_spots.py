@@ -35,6 +35,7 @@ import numpy as np
 from PIL import Image, ImageFilter
 
 MIN_VISIBLE = 40  # levels, as kMinVisibleSpotContrast
+MODELS = ('gauss', 'core-halo', 'moffat', 'disc')
 
 
 def backgrounds(dirs):
@@ -98,7 +99,7 @@ def draw(a, model, u, v, rng):
         colour = np.array([rng.uniform(220, 255), rng.uniform(20, 90), rng.uniform(20, 90)])
         a[:] = a * (1 - disc) + disc * colour
     else:
-        sys.exit(f'composite_spots.py: --models: unknown model "{model}" (gauss, core-halo, moffat, disc)')
+        raise ValueError(model)  # main() admits only MODELS
 
 
 def main():
@@ -117,8 +118,8 @@ def main():
         sys.exit('composite_spots.py: --spot-fraction: expected a fraction in [0, 1]')
     models = o.models.split(',')
     for m in models:
-        if m not in ('gauss', 'core-halo', 'moffat', 'disc'):
-            sys.exit(f'composite_spots.py: --models: unknown model "{m}" (gauss, core-halo, moffat, disc)')
+        if m not in MODELS:
+            sys.exit(f'composite_spots.py: --models: unknown model "{m}" ({", ".join(MODELS)})')
     photos = backgrounds(o.backgrounds)
     rng = random.Random(o.seed)
     noise_rng = np.random.default_rng(o.seed)

@@ -93,8 +93,8 @@ void WriteSpotNetThreshold(const std::filesystem::path& weights, double threshol
 
 // Trains both stages (or, from `init`, fine-tunes them) on every image but a held-out seventh,
 // on which it then calibrates the detection threshold (kSpotNetCalibrationFalsePositives) and
-// reports recall, false-positive rate and how often the spot is proposed. Reproducible from the seed (same data, same threads). Progress
-// lines go to `log`. Returns a JSON summary.
+// reports recall, false-positive rate and how often the spot is proposed. Reproducible from the
+// seed (same data, same threads). Progress lines go to `log`. Returns a JSON summary.
 std::string TrainSpotNet(const SpotNetTrainingOptions& options, const std::function<void(const std::string&)>& log = {});
 
 }  // namespace marionette
