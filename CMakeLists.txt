@@ -28,6 +28,7 @@ set(MARIONETTE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 add_subdirectory(core)
 add_subdirectory(adapters)
 add_subdirectory(missions)
+add_subdirectory(tools)
 add_subdirectory(apps)
 if(MARIONETTE_BUILD_TESTS)
   # The training-photo collector (scripts/collect_backgrounds.sh) on a made-up package tree.

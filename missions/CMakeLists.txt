@@ -3,28 +3,34 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(marionette_missions
-  src/mission_registry.cc
-  src/simulated_robot.cc
-  src/mission_recorder.cc
-  src/reach_demo.cc
-  src/simulated_operator.cc
-  src/tpo_setup.cc
-  src/tpo_rig.cc
-  src/tpo_arms_workspace.cc
-  src/tpo_teaching.cc
-  src/tpo_button.cc
-  src/tpo_locomotion_box.cc
-  src/laser_dataset.cc
-  src/laser_evaluation.cc
-  src/pointing_operator.cc
-  src/laser_rig.cc
-  src/laser_waypoints.cc
-  src/laser_path.cc
-  src/laser_pick_place.cc
+  # common/: the rig every mission shares — robot, recorder, checks, registry, sweeps
+  src/common/mission_registry.cc
+  src/common/simulated_robot.cc
+  src/common/mission_recorder.cc
+  src/common/mission_checks.cc
+  src/common/mission_sweep.cc
+  # humans/: the simulated people (TPO Suit wearer, laser pointer holder)
+  src/humans/simulated_operator.cc
+  src/humans/pointing_operator.cc
+  # reach/: whole-body control demo
+  src/reach/reach_demo.cc
+  # tpo/: TelePhysicalOperation (thesis ch. 4)
+  src/tpo/tpo_setup.cc
+  src/tpo/tpo_rig.cc
+  src/tpo/tpo_arms_workspace.cc
+  src/tpo/tpo_teaching.cc
+  src/tpo/tpo_button.cc
+  src/tpo/tpo_locomotion_box.cc
+  # laser/: laser-guided locomanipulation (thesis ch. 7)
+  src/laser/laser_rig.cc
+  src/laser/laser_waypoints.cc
+  src/laser/laser_path.cc
+  src/laser/laser_pick_place.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
-target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
          marionette::operator_input marionette::perception
@@ -44,7 +50,6 @@ if(MARIONETTE_BUILD_TESTS)
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME laser_pick_place_test SOURCES test/laser_pick_place_test.cc
                       LIBS marionette::missions LABELS integration)
-  marionette_add_test(NAME laser_dataset_test SOURCES test/laser_dataset_test.cc LIBS marionette::missions)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.
   marionette_add_test(NAME worlds_test SOURCES test/worlds_test.cc

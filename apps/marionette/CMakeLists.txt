@@ -7,6 +7,7 @@ add_executable(marionette
   robot_description.cc
   command_model.cc
   command_missions.cc
+  command_sweep.cc
   command_bench.cc
   command_view.cc
   command_bt.cc
@@ -16,7 +17,7 @@ add_executable(marionette
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2
+                      marionette::missions marionette::laser_tools marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2
                       nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)

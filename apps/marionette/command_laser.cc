@@ -13,8 +13,8 @@
 #include "commands.h"
 #include "data_dir.h"
 #include "marionette/laser_nn/nn_spot_detector.h"
-#include "marionette/missions/laser_dataset.h"
-#include "marionette/missions/laser_evaluation.h"
+#include "marionette/tools/laser_dataset.h"
+#include "marionette/tools/laser_evaluation.h"
 #include "marionette/perception/hsv_spot_detector.h"
 #include "marionette/perception/image_io.h"
 

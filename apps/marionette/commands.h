@@ -10,6 +10,7 @@ namespace marionette::cli {
 int RunModelCommand(const std::vector<std::string>& argv);
 int RunMissionsCommand(const std::vector<std::string>& argv);
 int RunRunCommand(const std::vector<std::string>& argv);
+int RunSweepCommand(const std::vector<std::string>& argv);     // sweep MISSION --seeds A-B
 int RunBenchCommand(const std::vector<std::string>& argv);
 int RunViewCommand(const std::vector<std::string>& argv);
 int RunBtCommand(const std::vector<std::string>& argv);       // bt run|validate|nodes|replay

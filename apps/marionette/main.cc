@@ -20,6 +20,9 @@ Commands:
   run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator FILE.csv|udp:PORT]
                                  play a mission headless; writes DIR/summary.json, CSV, plots,
                                  report.html (and video.mp4 with --video)
+  sweep MISSION --seeds A-B --out DIR [--jobs N] [-- RUN OPTIONS]
+                                 run a mission over many seeds in parallel; DIR/sweep.csv,
+                                 DIR/summary.json (success rate, failed checks), failures' folders
   model info FILE                joints, links and root of a URDF or MJCF robot (JSON)
   model kin FILE --link NAME [--q v1,v2,...]
                                  pose and 6xN Jacobian of a link (JSON)
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
     if (command == "model") return marionette::cli::RunModelCommand(args);
     if (command == "missions") return marionette::cli::RunMissionsCommand(args);
     if (command == "run") return marionette::cli::RunRunCommand(args);
+    if (command == "sweep") return marionette::cli::RunSweepCommand(args);
     if (command == "bench") return marionette::cli::RunBenchCommand(args);
     if (command == "view") return marionette::cli::RunViewCommand(args);
     if (command == "bt") return marionette::cli::RunBtCommand(args);

@@ -39,6 +39,7 @@ WholeBodyController::WholeBodyController(const KinematicModel& model, WholeBodyP
   prescribed_qdot_ = Eigen::VectorXd::Zero(n);
   q_measured_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   prescribed_.assign(n, 0);
+  brake_time_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   J_a_.resize(3, n);
   J_b_.resize(3, n);
   distance_row_.resize(n);
@@ -72,6 +73,12 @@ void WholeBodyController::Update(const RobotState& state) {
   ForwardKinematics(model_, q_, &data_);
   ik_.ClearTasks();
   std::fill(prescribed_.begin(), prescribed_.end(), 0);
+  brake_time_.setConstant(std::numeric_limits<double>::quiet_NaN());
+}
+
+void WholeBodyController::Brake(int q_index, double time_to_rest) {
+  if (q_index < 0 || q_index >= model_.num_q()) return;
+  brake_time_[q_index] = std::isfinite(time_to_rest) ? std::max(time_to_rest, params_.dt) : params_.dt;
 }
 
 void WholeBodyController::HoldMeasured(int q_index) {
@@ -133,7 +140,18 @@ IkResult WholeBodyController::Solve(RobotCommand* command) {
     lower_[i] = std::min(std::max(lower_[i], down), std::max(0.0, lower_[i]));
     if (lower_[i] > upper_[i]) lower_[i] = upper_[i] = 0.5 * (lower_[i] + upper_[i]);
   }
+  // Stops: the velocity ramps down linearly to reach rest in the time left; at rest the joint is
+  // held where it is measured.
   for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(brake_time_[i])) continue;
+    const double v = qdot_previous_[i];
+    const double step = std::max(std::abs(v) * params_.dt / brake_time_[i], params_.acceleration_limit[i] * params_.dt);
+    const double v_next = std::abs(v) <= step ? 0.0 : v - std::copysign(step, v);
+    if (v_next == 0.0) HoldMeasured(i);
+    lower_[i] = upper_[i] = v_next;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (std::isfinite(brake_time_[i])) continue;
     if (prescribed_[i]) {
       // Joint-velocity task at priority 0 (safety constraints are at -1).
       distance_row_.setZero();

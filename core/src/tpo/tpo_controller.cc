@@ -262,20 +262,21 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
     else if (!admittance_active_[i] && std::abs(admittance_.qdot_ref[i]) > 1e-6) admittance_active_[i] = 1;
   }
   StepJointAdmittance(params_.admittance, wb->params().dt, q_measured, tau_, admittance_active_, &admittance_);
-  // 5. Stale inputs brake their joints: exponential decay (time constant stop_time_s / 5), then
-  // from half of stop_time_s on a hard stop that holds the joints where they are measured.
+  // 5. Stale inputs stop their joints: each ramps down to rest within kBrakeShare of
+  // stop_time_s after the input went stale (harder than the acceleration limit when it moves
+  // fast), leaving the rest of stop_time_s to the joint servos, and is then held where measured.
   std::fill(braking_.begin(), braking_.end(), 0);
+  constexpr double kBrakeShare = 0.6;
   for (int s = 0; s < kNumInputs; ++s) {
     const TpoInputStatus& input = inputs_[s];
     if (input.stale_since < 0) continue;
     const ControlPointParams& cp = params_.control_points[input.control_point];
-    const bool expired = now - input.stale_since >= 0.5 * params_.stop_time_s;
-    const double decay = std::exp(-5.0 * wb->params().dt / params_.stop_time_s);
+    const double time_to_rest = kBrakeShare * params_.stop_time_s - (now - input.stale_since);
     auto brake = [&](const ControlPointParams& c) {
       for (int qi : c.joints) {
         braking_[qi] = 1;
-        admittance_.qdot_ref[qi] = expired ? 0.0 : admittance_.qdot_ref[qi] * decay;
-        if (expired) wb->HoldMeasured(qi);
+        admittance_.qdot_ref[qi] = 0.0;
+        wb->Brake(qi, time_to_rest);
       }
     };
     brake(cp);

@@ -22,6 +22,11 @@
       <default class="centauro_body"><geom contype="2" conaffinity="13" group="2" margin="0.15" gap="0.15"/></default>
       <default class="centauro_left"><geom contype="4" conaffinity="9" group="2" margin="0.15" gap="0.15"/></default>
       <default class="centauro_right"><geom contype="8" conaffinity="5" group="2" margin="0.15" gap="0.15"/></default>
+      <!-- Proximity shells of the gripper jaws: capsules just inside each jaw box that give the
+           jaws' distances to collision avoidance (the jaws themselves have no margin, for their
+           soft grasp contacts). gap > margin: a shell pushes only beyond 1 cm of penetration,
+           which the jaw's own contact never allows, so grasps feel only the jaws. -->
+      <default class="centauro_jaw_shell"><geom type="capsule" contype="8" conaffinity="5" group="3" margin="0.15" gap="0.16" size="0.005" rgba="0 0 0 0"/></default>
       <default class="centauro_jaw">
         <geom contype="8" conaffinity="5" group="2" condim="4" friction="1.5 0.02 0.001"
               solref="0.004 1" solimp="0.95 0.99 0.001 0.5 2" priority="1" margin="0"/>
@@ -145,7 +150,9 @@
           <geom name="shoulder_housing_2" class="centauro_visual" type="cylinder" size="0.065" fromto="0.01620326655 -0.1179648895 0.1062071049 0.0457475 -0.169137 0.116626" material="cl_orange"/>
           <body name="neck_1" pos="0.0030637045 0.0061607221 0.158">
             <inertial pos="0 0 0" mass="0.33878686" fullinertia="0.0003718568 0.0001886879 0.0005023443 -9.42983e-05 -2.80644e-05 -1.54534e-05"/>
-            <geom name="neck_column" class="centauro_body" type="cylinder" size="0.05 0.04" pos="0 0 0.04" material="cl_grey"/>
+            <!-- Collision: a capsule along the column (a cylinder's distance with a margin is unreliable, see the gripper housing). -->
+            <geom name="neck_column" class="centauro_visual" type="cylinder" size="0.05 0.04" pos="0 0 0.04" material="cl_grey"/>
+            <geom name="neck_column_collision" class="centauro_body" type="capsule" size="0.05 0.04" pos="0 0 0.04" rgba="0 0 0 0" group="3"/>
             <geom name="head_box" class="centauro_visual" type="box" size="0.07 0.078 0.085" pos="-0.025 0 0.155" material="cl_dark"/>
             <!-- collision stand-in for the head box: box-box contacts with the thin gripper jaws
                  can report deep false penetrations, capsule-box contacts do not -->
@@ -274,10 +281,17 @@
                                (bottom jaw -> top jaw), +y hinge axis of the top jaw. dagana_jaw = 0 closed, 1.0 open. -->
                           <body name="dagana_base" pos="0 0 -0.01" quat="0 1 0 0">
                             <inertial pos="-0.01 0 0.05" mass="0.9" diaginertia="0.0016 0.0018 0.0009"/>
-                            <geom name="dagana_housing" class="centauro_right" type="cylinder" size="0.045 0.03" pos="0 0 0.03" material="cl_dark"/>
+                            <!-- Collision: a sphere around the housing cylinder (corners within 4 mm). With a
+                                 margin, MuJoCo 2.2's cylinder-box distance jumps (general convex collision
+                                 inflated by the margin: 8.3 cm to 1.9 cm in one step), which defeats the
+                                 collision avoidance; sphere-box distances are exact. -->
+                            <geom name="dagana_housing" class="centauro_visual" type="cylinder" size="0.045 0.03" pos="0 0 0.03" material="cl_dark"/>
+                            <geom name="dagana_housing_collision" class="centauro_right" type="sphere" size="0.05" pos="0 0 0.03" rgba="0 0 0 0" group="3"/>
                             <geom name="dagana_motor" class="centauro_visual" type="box" size="0.022 0.03 0.035" pos="0.04 0 0.03" material="cl_orange"/>
                             <geom name="dagana_ring" class="centauro_visual" type="cylinder" size="0.047 0.006" pos="0 0 0.008" material="cl_orange"/>
                             <geom name="dagana_bottom_jaw" class="centauro_jaw" type="box" size="0.007 0.0225 0.06" pos="-0.007 0 0.12" material="cl_grey"/>
+                            <geom name="dagana_bottom_jaw_shell_a" class="centauro_jaw_shell" fromto="-0.007 0.0155 0.065 -0.007 0.0155 0.175"/>
+                            <geom name="dagana_bottom_jaw_shell_b" class="centauro_jaw_shell" fromto="-0.007 -0.0155 0.065 -0.007 -0.0155 0.175"/>
                             <geom name="dagana_bottom_root" class="centauro_right" type="box" size="0.012 0.0225 0.012" pos="-0.012 0 0.06" material="cl_dark" margin="0" gap="0"/>
                             <site name="right_ee" pos="0.025 0 0.12" size="0.008" rgba="0 1 0 0.5" group="3"/>
                             <site name="right_tip" pos="0 0 0.18" size="0.006" rgba="1 0 0 0.5" group="3"/>
@@ -286,6 +300,8 @@
                               <inertial pos="0.007 0 0.06" mass="0.15" diaginertia="0.000205 0.000185 0.000028"/>
                               <joint name="dagana_jaw" type="hinge" axis="0 1 0" range="0 1.1" armature="0.01" damping="0.5"/>
                               <geom name="dagana_top_jaw" class="centauro_jaw" type="box" size="0.007 0.0225 0.06" pos="0.007 0 0.06" material="cl_orange"/>
+                              <geom name="dagana_top_jaw_shell_a" class="centauro_jaw_shell" fromto="0.007 0.0155 0.005 0.007 0.0155 0.115"/>
+                              <geom name="dagana_top_jaw_shell_b" class="centauro_jaw_shell" fromto="0.007 -0.0155 0.005 0.007 -0.0155 0.115"/>
                               <geom name="dagana_top_knuckle" class="centauro_visual" type="cylinder" size="0.014 0.0265" pos="0.006 0 0" quat="0.7071067812 0.7071067812 0 0" material="cl_dark"/>
                             </body>
                           </body>

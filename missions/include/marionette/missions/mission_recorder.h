@@ -2,10 +2,12 @@
 // MissionRecorder: what every mission measures and writes, so each mission only adds its own
 // metrics, columns and plots.
 //
-// After every control cycle, AfterCycle() updates the safety metrics (joint-limit violation,
-// velocity ratio, non-finite commands reported by RobotIo), appends a row to the time series
-// every `log_period_s`, and grabs a frame from the scene camera when recording video.
-// Finish() writes summary.json, timeseries.csv, the plots, and report.html.
+// After every control cycle, AfterCycle() updates the safety metrics as the simulator measures
+// them (joint-limit violation, velocity ratio, self-collision contacts; non-finite commands
+// reported by RobotIo), appends a row to the time series every `log_period_s`, and grabs a
+// frame from the scene camera when recording video. Summary() turns the mission's checks plus
+// the safety checks every mission owes into `success`, `checks` and `failed_checks`; Finish()
+// writes summary.json, timeseries.csv, the plots, and report.html.
 
 #include <array>
 #include <chrono>
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "marionette/missions/mission.h"
+#include "marionette/missions/mission_checks.h"
 #include "marionette/missions/simulated_robot.h"
 #include "marionette/report/plot.h"
 #include "marionette/report/time_series_log.h"
@@ -49,8 +52,16 @@ class MissionRecorder {
   TimeSeriesLog& log() { return log_; }
   // Arrows shown in the next video frames and the viewer (replaces the previous set).
   void SetArrows(const std::vector<SceneArrow>& arrows);
-  // Summary with the common fields filled in.
-  nlohmann::json CommonSummary(const std::string& mission, bool success) const;
+  // Counts this cycle as one in which the robot touched something the mission forbids (a wall,
+  // an obstacle, a passage); reported as forbidden_contact_cycles.
+  void CountForbiddenContact() { ++forbidden_contact_cycles_; }
+  // The safety checks every mission owes, from what the simulator measured so far:
+  // joint_positions_within_limits, joint_speeds_within_limits, no_nan_commands,
+  // no_self_collision.
+  void AddSafetyChecks(MissionChecks* checks) const;
+  // Summary with the common fields filled in; `success` is checks (plus the safety checks) all
+  // passed, listed under "checks", the failed ones' names under "failed_checks".
+  nlohmann::json Summary(const std::string& mission, MissionChecks checks) const;
   // Writes everything; `plots` are drawn from timeseries.csv (one PNG each, file name from
   // the key). Returns the summary as written.
   nlohmann::json Finish(nlohmann::json summary, const std::vector<std::pair<std::string, PlotSpec>>& plots);
@@ -66,6 +77,9 @@ class MissionRecorder {
   double max_violation_ = 0.0;
   double max_velocity_ratio_ = 0.0;
   std::string max_violation_joint_, max_velocity_joint_;
+  double max_velocity_time_s_ = 0.0;
+  long self_collision_cycles_ = 0;
+  long forbidden_contact_cycles_ = 0;
   std::chrono::steady_clock::time_point wall_start_;
   std::unique_ptr<SceneVideo> video_;
   std::unique_ptr<WindowViewer> viewer_;

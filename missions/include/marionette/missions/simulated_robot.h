@@ -72,9 +72,11 @@ class SimulatedRobot {
   // self_collision_activation keep at least self_collision_safe_distance apart.
   void BeginCycle();
   long self_collision_constraints() const { return self_collision_constraints_; }
-  // Also keep robot links away from bodies welded to the world (tables, walls); overrides
-  // robot.yaml's self_collision.static_obstacles for this world.
-  void SetStaticObstacleAvoidance(bool on) { config_.avoid_static_obstacles = on; }
+  // Also keep robot links (the gripper jaws included) away from bodies welded to the world
+  // (tables, walls); overrides robot.yaml's self_collision.static_obstacles for this world.
+  // `touchable` names static bodies the task touches on purpose (a button to press): no
+  // avoidance against those. Throws std::invalid_argument naming a body the world lacks.
+  void SetStaticObstacleAvoidance(bool on, const std::vector<std::string>& touchable = {});
   IkResult EndCycle();
   // Physics steps with the robot holding its last command (no controller update).
   void StepHolding();
@@ -88,6 +90,9 @@ class SimulatedRobot {
   // MuJoCo body `body`; with `robot_subtree` >= 0 only robot geoms in that body's subtree (a
   // hand) count.
   int TouchingContactsWith(int body, int robot_subtree = -1) const;
+  // Touching contacts between two robot geoms (a self-collision; MuJoCo already leaves out
+  // parent-child pairs).
+  int SelfContacts() const;
   double JointVelocityRatio(std::string* worst_joint = nullptr) const;
 
  private:
@@ -103,6 +108,7 @@ class SimulatedRobot {
   std::vector<int> link_of_body_;             // per MuJoCo body: model link or -1
   std::vector<int> body_of_link_;             // per model link: MuJoCo body or -1
   std::vector<ProximityPair> proximity_;
+  std::vector<char> touchable_body_;         // per MuJoCo body: avoidance skips it
   long self_collision_constraints_ = 0;
 };
 

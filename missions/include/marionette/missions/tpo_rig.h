@@ -71,7 +71,16 @@ class TpoRig {
   void AddTpoSummary(nlohmann::json* summary) const;
   // Standard TPO plots (forces with control-point intervals, torques, joints, EE velocities).
   std::vector<std::pair<std::string, PlotSpec>> StandardPlots() const;
-  const std::vector<std::pair<std::string, double>>& phase_log() const { return phase_log_; }
+  // What the operator did: each phase RunPhase() ran, when, and whether it completed.
+  struct PhaseRecord {
+    std::string name;
+    double start_s = 0.0, end_s = 0.0;
+    bool completed = false;
+  };
+  const std::vector<PhaseRecord>& phase_log() const { return phase_log_; }
+  // The check "operator_finished": `finished` (the mission's own verdict on its required
+  // phases), measured as the names of the phases that did not complete.
+  void AddOperatorCheck(bool finished, MissionChecks* checks) const;
   int ControlPointIndex(const std::string& name) const;
   const ControlPointParams& control_point(const std::string& name) const;
   // World position of a control point's attachment point (simulator).
@@ -80,6 +89,7 @@ class TpoRig {
   void SaveOperatorRecording() const;
 
  private:
+  bool RunPhaseCycles(const OperatorPhase& phase, const std::vector<double>* extra);
   void ObserveForOperator();
   void UpdateArrows();
   std::vector<double> TpoRow() const;
@@ -94,7 +104,7 @@ class TpoRig {
   std::vector<WristPoseSample> samples_;
   std::vector<OperatorEvent> events_;
   std::vector<double> row_;
-  std::vector<std::pair<std::string, double>> phase_log_;  // phase name, start time
+  std::vector<PhaseRecord> phase_log_;
   bool source_exhausted_ = false;
   bool live_ = false;  // a live (UDP) operator: paced to the wall clock
   std::unique_ptr<RealTimePacer> pacer_;  // live only
@@ -106,7 +116,6 @@ class TpoRig {
   Eigen::Vector3d v_left_ee_ = Eigen::Vector3d::Zero(), v_right_ee_ = Eigen::Vector3d::Zero();
   int left_ee_site_ = -1, right_ee_site_ = -1;
   long cycles_ = 0;
-  long self_collision_cycles_ = 0;
 };
 
 }  // namespace marionette

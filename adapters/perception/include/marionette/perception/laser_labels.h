@@ -1,6 +1,6 @@
 #pragma once
 // Labels of a laser-spot dataset (the COCO annotations.json written by `marionette laser
-// dataset`, see missions/laser_dataset.h), read back for training and evaluation.
+// dataset`, see tools/laser_dataset.h), read back for training and evaluation.
 
 #include <filesystem>
 #include <string>

@@ -76,6 +76,11 @@ class WholeBodyController {
   // joint where it is rather than where its reference had got to). For a base joint, the base
   // position hold then holds the base where it is measured.
   void HoldMeasured(int q_index);
+  // Step 2 (optional): a stop. The joint's velocity ramps down to rest within `time_to_rest`
+  // seconds from now (as hard as that needs, never more gently than its acceleration limit
+  // allows), whatever the tasks ask; once at rest it is held where it is measured. Call every
+  // cycle of the stop with the time left.
+  void Brake(int q_index, double time_to_rest);
   bool AddDistanceConstraint(int link_a, const Eigen::Vector3d& p_a, int link_b, const Eigen::Vector3d& p_b,
                              const Eigen::Vector3d& n_ab, double distance, double safe_distance, double gain);
   const KinematicData& data() const { return data_; }
@@ -99,6 +104,7 @@ class WholeBodyController {
   Eigen::VectorXd prescribed_qdot_;     // num_q, valid where prescribed_ is set
   Eigen::VectorXd q_measured_;          // num_q, measured joints (model order), NaN if unknown
   std::vector<char> prescribed_;
+  Eigen::VectorXd brake_time_;          // num_q, time to rest of a braking joint (NaN: not braking)
   Eigen::MatrixXd J_a_, J_b_;           // 3 x num_q scratch
   Eigen::RowVectorXd distance_row_;     // num_q scratch
   double base_yaw_ = 0.0;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "marionette/mujoco/contacts.h"
+
 namespace marionette {
 
 SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::filesystem::path& robot_config)
@@ -179,6 +181,12 @@ void SimulatedRobot::SetJointPositions(const Eigen::VectorXd& q) {
   controller_->Reset(state_);
 }
 
+void SimulatedRobot::SetStaticObstacleAvoidance(bool on, const std::vector<std::string>& touchable) {
+  config_.avoid_static_obstacles = on;
+  touchable_body_.assign(sim_.model()->nbody, 0);
+  for (const std::string& name : touchable) touchable_body_[sim_.BodyId(name)] = 1;
+}
+
 void SimulatedRobot::BeginCycle() {
   io_->Read(&state_);
   controller_->Update(state_);
@@ -198,6 +206,7 @@ void SimulatedRobot::BeginCycle() {
     const bool obstacle = i >= num_self;
     const int a = link_of_body_[p.body_a], b = obstacle ? -1 : link_of_body_[p.body_b];
     if (a < 0 || (!obstacle && b < 0)) continue;
+    if (obstacle && !touchable_body_.empty() && touchable_body_[p.body_b]) continue;
     if (controller_->AddDistanceConstraint(a, p.p_a, b, p.p_b, p.n_ab, p.distance, config_.self_collision_safe_distance,
                                            config_.self_collision_gain))
       ++self_collision_constraints_;
@@ -236,24 +245,20 @@ double SimulatedRobot::JointLimitViolation(std::string* worst_joint) const {
 
 int SimulatedRobot::TouchingContactsWith(int body, int robot_subtree) const {
   const mjModel* m = sim_.model();
-  const mjData* d = sim_.data();
   const int root = sim_.BodyId(config_.root_body);
   auto on_robot = [&](int b) {
-    if (m->body_rootid[b] != root) return false;
-    if (robot_subtree < 0) return true;
-    for (; b > 0; b = m->body_parentid[b])
-      if (b == robot_subtree) return true;
-    return false;
+    return m->body_rootid[b] == root && (robot_subtree < 0 || InSubtree(m, b, robot_subtree));
   };
-  int count = 0;
-  for (int i = 0; i < d->ncon; ++i) {
-    // Proximity reports (margin = gap) carry no force; soft contacts with a margin and no gap
-    // (the gripper jaws) push from dist < includemargin on.
-    if (d->contact[i].dist >= d->contact[i].includemargin) continue;
-    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-    if ((b1 == body && on_robot(b2)) || (b2 == body && on_robot(b1))) ++count;
-  }
-  return count;
+  return CountTouchingContacts(m, sim_.data(), [&](int b1, int b2) {
+    return (b1 == body && on_robot(b2)) || (b2 == body && on_robot(b1));
+  });
+}
+
+int SimulatedRobot::SelfContacts() const {
+  const mjModel* m = sim_.model();
+  const int root = sim_.BodyId(config_.root_body);
+  return CountTouchingContacts(m, sim_.data(),
+                               [&](int b1, int b2) { return m->body_rootid[b1] == root && m->body_rootid[b2] == root; });
 }
 
 double SimulatedRobot::JointVelocityRatio(std::string* worst_joint) const {

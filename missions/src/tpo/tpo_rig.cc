@@ -117,6 +117,7 @@ void TpoRig::UpdateArrows() {
   recorder_->SetArrows(arrows);
 }
 
+
 std::vector<double> TpoRig::TpoRow() const {
   std::vector<double> row;
   row.reserve(64 + extra_columns_.size());
@@ -186,15 +187,6 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
     }
     if (input.stale_since < 0 && stale_start_[side] == -2.0) stale_start_[side] = -1.0;
   }
-  // Robot parts touching each other (self-collision) and robot parts touching the world.
-  const int root = robot_->sim().BodyId(robot_->config().root_body);
-  bool self_contact = false;
-  for (int i = 0; i < d->ncon; ++i) {
-    if (d->contact[i].dist >= 0.0) continue;  // proximity report, not a touch
-    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-    if (m->body_rootid[b1] == root && m->body_rootid[b2] == root) self_contact = true;
-  }
-  if (self_contact) ++self_collision_cycles_;
   if (cycle_hook_) cycle_hook_();
   ObserveForOperator();
   // End-effector motion from the simulator, for plots.
@@ -217,7 +209,14 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
 
 bool TpoRig::RunPhase(const OperatorPhase& phase, const std::vector<double>* extra) {
   if (!operator_) return false;
-  phase_log_.emplace_back(phase.name, robot_->sim().time());
+  phase_log_.push_back({phase.name, robot_->sim().time(), robot_->sim().time(), false});
+  const bool completed = RunPhaseCycles(phase, extra);
+  phase_log_.back().end_s = robot_->sim().time();
+  phase_log_.back().completed = completed;
+  return completed;
+}
+
+bool TpoRig::RunPhaseCycles(const OperatorPhase& phase, const std::vector<double>* extra) {
   for (const OperatorEvent& e : phase.start_events) operator_->QueueEvent(e);
   for (int side = 0; side < kNumInputs; ++side) operator_->SetGoal(static_cast<InputSide>(side), phase.goals[side]);
   const double start = robot_->sim().time();
@@ -269,7 +268,7 @@ bool TpoRig::RunPhase(const OperatorPhase& phase, const std::vector<double>* ext
 }
 
 void TpoRig::RunRecording(double max_time_s, double settle_s, const std::function<void()>& each_cycle) {
-  phase_log_.emplace_back("recording", robot_->sim().time());
+  phase_log_.push_back({"recording", robot_->sim().time(), robot_->sim().time(), true});
   double exhausted_at = -1.0;
   // A recording may also hold a teaching replay: keep going while it runs.
   while (robot_->sim().time() < max_time_s) {
@@ -294,6 +293,18 @@ void TpoRig::Idle(double seconds) {
     if (!Cycle()) return;
 }
 
+void TpoRig::AddOperatorCheck(bool finished, MissionChecks* checks) const {
+  std::string timed_out;
+  for (const PhaseRecord& p : phase_log_)
+    if (!p.completed) timed_out += (timed_out.empty() ? "" : ", ") + p.name;
+  if (!operator_) {
+    checks->Add("operator_finished", finished, "recorded operator: " + options_.operator_input);
+    return;
+  }
+  checks->Add("operator_finished", finished,
+              finished ? "every phase completed" : "phases not completed: " + (timed_out.empty() ? "?" : timed_out));
+}
+
 void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
   (*summary)["operator"] = operator_ ? "simulated" : options_.operator_input;
   (*summary)["rejected_input_samples"] = source_->rejected_samples();
@@ -301,9 +312,9 @@ void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
   (*summary)["max_stale_stop_time_s"] = max_stale_stop_time_s_;
   (*summary)["control_point_switches"] = tpo_->control_point_switches();
   (*summary)["rejected_operator_events"] = tpo_->rejected_events();
-  (*summary)["self_collision_cycles"] = self_collision_cycles_;
   nlohmann::json phases = nlohmann::json::array();
-  for (const auto& [name, t] : phase_log_) phases.push_back({{"phase", name}, {"start_s", t}});
+  for (const PhaseRecord& p : phase_log_)
+    phases.push_back({{"phase", p.name}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"completed", p.completed}});
   (*summary)["phases"] = phases;
 }
 

@@ -1,9 +1,9 @@
 #include <stdexcept>
 
 #include "marionette/missions/mission.h"
-#include "laser_missions.h"
-#include "reach_demo.h"
-#include "tpo_missions.h"
+#include "laser/laser_missions.h"
+#include "reach/reach_demo.h"
+#include "tpo/tpo_missions.h"
 
 namespace marionette {
 

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "marionette/core/laser/spot_appearance.h"
-#include "marionette/missions/laser_dataset.h"
-#include "marionette/missions/laser_evaluation.h"
+#include "marionette/tools/laser_dataset.h"
+#include "marionette/tools/laser_evaluation.h"
 #include "marionette/perception/image_io.h"
 
 namespace marionette {

@@ -15,7 +15,7 @@
 
 #include "marionette/core/laser/operating_point.h"
 #include "marionette/core/laser/spot_detector.h"
-#include "marionette/missions/laser_dataset.h"
+#include "marionette/tools/laser_dataset.h"
 
 namespace marionette {
 

@@ -19,6 +19,9 @@ namespace {
 constexpr double kBoardX = 0.80;            // board face
 const Eigen::Vector3d kOffset(-0.1, 0, 0);  // final_goal_distance of LeftArmTracking (base axes)
 constexpr double kTolerance = 0.02;         // success: tip within 2 cm of the offset target
+constexpr double kLaserOff_s = 3.0;         // the laser is off this long during the third waypoint
+constexpr double kHoldBrake_s = 0.2;        // the hand may brake this long once the spot is lost
+constexpr double kHeldSpeed = 0.01;         // m/s: "held still"
 constexpr int kWaypoints = 4;
 const Eigen::Vector3d kStart(kBoardX, 0.2, 1.12);  // where the person first points
 constexpr double kBallClearance = 0.085;           // hand ball radius 0.071 + margin
@@ -180,8 +183,10 @@ class LaserWaypoints final : public Mission {
     rig.SaveCameraImage(options.out_dir / "head_camera_start.png");
 
     nlohmann::json per_waypoint = nlohmann::json::array();
-    bool all_reached = true;
+    double worst_error = 0.0;
     double held_max_speed = 0.0;
+    double lost_at = -1.0;       // s after the laser went off that the tracker reported the spot lost
+    double held_duration = 0.0;  // s of holding judged (lost + braking until the laser is back)
     bool resumed = false;
     for (int i = 0; i < kWaypoints; ++i) {
       // The person picks the first waypoint (drawing order) the robot can see now; when the hand
@@ -218,12 +223,18 @@ class LaserWaypoints final : public Mission {
         // itself hides the spot) the robot must hold, and resume when the spot is back.
         rig.RunUntil(rig.pointer().sweep_end_s() + 0.8 - rig.time(), {}, &extra);
         rig.pointer().SetLaserOn(false);
-        rig.RunUntil(2.0, {}, &extra);
+        const double off_at = rig.time();
         Eigen::Vector3d before = rig.SitePosition(ee_site);
-        rig.RunUntil(1.0, [&] {
+        held_max_speed = 0.0;
+        rig.RunUntil(kLaserOff_s, [&] {
           const Eigen::Vector3d p = rig.SitePosition(ee_site);
-          held_max_speed = std::max(held_max_speed, (p - before).norm() / robot.dt());
+          const double speed = (p - before).norm() / robot.dt();
           before = p;
+          if (!rig.spot().valid && lost_at < 0) lost_at = rig.time() - off_at;
+          if (lost_at >= 0 && rig.time() - off_at >= lost_at + kHoldBrake_s) {
+            held_max_speed = std::max(held_max_speed, speed);
+            held_duration += robot.dt();
+          }
           return false;
         }, &extra);
         rig.pointer().SetLaserOn(true);
@@ -237,7 +248,7 @@ class LaserWaypoints final : public Mission {
       const double error = (tip - target).norm();
       if (i == 2) resumed = error < 0.05;
       rig.SaveCameraImage(options.out_dir / ("head_camera_waypoint_" + std::to_string(i + 1) + ".png"));
-      all_reached = all_reached && error <= kTolerance;
+      worst_error = std::max(worst_error, error);
       per_waypoint.push_back({{"waypoint", {waypoints[i].x(), waypoints[i].y(), waypoints[i].z()}},
                               {"target", {target.x(), target.y(), target.z()}},
                               {"tip", {tip.x(), tip.y(), tip.z()}},
@@ -246,9 +257,17 @@ class LaserWaypoints final : public Mission {
     }
     rig.RunUntil(0.5, {}, &extra);
 
-    const bool held = held_max_speed < 0.01;  // m/s of the tip while the spot was lost
-    const bool success = all_reached && held && resumed;
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    // Held: from the moment the tracker reported the spot lost (plus the braking time) until the
+    // laser came back, the tip moved slower than 1 cm/s.
+    const bool held = lost_at >= 0 && held_max_speed < kHeldSpeed;
+    MissionChecks checks;
+    checks.AddAtMost("every_waypoint_reached", worst_error, kTolerance, "m");
+    checks.Add("held_while_spot_lost", held,
+               lost_at < 0 ? "the spot was never reported lost while the laser was off"
+                           : "tip " + FormatMeasure(held_max_speed) + " m/s < " + FormatMeasure(kHeldSpeed) + " m/s for " +
+                                 FormatMeasure(held_duration) + " s (lost " + FormatMeasure(lost_at) + " s after off)");
+    checks.Add("resumed_after_spot_returned", resumed, resumed ? "tracking again" : "did not come within 5 cm");
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["seed"] = options.seed;
     summary["waypoints"] = per_waypoint;
@@ -256,6 +275,8 @@ class LaserWaypoints final : public Mission {
     summary["tolerance_m"] = kTolerance;
     summary["lost_spot_max_tip_speed_m_s"] = held_max_speed;
     summary["held_while_spot_lost"] = held;
+    summary["spot_lost_after_laser_off_s"] = lost_at;
+    summary["held_judged_s"] = held_duration;
     summary["resumed_after_spot_returned"] = resumed;
     rig.AddLaserSummary(&summary);
 

@@ -1,7 +1,10 @@
 // tpo-teaching [T 4.3.3]: the operator guides the right end-effector with TPO to four marked
 // locations and records its pose at each; the robot then replays them autonomously as one
-// smooth (minimum-jerk) trajectory. Success (simulator): during the replay the end-effector
-// passes within 2 cm of every marked location.
+// smooth (minimum-jerk) trajectory. Collision avoidance against the world is on: the locations
+// are 15-25 cm above a table, and a gripper dragged along the table top would both stall the
+// operator and wind up the joints it holds back. Success (simulator): four poses taught, during
+// the replay the end-effector passes within 2 cm of every marked location, and no robot part
+// ever touched the table.
 
 #include <cmath>
 #include <random>
@@ -40,6 +43,7 @@ class Teaching final : public Mission {
     }
     sim.Forward();
     robot.SetJointPositions(robot.config().Posture("home"));
+    robot.SetStaticObstacleAvoidance(true);  // the arm keeps off the table under the locations
     rig.Start();
     const int ee_site = sim.SiteId("right_ee");  // the right_ee control point's site
     const Eigen::Vector3d start = Eigen::Map<const Eigen::Vector3d>(sim.data()->site_xpos + 3 * ee_site);
@@ -49,6 +53,14 @@ class Teaching final : public Mission {
     taught_error.fill(-1.0);
     bool replaying = false;
     std::vector<double> extra(1, 0.0);
+    const int table = sim.BodyId("table");
+    long table_contact_cycles = 0;
+    rig.SetCycleHook([&] {
+      if (robot.TouchingContactsWith(table) > 0) {
+        ++table_contact_cycles;
+        rig.recorder().CountForbiddenContact();
+      }
+    });
     auto track = [&]() {
       const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(sim.data()->site_xpos + 3 * ee_site);
       double nearest = std::numeric_limits<double>::infinity();
@@ -113,22 +125,28 @@ class Teaching final : public Mission {
       rig.RunRecording(300.0, 1.0, [&] { track(); });
     }
 
-    bool success = completed && rig.tpo().taught_poses().size() == kTargets;
+    MissionChecks checks;
+    rig.AddOperatorCheck(completed, &checks);
+    checks.AddAtLeast("every_location_taught", static_cast<double>(rig.tpo().taught_poses().size()), kTargets, "poses");
     nlohmann::json locations = nlohmann::json::array();
+    double worst_replay = 0.0;
     for (int k = 0; k < kTargets; ++k) {
       const bool ok = replay_best[k] <= kReplayTolerance;
-      success &= ok;
+      worst_replay = std::max(worst_replay, replay_best[k]);
       locations.push_back({{"position", {targets[k].x(), targets[k].y(), targets[k].z()}},
                            {"taught_error_m", taught_error[k]},
                            {"replay_min_distance_m", std::isfinite(replay_best[k]) ? replay_best[k] : -1.0},
                            {"passed", ok}});
     }
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    checks.AddAtMost("replay_passed_every_location", worst_replay, kReplayTolerance, "m");
+    checks.AddAtMost("table_never_touched", static_cast<double>(table_contact_cycles), 0.0, "cycles");
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["locations"] = locations;
     summary["taught_poses"] = rig.tpo().taught_poses().size();
     summary["replay_duration_s"] = rig.tpo().replay_trajectory().duration();
     summary["replay_tolerance_m"] = kReplayTolerance;
+    summary["table_contact_cycles"] = table_contact_cycles;
     rig.AddTpoSummary(&summary);
     rig.SaveOperatorRecording();
     auto plots = rig.StandardPlots();

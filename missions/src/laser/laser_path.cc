@@ -96,8 +96,10 @@ class LaserPath final : public Mission {
     rig.SetCycleHook([&] {
       walk();
       update_extra();
-      if (robot.TouchingContactsWith(obstacle_bodies[0]) + robot.TouchingContactsWith(obstacle_bodies[1]) > 0)
+      if (robot.TouchingContactsWith(obstacle_bodies[0]) + robot.TouchingContactsWith(obstacle_bodies[1]) > 0) {
         ++contact_cycles;
+        rig.recorder().CountForbiddenContact();
+      }
     });
 
     rig.pointer().SetAim(floor_point(spot));
@@ -130,7 +132,8 @@ class LaserPath final : public Mission {
     }
     rig.SaveCameraImage(options.out_dir / "head_camera_path.png");
     // Final approach: the spot 1 m beyond the target, straight ahead of the robot, until the
-    // robot has stopped.
+    // robot has stopped (moved less than 3 mm in 1.5 s).
+    bool stopped = false;
     double still_since = rig.time();
     Eigen::Vector2d last = base();
     const double deadline = rig.time() + 40.0;
@@ -142,15 +145,23 @@ class LaserPath final : public Mission {
         last = base();
         still_since = rig.time();
       }
-      if (rig.time() - still_since > 1.5 && (base() - target).norm() < 0.5) break;
+      if (rig.time() - still_since > 1.5 && (base() - target).norm() < 0.5) {
+        stopped = true;
+        break;
+      }
     }
     rig.SaveCameraImage(options.out_dir / "head_camera_end.png");
 
     const int pelvis = robot.sim().SiteId("pelvis_site");
     const Eigen::Vector2d pelvis_xy(robot.sim().data()->site_xpos[3 * pelvis], robot.sim().data()->site_xpos[3 * pelvis + 1]);
     const double error = (pelvis_xy - target).norm();
-    const bool success = path_done && error <= kTolerance && contact_cycles == 0;
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    MissionChecks checks;
+    checks.Add("path_completed", path_done, path_done ? "the spot reached the path's end" : "deadline passed on the way");
+    checks.Add("robot_stopped", stopped,
+               stopped ? "still (< 3 mm in 1.5 s) near the target" : "still moving at the final deadline");
+    checks.AddAtMost("pelvis_at_target", error, kTolerance, "m");
+    checks.AddAtMost("no_obstacle_touched", static_cast<double>(contact_cycles), 0.0, "cycles");
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["seed"] = options.seed;
     summary["target"] = {target.x(), target.y()};
@@ -158,6 +169,7 @@ class LaserPath final : public Mission {
     summary["path"] = nlohmann::json::array();
     for (const Eigen::Vector2d& p : path) summary["path"].push_back({p.x(), p.y()});
     summary["path_completed"] = path_done;
+    summary["stopped_at_end"] = stopped;
     summary["final_pelvis"] = {pelvis_xy.x(), pelvis_xy.y()};
     summary["final_error_m"] = error;
     summary["tolerance_m"] = kTolerance;

@@ -1,4 +1,4 @@
-#include "marionette/missions/laser_evaluation.h"
+#include "marionette/tools/laser_evaluation.h"
 
 #include <algorithm>
 #include <chrono>

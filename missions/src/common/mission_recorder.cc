@@ -102,7 +102,9 @@ bool MissionRecorder::AfterCycle(const std::vector<double>& extra) {
   if (ratio > max_velocity_ratio_) {
     max_velocity_ratio_ = ratio;
     max_velocity_joint_ = joint;
+    max_velocity_time_s_ = robot_->sim().time();
   }
+  if (robot_->SelfContacts() > 0) ++self_collision_cycles_;
   const double t = robot_->sim().time();
   if (RowDue()) {
     next_log_time_ += log_period_s_;
@@ -124,11 +126,22 @@ bool MissionRecorder::AfterCycle(const std::vector<double>& extra) {
   return !viewer_ || viewer_->Sync(robot_->sim().data(), t);
 }
 
-nlohmann::json MissionRecorder::CommonSummary(const std::string& mission, bool success) const {
+void MissionRecorder::AddSafetyChecks(MissionChecks* checks) const {
+  checks->AddAtMost("joint_positions_within_limits", max_violation_, 0.0, "rad beyond");
+  checks->AddAtMost("joint_speeds_within_limits", max_velocity_ratio_, 1.0, "x limit");
+  checks->AddAtMost("no_nan_commands", static_cast<double>(robot_->io().statistics().rejected_non_finite), 0.0,
+                    "commands");
+  checks->AddAtMost("no_self_collision", static_cast<double>(self_collision_cycles_), 0.0, "cycles");
+}
+
+nlohmann::json MissionRecorder::Summary(const std::string& mission, MissionChecks checks) const {
+  AddSafetyChecks(&checks);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   const RobotIoStatistics& io = robot_->io().statistics();
   return {{"mission", mission},
-          {"success", success},
+          {"success", checks.all_passed()},
+          {"failed_checks", checks.failed()},
+          {"checks", checks.ToJson()},
           {"seed", options_.seed},
           {"sim_time_s", robot_->sim().time()},
           {"wall_time_s", wall},
@@ -137,8 +150,11 @@ nlohmann::json MissionRecorder::CommonSummary(const std::string& mission, bool s
           {"max_joint_limit_violation_joint", max_violation_joint_},
           {"max_joint_velocity_ratio", max_velocity_ratio_},
           {"max_joint_velocity_joint", max_velocity_joint_},
+          {"max_joint_velocity_time_s", max_velocity_time_s_},
           {"nan_commands", io.rejected_non_finite},
           {"clamped_commands", io.clamped},
+          {"self_collision_cycles", self_collision_cycles_},
+          {"forbidden_contact_cycles", forbidden_contact_cycles_},
           {"mujoco_warnings", robot_->sim().WarningSummary()}};
 }
 

@@ -15,6 +15,7 @@
 // touching the gripper).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -182,8 +183,9 @@ class LaserPickPlace final : public Mission {
     // 3. The person switches the laser off, asks to track again (nothing to track yet: the robot
     // must hold) and walks round the table to the far side of the container, to its left as seen
     // from the robot: the right arm will come in from the other side, out of the beam.
-    double held_max_speed = 0.0;
+    double held_max_speed = std::numeric_limits<double>::quiet_NaN();  // NaN: not reached
     if (ok) {
+      held_max_speed = 0.0;
       rig.pointer().SetLaserOn(false);
       rig.RunUntil(1.0, {}, &extra);
       rig.SetUserRequest("track");
@@ -243,9 +245,20 @@ class LaserPickPlace final : public Mission {
     const bool inside = std::abs(in_container.x()) < kInnerHalf - 0.01 && std::abs(in_container.y()) < kInnerHalf - 0.01 &&
                         in_container.z() > 0.0 && in_container.z() < kRimHeight + kBlockHalf[2];
     const bool resting = block_speed < 0.02 && !block_touches_gripper();
-    const bool lifted = max_block_lift > 0.03;
-    const bool success = ok && lifted && inside && resting;
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    MissionChecks checks;
+    std::string unfinished;
+    for (const auto& p : phases)
+      if (!p["ok"].get<bool>()) unfinished += (unfinished.empty() ? "" : ", ") + p["phase"].get<std::string>();
+    checks.Add("operator_finished", ok, ok ? "every phase completed" : "phase not completed: " + unfinished);
+    checks.AddAtLeast("block_lifted", max_block_lift, 0.03, "m");
+    checks.AddAtMost("held_while_laser_off", held_max_speed, 0.01, "m/s of the tip");
+    checks.Add("block_in_container", inside,
+               "block at (" + FormatMeasure(in_container.x()) + ", " + FormatMeasure(in_container.y()) + ", " +
+                   FormatMeasure(in_container.z()) + ") m in the container frame");
+    checks.Add("block_resting", resting,
+               "speed " + FormatMeasure(block_speed) + " m/s < 0.02, gripper contact " +
+                   (block_touches_gripper() ? "yes" : "no"));
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["seed"] = options.seed;
     summary["table"] = {table.x(), table.y()};
@@ -258,7 +271,7 @@ class LaserPickPlace final : public Mission {
     summary["block_inside_container"] = inside;
     summary["block_resting"] = resting;
     summary["block_final_speed_m_s"] = block_speed;
-    summary["lost_spot_max_tip_speed_m_s"] = held_max_speed;
+    summary["lost_spot_max_tip_speed_m_s"] = std::isfinite(held_max_speed) ? held_max_speed : -1.0;
     rig.AddLaserSummary(&summary);
 
     std::vector<std::pair<std::string, PlotSpec>> plots;

@@ -19,6 +19,7 @@
 
 #include "marionette/missions/mission_recorder.h"
 #include "marionette/missions/simulated_robot.h"
+#include "marionette/mujoco/contacts.h"
 
 namespace marionette {
 namespace {
@@ -77,32 +78,17 @@ Eigen::Vector3d SitePosition(const Simulation& sim, int site) {
   return Eigen::Map<const Eigen::Vector3d>(sim.data()->site_xpos + 3 * site);
 }
 
-// Counts contacts between the table and robot geoms other than the gripper's (touching the
+// Touching contacts between the table and robot geoms other than the gripper's (touching the
 // table top with the tip is the task; any other robot contact with the table is a collision).
-class TableContactMonitor {
- public:
-  explicit TableContactMonitor(Simulation& sim)
-      : sim_(sim), table_(sim.BodyId("table")), robot_root_(sim.BodyId("base_link")),
-        gripper_{sim.BodyId("dagana_base"), sim.BodyId("dagana_top_jaw")} {}
-  int Collisions() const {
-    const mjModel* m = sim_.model();
-    const mjData* d = sim_.data();
-    int count = 0;
-    for (int i = 0; i < d->ncon; ++i) {
-      const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-      const int other = b1 == table_ ? b2 : (b2 == table_ ? b1 : -1);
-      if (other < 0 || m->body_rootid[other] != robot_root_) continue;
-      if (other == gripper_[0] || other == gripper_[1]) continue;
-      ++count;
-    }
-    return count;
-  }
-
- private:
-  Simulation& sim_;
-  int table_, robot_root_;
-  std::array<int, 2> gripper_;
-};
+int TableCollisions(const Simulation& sim) {
+  const mjModel* m = sim.model();
+  const int table = sim.BodyId("table"), robot_root = sim.BodyId("base_link");
+  const int jaw_base = sim.BodyId("dagana_base"), jaw_top = sim.BodyId("dagana_top_jaw");
+  return CountTouchingContacts(m, sim.data(), [&](int b1, int b2) {
+    const int other = b1 == table ? b2 : (b2 == table ? b1 : -1);
+    return other >= 0 && m->body_rootid[other] == robot_root && other != jaw_base && other != jaw_top;
+  });
+}
 
 Eigen::Vector3d LimitNorm(const Eigen::Vector3d& v, double max_norm) {
   const double n = v.norm();
@@ -164,7 +150,6 @@ class ReachDemo final : public Mission {
     for (int qi : io_q) posture_weights[qi] = 1.0;
     std::vector<double> extra(11, 0.0);
     Eigen::Vector3d previous_tip = SitePosition(sim, tip_site);
-    const TableContactMonitor contacts(sim);
     long collision_cycles = 0;
 
     while (current < waypoints.size() && sim.time() < kMaxSimTime) {
@@ -222,7 +207,10 @@ class ReachDemo final : public Mission {
       if (ik.status != IkStatus::kOk) ++saturated_cycles;
 
       // Judge from the simulator.
-      if (contacts.Collisions() > 0) ++collision_cycles;
+      if (TableCollisions(sim) > 0) {
+        ++collision_cycles;
+        recorder.CountForbiddenContact();
+      }
       const Eigen::Vector3d p_tip = SitePosition(sim, tip_site);
       if (goal.touch) {
         const double d = (p_tip - SitePosition(sim, target_sites[goal.target])).norm();
@@ -251,17 +239,22 @@ class ReachDemo final : public Mission {
       if (!recorder.AfterCycle(extra)) break;  // viewer closed
     }
 
-    bool success = current == waypoints.size() && collision_cycles == 0;
+    MissionChecks checks;
+    checks.AddAtLeast("every_waypoint_reached", static_cast<double>(current), static_cast<double>(waypoints.size()),
+                      "waypoints");
     nlohmann::json targets = nlohmann::json::array();
+    double worst = 0.0;
     for (int i = 0; i < kTargets; ++i) {
       const bool touched = best_distance[i] <= kTouchTolerance;
-      success &= touched;
+      worst = std::max(worst, best_distance[i]);
       targets.push_back({{"position", {scene.targets[i].x(), scene.targets[i].y(), scene.targets[i].z()}},
                          {"min_distance_m", std::isfinite(best_distance[i]) ? best_distance[i] : -1.0},
                          {"touched", touched},
                          {"time_s", touch_time[i]}});
     }
-    nlohmann::json summary = recorder.CommonSummary(name(), success);
+    checks.AddAtMost("every_point_touched", worst, kTouchTolerance, "m");
+    checks.AddAtMost("table_touched_only_by_gripper", static_cast<double>(collision_cycles), 0.0, "cycles");
+    nlohmann::json summary = recorder.Summary(name(), checks);
     summary["description"] = description();
     summary["targets"] = targets;
     summary["targets_touched"] = std::count_if(targets.begin(), targets.end(), [](const auto& t) { return t["touched"].template get<bool>(); });

@@ -9,6 +9,7 @@
 // targets, the right one within 3 cm of its mirrored-phase target, and the left one moved
 // the right one's way mirrored (y -> -y): same direction (cos >= 0.8), 0.3x..3x the length.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -136,20 +137,26 @@ class ArmsWorkspace final : public Mission {
       rig.RunRecording(300.0);
     }
 
-    bool success = completed;
+    MissionChecks checks;
+    rig.AddOperatorCheck(completed, &checks);
     nlohmann::json reached = nlohmann::json::array();
+    double worst = 0.0;
     for (int k = 0; k < 3; ++k) {
       const bool ok = best[0][k] <= kTolerance && best[1][k] <= kTolerance;
-      success &= ok;
+      worst = std::max({worst, best[0][k], best[1][k]});
       reached.push_back({{"left_min_distance_m", best[0][k]}, {"right_min_distance_m", best[1][k]}, {"reached", ok}});
     }
+    checks.AddAtMost("every_target_reached", worst, kTolerance, "m");
     // The mirrored arm starts from a different null-space posture than an exact mirror image
     // and carries a different hand (ball centre vs. gripper centre 0.12 m beyond the flange, so
     // the same force moves it less), so its path is judged by direction and size: same
     // direction (cos >= 0.8) and 0.3x..3x the length of the right arm's displacement mirrored.
     const bool mirror_followed = mirror_started && mirror_cosine >= 0.8 && mirror_ratio >= 0.3 && mirror_ratio <= 3.0;
-    success &= best_mirror <= kTolerance && mirror_followed;
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    checks.AddAtMost("mirror_target_reached", best_mirror, kTolerance, "m");
+    checks.Add("mirror_followed", mirror_followed,
+               "cos " + FormatMeasure(mirror_cosine) + " >= 0.8, length ratio " + FormatMeasure(mirror_ratio) +
+                   " in 0.3..3");
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["targets"] = reached;
     summary["mirror_right_min_distance_m"] = std::isfinite(best_mirror) ? best_mirror : -1.0;

@@ -48,7 +48,7 @@ class ButtonBlockingLink final : public Mission {
     m->body_pos[3 * button + 1] = button_y(rng);
     sim.Forward();
     robot.SetJointPositions(robot.config().Posture("home"));
-    robot.SetStaticObstacleAvoidance(true);  // the arm keeps away from table and bricks
+    robot.SetStaticObstacleAvoidance(true, {"button"});  // the arm keeps away from table and bricks
     rig.Start();
 
     const int press_joint = sim.JointId("button_press");
@@ -67,7 +67,10 @@ class ButtonBlockingLink final : public Mission {
       max_travel = std::max(max_travel, -d->qpos[press_qpos]);
       max_force = std::max(max_force, d->sensordata[touch_adr]);
       const int touching = robot.TouchingContactsWith(bricks);
-      if (touching) ++brick_contact_cycles;
+      if (touching) {
+        ++brick_contact_cycles;
+        rig.recorder().CountForbiddenContact();
+      }
       const Eigen::Vector3d tip = rig.PointOf("right_tip"), elbow = rig.PointOf("right_elbow");
       extra = {-d->qpos[press_qpos], d->sensordata[touch_adr], static_cast<double>(touching),
                tip.x(), tip.y(), tip.z(), elbow.x(), elbow.y(), elbow.z()};
@@ -146,9 +149,12 @@ class ButtonBlockingLink final : public Mission {
       rig.RunRecording(300.0, 1.0, [&] { track(); });
     }
 
-    const bool success =
-        completed && max_travel >= kPressedTravel && max_force >= kPressForce && brick_contact_cycles == 0;
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    MissionChecks checks;
+    rig.AddOperatorCheck(completed, &checks);
+    checks.AddAtLeast("button_pressed", max_travel, kPressedTravel, "m of cap travel");
+    checks.AddAtLeast("button_force_reached", max_force, kPressForce, "N");
+    checks.AddAtMost("no_brick_touched", static_cast<double>(brick_contact_cycles), 0.0, "cycles");
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["button_max_travel_m"] = max_travel;
     summary["pressed_travel_m"] = kPressedTravel;

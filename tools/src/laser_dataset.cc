@@ -1,4 +1,4 @@
-#include "marionette/missions/laser_dataset.h"
+#include "marionette/tools/laser_dataset.h"
 
 #include <algorithm>
 #include <chrono>

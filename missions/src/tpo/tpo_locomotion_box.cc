@@ -15,6 +15,7 @@
 #include <random>
 
 #include "marionette/missions/tpo_rig.h"
+#include "marionette/mujoco/contacts.h"
 #include "tpo_missions.h"
 
 namespace marionette {
@@ -81,7 +82,10 @@ class LocomotionBox final : public Mission {
     auto box_pos = [&] { return Eigen::Vector3d(d->qpos[box_qpos], d->qpos[box_qpos + 1], d->qpos[box_qpos + 2]); };
     auto track = [&]() {
       const int touching = robot.TouchingContactsWith(passage_body);
-      if (touching) ++passage_contact_cycles;
+      if (touching) {
+        ++passage_contact_cycles;
+        rig.recorder().CountForbiddenContact();
+      }
       const Eigen::Vector3d b = box_pos();
       extra = {b.x(), b.y(), b.z(), static_cast<double>(touching), rig.PointOf("squat").z()};
       return true;
@@ -240,12 +244,9 @@ class LocomotionBox final : public Mission {
       // arms with mirroring (robot facing +y: its left is world -x), back off.
       const double box_above_table = box_pos().z() - (place_centre.z() + kBoxHalfHeight);
       auto box_landed = [&] {  // the box sits on the place table
-        for (int i = 0; i < d->ncon; ++i) {
-          const mjContact& c = d->contact[i];
-          const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-          if (c.dist < c.includemargin && ((b1 == box_body && b2 == place) || (b2 == box_body && b1 == place))) return true;
-        }
-        return false;
+        return CountTouchingContacts(m, d, [&](int b1, int b2) {
+                 return (b1 == box_body && b2 == place) || (b2 == box_body && b1 == place);
+               }) > 0;
       };
       // Held between two hands the box may pitch about the grip axis and land on one edge; once
       // released it settles flat (its centre is well inside the table edge).
@@ -271,8 +272,17 @@ class LocomotionBox final : public Mission {
     const bool inside = std::abs(offset.x()) <= 0.23 && std::abs(offset.y()) <= 0.14;
     const bool on_table = std::abs(offset.z() - kBoxHalfHeight) < 0.01;
     const bool at_rest = box_speed < 0.01 && robot_box_contacts == 0;
-    const bool success = completed && inside && on_table && at_rest && passage_contact_cycles == 0;
-    nlohmann::json summary = rig.recorder().CommonSummary(name(), success);
+    MissionChecks checks;
+    rig.AddOperatorCheck(completed, &checks);
+    checks.Add("box_inside_target", inside,
+               "offset (" + FormatMeasure(offset.x()) + ", " + FormatMeasure(offset.y()) + ") m within (0.23, 0.14) m");
+    checks.Add("box_flat_on_table", on_table,
+               "centre " + FormatMeasure(offset.z()) + " m above the top, expected " + FormatMeasure(kBoxHalfHeight) +
+                   " +- 0.01 m");
+    checks.Add("box_at_rest_released", at_rest,
+               "speed " + FormatMeasure(box_speed) + " < 0.01, robot contacts " + std::to_string(robot_box_contacts));
+    checks.AddAtMost("passage_never_touched", static_cast<double>(passage_contact_cycles), 0.0, "cycles");
+    nlohmann::json summary = rig.recorder().Summary(name(), checks);
     summary["description"] = description();
     summary["box_final"] = {b.x(), b.y(), b.z()};
     summary["place_area_centre"] = {place_centre.x(), place_centre.y(), place_centre.z()};
