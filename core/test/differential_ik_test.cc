@@ -321,7 +321,6 @@ TEST_F(BaseHoldTest, DrivenAxisFollowsTheIkAndStillAxesAreHeld) {
 
 TEST_F(BaseHoldTest, ABlockedMovingBaseIsNotPushedAndHoldMeasuredReleasesIt) {
   // The base is blocked (an obstacle): the odometry stays while the IK asks to move.
-  const CreepingBase base{Eigen::Vector3d::Zero()};
   WholeBodyController wb(model_, params_);
   wb.Reset(state_);
   for (int k = 0; k < 1000; ++k) {
@@ -342,6 +341,55 @@ TEST_F(BaseHoldTest, ABlockedMovingBaseIsNotPushedAndHoldMeasuredReleasesIt) {
   wb.Solve(&command_);
   EXPECT_NEAR(c * command_.base_twist.x() - s * command_.base_twist.y(), wb.qdot()[0], 1e-9);
   EXPECT_LT(wb.qdot()[0], 0.3);
+}
+
+// A stop (stale TPO input): a joint moving at its velocity limit with a low acceleration limit
+// still comes to rest within the time asked, ramping down linearly, and is then held where it is
+// measured; the tasks asking it to go on are overridden.
+TEST_F(BaseHoldTest, BrakeStopsWithinTheTimeAskedEvenAboveTheAccelerationLimit) {
+  params_.acceleration_limit = Eigen::VectorXd::Constant(model_.num_q(), 2.0);  // 1 rad/s -> rest in 0.5 s
+  WholeBodyController wb(model_, params_);
+  wb.Reset(state_);
+  for (int k = 0; k < 1000; ++k) {  // up to speed
+    wb.Update(state_);
+    wb.PrescribeJointVelocity(3, 1.0);
+    wb.Solve(&command_);
+    state_.q = command_.q_ref;
+  }
+  ASSERT_NEAR(wb.qdot()[3], 1.0, 1e-9);
+  const double time_to_rest = 0.12;
+  double previous = wb.qdot()[3];
+  int cycles_to_rest = -1;
+  for (int k = 0; k < 300; ++k) {
+    wb.Update(state_);
+    wb.PrescribeJointVelocity(3, 1.0);  // a task still asks for motion
+    wb.Brake(3, time_to_rest - k * params_.dt);
+    wb.Solve(&command_);
+    state_.q = command_.q_ref;
+    EXPECT_LE(wb.qdot()[3], previous + 1e-12);  // never speeds up
+    EXPECT_GE(wb.qdot()[3], 0.0);                // never reverses
+    previous = wb.qdot()[3];
+    if (cycles_to_rest < 0 && wb.qdot()[3] == 0.0) cycles_to_rest = k + 1;
+  }
+  EXPECT_GT(cycles_to_rest, 0);
+  EXPECT_LE(cycles_to_rest * params_.dt, time_to_rest + 1e-9);
+  EXPECT_GE(cycles_to_rest * params_.dt, time_to_rest - 0.01);  // a ramp, not a jump
+  // At rest as commanded, the reference follows the joint while it still moves (carried on by
+  // its tracking lag: no spring pulling it back) ...
+  state_.qdot = Eigen::Vector2d(0.3, 0.0);
+  state_.q[0] += 0.001;
+  wb.Update(state_);
+  wb.Brake(3, 0.0);
+  wb.Solve(&command_);
+  EXPECT_DOUBLE_EQ(command_.q_ref[0], state_.q[0]);
+  // ... and holds it, stiffly, once it is slower than stop_settle_speed.
+  const double settled = state_.q[0];
+  state_.qdot.setZero();
+  state_.q[0] += 0.001;
+  wb.Update(state_);
+  wb.Brake(3, 0.0);
+  wb.Solve(&command_);
+  EXPECT_DOUBLE_EQ(command_.q_ref[0], settled);
 }
 
 TEST_F(DifferentialIkTest, NonFiniteTaskGivesZeroVelocity) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -25,7 +26,17 @@ nlohmann::json RunMission(const std::string& name, std::uint64_t seed, const std
 
 void ExpectSafe(const nlohmann::json& s) {
   EXPECT_LE(s["max_joint_limit_violation_rad"].get<double>(), 0.0) << s["max_joint_limit_violation_joint"];
-  EXPECT_LE(s["max_joint_velocity_ratio"].get<double>(), 1.0) << s["max_joint_velocity_joint"];
+  EXPECT_LE(s["max_joint_velocity_ratio"].get<double>(), 1.0)
+      << s["max_joint_velocity_joint"] << " at " << s["max_joint_velocity_time_s"];
+  EXPECT_EQ(s["self_collision_cycles"].get<long>(), 0);
+  // The safety checks are part of every mission's verdict.
+  for (const char* check : {"joint_positions_within_limits", "joint_speeds_within_limits", "no_nan_commands",
+                            "no_self_collision"}) {
+    bool listed = false;
+    for (const auto& c : s["checks"]) listed |= c["name"] == check;
+    EXPECT_TRUE(listed) << check;
+  }
+  EXPECT_EQ(s["success"].get<bool>(), s["failed_checks"].empty()) << s["failed_checks"];
   EXPECT_EQ(s["nan_commands"].get<int>(), 0);
   EXPECT_EQ(s["mujoco_warnings"].get<std::string>(), "");
   for (const char* key : {"rejected_input_samples", "stale_input_events", "max_stale_stop_time_s", "control_point_switches"})
@@ -49,7 +60,12 @@ TEST_P(TpoTeaching, ReplayPassesEveryTaughtLocation) {
   for (const auto& location : s["locations"]) EXPECT_LE(location["replay_min_distance_m"].get<double>(), 0.02);
   ExpectSafe(s);
 }
-INSTANTIATE_TEST_SUITE_P(Seeds, TpoTeaching, ::testing::Values(2, 9));
+// Seed 1: the gripper housing used to drag along the table, turning the torso 0.23 rad away from
+// its held reference, which flung it back at 2.1 rad/s when it slipped off (limit 1 rad/s).
+// Seed 5002: the same drag stalled the operator at 2.5 cm from location 1 until the phase timed
+// out. Collision avoidance against the table (with exact distances for the housing, see
+// worlds_test) keeps every robot part off it.
+INSTANTIATE_TEST_SUITE_P(Seeds, TpoTeaching, ::testing::Values(1, 9, 5002));
 
 class TpoButton : public ::testing::TestWithParam<int> {};
 TEST_P(TpoButton, PressesTheButtonWithoutTouchingTheBricks) {
@@ -61,7 +77,10 @@ TEST_P(TpoButton, PressesTheButtonWithoutTouchingTheBricks) {
   EXPECT_EQ(s["self_collision_cycles"].get<long>(), 0);
   ExpectSafe(s);
 }
-INSTANTIATE_TEST_SUITE_P(Seeds, TpoButton, ::testing::Values(3, 12));
+// Seed 5002: the gripper's bottom jaw grazed a brick for 5 cycles: the jaws had no proximity
+// margin, so collision avoidance never saw them; now proximity shells give their distances and
+// only the button itself is exempt.
+INSTANTIATE_TEST_SUITE_P(Seeds, TpoButton, ::testing::Values(3, 5002));
 
 class TpoLocomotionBox : public ::testing::TestWithParam<int> {};
 TEST_P(TpoLocomotionBox, CarriesTheBoxUnderNothingAndPlacesItOnTheTarget) {
@@ -113,7 +132,7 @@ TEST_P(TpoOperatorCsv, WildRecordingIsSafe) {
   ExpectSafe(s);
   EXPECT_EQ(s["rejected_input_samples"].get<int>(), garbage);
   EXPECT_GE(s["stale_input_events"].get<int>(), 1);
-  EXPECT_LE(s["max_stale_stop_time_s"].get<double>(), 0.2 + 0.02);
+  EXPECT_LE(s["max_stale_stop_time_s"].get<double>(), 0.2);
   EXPECT_GE(s["control_point_switches"].get<int>(), 3);
   EXPECT_EQ(s["rejected_operator_events"].get<int>(), 1);  // cp=no_such_point
   EXPECT_FALSE(s["success"].get<bool>());  // an open-loop recording does not do the task
@@ -127,6 +146,47 @@ INSTANTIATE_TEST_SUITE_P(Missions, TpoOperatorCsv,
                              if (c == '-') c = '_';
                            return name;
                          });
+
+// Hostile operators: both wrists thrown to full reach and back (reversals every 0.05-0.8 s),
+// tracker gaps of 0.15-1 s in the middle of fast motion, and (odd seeds) control-point switches
+// and mirroring toggles on the way. As measured by the simulator: no joint beyond its position or
+// speed limit, and every stale input's joints at rest within the 0.2 s stop time.
+class TpoHostileInput : public ::testing::TestWithParam<int> {};
+TEST_P(TpoHostileInput, MeasuredSpeedsStayWithinLimitsAndStaleInputStopsInTime) {
+  const int seed = GetParam();
+  const auto path = std::filesystem::temp_directory_path() / ("marionette_hostile_" + std::to_string(seed) + ".csv");
+  std::ofstream out(path);
+  out << "t,source,x,y,z,qx,qy,qz,qw,event\n0.0,left,,,,,,,,activate\n0.0,right,,,,,,,,activate\n";
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::array<const char*, 5> points = {"left_forearm", "right_forearm", "left_ee", "right_ee", "squat"};
+  double sign = 1.0, flip_at = 0.3, gap_until = -1.0;
+  int gaps = 0;
+  for (double t = 0.01; t < 15.0; t += 0.01) {
+    if (t > gap_until && unit(rng) < 0.005) {
+      gap_until = t + 0.15 + 0.85 * unit(rng);
+      ++gaps;
+    }
+    if (t < gap_until) continue;
+    if (t >= flip_at) {
+      sign = -sign;
+      flip_at = t + 0.05 + 0.75 * unit(rng);
+    }
+    for (const char* side : {"left", "right"})
+      out << t << "," << side << "," << sign * (0.3 + 0.7 * unit(rng)) << "," << (2 * unit(rng) - 1) << ","
+          << sign * (0.2 + 0.6 * unit(rng)) << ",0,0,0,1,\n";
+    if (seed % 2 == 1 && unit(rng) < 0.003)
+      out << t << "," << (unit(rng) < 0.5 ? "left" : "right") << ",,,,,,,,cp=" << points[rng() % points.size()] << "\n";
+    if (seed % 2 == 1 && unit(rng) < 0.002) out << t << ",left,,,,,,,,mirror=" << (unit(rng) < 0.5 ? "on" : "off") << "\n";
+  }
+  out.close();
+  ASSERT_GE(gaps, 3);
+  const nlohmann::json s = RunMission("tpo-arms-workspace", 1, path.string());
+  ExpectSafe(s);
+  EXPECT_GE(s["stale_input_events"].get<int>(), 3);
+  EXPECT_LE(s["max_stale_stop_time_s"].get<double>(), 0.2);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, TpoHostileInput, ::testing::Values(21, 22, 23));
 
 // A live operator over UDP (what a phone or VR app sends): the mission runs in real time,
 // follows the stream, rejects a garbage row, and ends once the stream is silent.

@@ -186,6 +186,26 @@ TEST_P(WorldTest, LoadsWithoutMujocoWarnings) {
 }
 
 // `run MISSION --video` renders "scene_camera": every world with a robot (actuators) has one.
+// Collision avoidance reads distances from MuJoCo's contacts within a geom's margin. For
+// cylinders and boxes MuJoCo 2.2 inflates the shapes by the margin and runs its general convex
+// collision, whose distances jump (a gripper housing cylinder 8.3 cm from a table top read
+// 1.9 cm one step later): geoms that carry a margin must be spheres or capsules, whose distances
+// are exact.
+TEST_P(WorldTest, GeomsWithAProximityMarginAreSpheresOrCapsules) {
+  const Simulation sim = Simulation::LoadFile(GetParam());
+  const mjModel* m = sim.model();
+  for (int g = 0; g < m->ngeom; ++g) {
+    // A proximity margin: reported within the margin, without force (gap > 0). Contact margins
+    // of soft grasps (gap 0) act as surfaces and are not read as distances.
+    if (m->geom_margin[g] <= 0 || m->geom_gap[g] <= 0 || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0))
+      continue;
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    EXPECT_TRUE(m->geom_type[g] == mjGEOM_SPHERE || m->geom_type[g] == mjGEOM_CAPSULE)
+        << GetParam() << ": geom '" << (name ? name : "?") << "' (type " << m->geom_type[g] << ") has margin "
+        << m->geom_margin[g];
+  }
+}
+
 TEST_P(WorldTest, WorldsWithARobotHaveASceneCameraForVideos) {
   const fs::path world = GetParam();
   char error[1000] = "";

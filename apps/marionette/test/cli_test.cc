@@ -113,7 +113,7 @@ TEST(CliErrors, MalformedFilesGiveOneLineErrorsNamingTheFile) {
 }
 
 TEST(CliHelp, EverySubcommandHasHelp) {
-  for (const char* command : {"", "model", "missions", "run", "bench", "view"}) {
+  for (const char* command : {"", "model", "missions", "run", "sweep", "bench", "view"}) {
     const Output o = RunCli(std::string(command) + " --help");
     EXPECT_EQ(o.status, 0) << command;
     EXPECT_NE(o.out.find("usage"), std::string::npos) << command;
@@ -248,3 +248,65 @@ TEST(CliLaser, CalibrateStoresTheThresholdItChoseWithTheWeights) {
 }
 
 }  // namespace
+
+// `marionette sweep`: one table row per seed, the summary's success rate, failures kept with the
+// check that failed (or the run's error), successes' folders removed.
+TEST(CliSweep, TableSummaryAndKeptFailures) {
+  const auto out = std::filesystem::temp_directory_path() / "marionette_cli_sweep";
+  std::filesystem::remove_all(out);
+  Output o = RunCli("sweep reach-demo --seeds 1-2,5 --jobs 2 --out " + out.string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  json s = json::parse(o.out);
+  EXPECT_EQ(s["runs"], 3);
+  EXPECT_EQ(s["success_rate"], 1.0);
+  EXPECT_TRUE(s["failed_seeds"].empty());
+  EXPECT_LE(s["max_joint_velocity_ratio"].get<double>(), 1.0);
+  EXPECT_EQ(json::parse(std::ifstream(out / "summary.json")), s);
+  std::ifstream table(out / "sweep.csv");
+  std::string header, line;
+  std::getline(table, header);
+  EXPECT_EQ(header.rfind("seed,success,failed_checks,exit_code,sim_time_s,wall_time_s,max_joint_velocity_ratio", 0), 0u);
+  std::vector<std::string> rows;
+  while (std::getline(table, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].rfind("1,true,,0,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[2].rfind("5,true,,0,", 0), 0u) << rows[2];
+  EXPECT_FALSE(std::filesystem::exists(out / "seed-1"));
+
+  // A recorded operator who does nothing: the runs end, fail their task checks, and are kept.
+  const auto idle = WriteFile("cli_sweep_idle.csv", "t,source,x,y,z,qx,qy,qz,qw,event\n0.0,left,0,0,0,0,0,0,1,\n0.5,left,0,0,0,0,0,0,1,\n");
+  std::filesystem::remove_all(out);
+  o = RunCli("sweep tpo-arms-workspace --seeds 3 --out " + out.string() + " -- --operator " + idle.string());
+  EXPECT_EQ(o.status, 3) << o.err;
+  s = json::parse(o.out);
+  EXPECT_EQ(s["success_rate"], 0.0);
+  EXPECT_EQ(s["failed_seeds"], json({3}));
+  const json failed = s["failures"][0]["failed_checks"];
+  EXPECT_NE(std::find(failed.begin(), failed.end(), "every_target_reached"), failed.end()) << failed;
+  EXPECT_TRUE(std::filesystem::exists(out / "seed-3" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(out / "seed-3" / "run.log"));
+  const json run = json::parse(std::ifstream(out / "seed-3" / "summary.json"));
+  EXPECT_FALSE(run["success"].get<bool>());
+  EXPECT_EQ(run["failed_checks"], failed);
+
+  // A run that cannot start its mission: no summary, its error line kept.
+  const auto world = WriteFile("cli_sweep_broken_world.xml", "<mujoco><worldbody><body name='x'></worldbody></mujoco>");
+  o = RunCli("sweep reach-demo --seeds 4 --out " + out.string() + " -- --world " + world.string());
+  EXPECT_EQ(o.status, 3) << o.err;
+  s = json::parse(o.out);
+  EXPECT_EQ(s["failures"][0]["failed_checks"], json({"no_summary"}));
+  EXPECT_NE(s["failures"][0]["error"].get<std::string>().find(world.string()), std::string::npos) << s.dump();
+}
+
+TEST(CliSweep, BadArgumentsAreOneLineErrors) {
+  for (const char* args : {"sweep reach-demo --seeds 5-3 --out /tmp/marionette_cli_sweep_bad",
+                           "sweep reach-demo --seeds 1-x --out /tmp/marionette_cli_sweep_bad",
+                           "sweep reach-demo --seeds 1-2 --jobs 0 --out /tmp/marionette_cli_sweep_bad",
+                           "sweep reach-demo --seeds 1-2", "sweep nope --seeds 1 --out /tmp/marionette_cli_sweep_bad",
+                           "sweep reach-demo --seeds 1 --out /tmp/marionette_cli_sweep_bad -- --seed 3"}) {
+    const Output o = RunCli(args);
+    EXPECT_EQ(o.status, 1) << args;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << args << ": " << o.err;
+  }
+  EXPECT_NE(RunCli("sweep reach-demo --seeds 5-3 --out /tmp/x").err.find("5-3"), std::string::npos);
+}

@@ -38,6 +38,7 @@ WholeBodyController::WholeBodyController(const KinematicModel& model, WholeBodyP
   upper_.resize(n);
   prescribed_qdot_ = Eigen::VectorXd::Zero(n);
   q_measured_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  qdot_measured_ = q_measured_;
   prescribed_.assign(n, 0);
   brake_time_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   J_a_.resize(3, n);
@@ -59,8 +60,12 @@ void WholeBodyController::Reset(const RobotState& state) {
 
 void WholeBodyController::Update(const RobotState& state) {
   // Measured joints, for the anti-windup bound in Solve().
-  for (std::size_t i = 0; i < params_.io_joint_q.size() && static_cast<Eigen::Index>(i) < state.q.size(); ++i)
+  for (std::size_t i = 0; i < params_.io_joint_q.size() && static_cast<Eigen::Index>(i) < state.q.size(); ++i) {
     q_measured_[params_.io_joint_q[i]] = state.q[static_cast<Eigen::Index>(i)];
+    qdot_measured_[params_.io_joint_q[i]] =
+        static_cast<Eigen::Index>(i) < state.qdot.size() ? state.qdot[static_cast<Eigen::Index>(i)]
+                                                         : std::numeric_limits<double>::quiet_NaN();
+  }
   q_ = q_ref_;
   if (params_.base_q[0] >= 0) {
     for (int k = 0; k < 3; ++k) q_[params_.base_q[k]] = state.base_pose[k];
@@ -147,7 +152,9 @@ IkResult WholeBodyController::Solve(RobotCommand* command) {
     const double v = qdot_previous_[i];
     const double step = std::max(std::abs(v) * params_.dt / brake_time_[i], params_.acceleration_limit[i] * params_.dt);
     const double v_next = std::abs(v) <= step ? 0.0 : v - std::copysign(step, v);
-    if (v_next == 0.0) HoldMeasured(i);
+    // At rest as commanded: the reference follows the joint while it still moves (no spring
+    // pulling it back from where its tracking lag carried it), then holds it there, stiffly.
+    if (v_next == 0.0 && !(std::abs(qdot_measured_[i]) <= params_.stop_settle_speed)) HoldMeasured(i);
     lower_[i] = upper_[i] = v_next;
   }
   for (int i = 0; i < n; ++i) {

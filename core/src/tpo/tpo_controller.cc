@@ -264,9 +264,10 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
   StepJointAdmittance(params_.admittance, wb->params().dt, q_measured, tau_, admittance_active_, &admittance_);
   // 5. Stale inputs stop their joints: each ramps down to rest within kBrakeShare of
   // stop_time_s after the input went stale (harder than the acceleration limit when it moves
-  // fast), leaving the rest of stop_time_s to the joint servos, and is then held where measured.
+  // fast: the arms' 6 rad/s² would need 0.225 s from full speed), leaving the rest of
+  // stop_time_s to the joint servos, and is then held where measured.
   std::fill(braking_.begin(), braking_.end(), 0);
-  constexpr double kBrakeShare = 0.6;
+  constexpr double kBrakeShare = 0.4;
   for (int s = 0; s < kNumInputs; ++s) {
     const TpoInputStatus& input = inputs_[s];
     if (input.stale_since < 0) continue;

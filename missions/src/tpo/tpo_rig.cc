@@ -15,6 +15,8 @@ namespace {
 
 constexpr double kArrowMetresPerNewton = 0.8;
 constexpr double kLiveFirstRowWait_s = 60.0;  // a live run with no stream at all ends after this
+constexpr double kStillSpeed = 0.02;   // rad/s (m/s): a joint slower than this is at rest
+constexpr double kStopWindow_s = 1.0;  // a stale stop is judged over this long after going stale
 const std::array<float, 4> kYellow = {1.0f, 0.85f, 0.0f, 1.0f};      // teleoperation off
 const std::array<float, 4> kGreen = {0.1f, 0.85f, 0.2f, 1.0f};       // postural
 const std::array<float, 4> kLightBlue = {0.35f, 0.75f, 1.0f, 1.0f};  // Cartesian
@@ -163,29 +165,28 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   robot_->EndCycle();
   tpo_->AfterSolve(wb);
   ++cycles_;
-  // Metrics: how long stale inputs take to bring their joints to rest (simulator velocities).
+  // Metrics: how long stale inputs take to bring their joints to rest (simulator velocities):
+  // from going stale to the last moment, within kStopWindow_s, that a joint of the control point
+  // moved faster than kStillSpeed — at rest means staying at rest, not passing through zero.
   const mjModel* m = robot_->sim().model();
   const mjData* d = robot_->sim().data();
   for (int side = 0; side < kNumInputs; ++side) {
     const TpoInputStatus& input = tpo_->inputs()[side];
-    if (input.stale_since >= 0 && stale_start_[side] == -1.0) stale_start_[side] = input.stale_since;
-    if (stale_start_[side] >= 0) {
-      double speed = 0.0;
-      for (int qi : tpo_->params().control_points[input.control_point].joints) {
-        const int j = robot_->kinematics().mujoco_joint[qi];
-        speed = std::max(speed, std::abs(d->qvel[m->jnt_dofadr[j]]));
+    StaleStop& stop = stale_stop_[side];
+    if (input.stale_since >= 0) {
+      if (stop.since < 0) stop = {input.stale_since, input.stale_since};
+      if (now - stop.since <= kStopWindow_s) {
+        double speed = 0.0;
+        for (int qi : tpo_->params().control_points[input.control_point].joints) {
+          const int j = robot_->kinematics().mujoco_joint[qi];
+          speed = std::max(speed, std::abs(d->qvel[m->jnt_dofadr[j]]));
+        }
+        if (speed >= kStillSpeed) stop.last_moving = now;
       }
-      if (speed < 0.02) {
-        max_stale_stop_time_s_ = std::max(max_stale_stop_time_s_, now - stale_start_[side]);
-        stale_start_[side] = -2.0;  // measured; wait for the input to come back
-      }
+      max_stale_stop_time_s_ = std::max(max_stale_stop_time_s_, stop.last_moving - stop.since);
+    } else {
+      stop = {};
     }
-    if (input.stale_since < 0 && stale_start_[side] >= 0) {
-      // The input came back before its joints were at rest: they took at least this long.
-      max_stale_stop_time_s_ = std::max(max_stale_stop_time_s_, now - stale_start_[side]);
-      stale_start_[side] = -1.0;
-    }
-    if (input.stale_since < 0 && stale_start_[side] == -2.0) stale_start_[side] = -1.0;
   }
   if (cycle_hook_) cycle_hook_();
   ObserveForOperator();

@@ -111,7 +111,11 @@ class TpoRig {
   std::function<void()> cycle_hook_;
   double last_input_time_ = -1.0;  // sim time of the last sample or event received
   double max_stale_stop_time_s_ = 0.0;
-  std::array<double, kNumInputs> stale_start_{-1.0, -1.0};
+  struct StaleStop {
+    double since = -1.0;        // s, when the input went stale (-1: not stale)
+    double last_moving = -1.0;  // s, last time one of its joints was still moving
+  };
+  std::array<StaleStop, kNumInputs> stale_stop_;
   Eigen::Vector3d last_left_ee_ = Eigen::Vector3d::Zero(), last_right_ee_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_left_ee_ = Eigen::Vector3d::Zero(), v_right_ee_ = Eigen::Vector3d::Zero();
   int left_ee_site_ = -1, right_ee_site_ = -1;

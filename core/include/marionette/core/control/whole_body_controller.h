@@ -48,6 +48,9 @@ struct WholeBodyParams {
   // lead the odometry (m for x/y, rad for yaw).
   double base_hold_gain = 5.0;
   double max_base_lead = 0.05;
+  // Brake(): once a braked joint's command is at rest, its reference follows the measured joint
+  // until the joint is slower than this (rad/s or m/s), then holds.
+  double stop_settle_speed = 0.02;
 };
 
 class WholeBodyController {
@@ -78,8 +81,9 @@ class WholeBodyController {
   void HoldMeasured(int q_index);
   // Step 2 (optional): a stop. The joint's velocity ramps down to rest within `time_to_rest`
   // seconds from now (as hard as that needs, never more gently than its acceleration limit
-  // allows), whatever the tasks ask; once at rest it is held where it is measured. Call every
-  // cycle of the stop with the time left.
+  // allows), whatever the tasks ask; once at rest it is held where it settles (the reference
+  // follows the measured joint until it is slower than stop_settle_speed). Call every cycle of
+  // the stop with the time left.
   void Brake(int q_index, double time_to_rest);
   bool AddDistanceConstraint(int link_a, const Eigen::Vector3d& p_a, int link_b, const Eigen::Vector3d& p_b,
                              const Eigen::Vector3d& n_ab, double distance, double safe_distance, double gain);
@@ -103,6 +107,7 @@ class WholeBodyController {
   Eigen::VectorXd q_, q_ref_, qdot_, qdot_previous_, lower_, upper_, q_min_, q_max_;
   Eigen::VectorXd prescribed_qdot_;     // num_q, valid where prescribed_ is set
   Eigen::VectorXd q_measured_;          // num_q, measured joints (model order), NaN if unknown
+  Eigen::VectorXd qdot_measured_;       // num_q, their measured velocities, NaN if unknown
   std::vector<char> prescribed_;
   Eigen::VectorXd brake_time_;          // num_q, time to rest of a braking joint (NaN: not braking)
   Eigen::MatrixXd J_a_, J_b_;           // 3 x num_q scratch

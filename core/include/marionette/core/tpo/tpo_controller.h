@@ -17,7 +17,10 @@
 //      optional yaw gain turns a lateral push into a yaw rate) as an IK task on the control
 //      point, with its held axes at zero velocity.
 //   5. Joints no active control point may move are held still. Stale inputs (no sample for
-//      stale_timeout_s) give zero force and brake their joints to rest within stop_time_s.
+//      stale_timeout_s) give zero force and stop their joints: a linear ramp to rest within 40 %
+//      of stop_time_s (WholeBodyController::Brake; harder than the acceleration limit if need
+//      be), the rest of stop_time_s left to the joint servos; at rest they are held where
+//      measured.
 //   6. Teaching: RecordPose stores the pose of the input's control point; Replay follows a
 //      minimum-jerk trajectory through the recorded poses with the IK, then returns to teleop.
 // Call after WholeBodyController::Update() and before Solve(); after Solve() call
