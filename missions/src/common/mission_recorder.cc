@@ -134,11 +134,12 @@ void MissionRecorder::AddSafetyChecks(MissionChecks* checks) const {
   checks->AddAtMost("no_self_collision", static_cast<double>(self_collision_cycles_), 0.0, "cycles");
 }
 
-nlohmann::json MissionRecorder::Summary(const std::string& mission, MissionChecks checks) const {
+nlohmann::json MissionRecorder::Summary(const Mission& mission, MissionChecks checks) const {
   AddSafetyChecks(&checks);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   const RobotIoStatistics& io = robot_->io().statistics();
-  return {{"mission", mission},
+  return {{"mission", mission.name()},
+          {"description", mission.description()},
           {"success", checks.all_passed()},
           {"failed_checks", checks.failed()},
           {"checks", checks.ToJson()},

@@ -161,9 +161,7 @@ class LaserPath final : public Mission {
                stopped ? "still (< 3 mm in 1.5 s) near the target" : "still moving at the final deadline");
     checks.AddAtMost("pelvis_at_target", error, kTolerance, "m");
     checks.AddAtMost("no_obstacle_touched", static_cast<double>(contact_cycles), 0.0, "cycles");
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
-    summary["seed"] = options.seed;
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["target"] = {target.x(), target.y()};
     summary["obstacles"] = {{obstacle0.x(), obstacle0.y()}, {obstacle1.x(), obstacle1.y()}};
     summary["path"] = nlohmann::json::array();

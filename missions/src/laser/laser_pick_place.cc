@@ -258,9 +258,7 @@ class LaserPickPlace final : public Mission {
     checks.Add("block_resting", resting,
                "speed " + FormatMeasure(block_speed) + " m/s < 0.02, gripper contact " +
                    (block_touches_gripper() ? "yes" : "no"));
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
-    summary["seed"] = options.seed;
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["table"] = {table.x(), table.y()};
     summary["block_start"] = {block0.x(), block0.y()};
     summary["container"] = {container.x(), container.y()};

@@ -267,9 +267,7 @@ class LaserWaypoints final : public Mission {
                            : "tip " + FormatMeasure(held_max_speed) + " m/s < " + FormatMeasure(kHeldSpeed) + " m/s for " +
                                  FormatMeasure(held_duration) + " s (lost " + FormatMeasure(lost_at) + " s after off)");
     checks.Add("resumed_after_spot_returned", resumed, resumed ? "tracking again" : "did not come within 5 cm");
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
-    summary["seed"] = options.seed;
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["waypoints"] = per_waypoint;
     summary["via_points"] = via_points;  // detours the person made to lead the arm out of the way
     summary["tolerance_m"] = kTolerance;

@@ -254,8 +254,7 @@ class ReachDemo final : public Mission {
     }
     checks.AddAtMost("every_point_touched", worst, kTouchTolerance, "m");
     checks.AddAtMost("table_touched_only_by_gripper", static_cast<double>(collision_cycles), 0.0, "cycles");
-    nlohmann::json summary = recorder.Summary(name(), checks);
-    summary["description"] = description();
+    nlohmann::json summary = recorder.Summary(*this, checks);
     summary["targets"] = targets;
     summary["targets_touched"] = std::count_if(targets.begin(), targets.end(), [](const auto& t) { return t["touched"].template get<bool>(); });
     summary["touch_tolerance_m"] = kTouchTolerance;

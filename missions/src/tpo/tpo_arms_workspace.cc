@@ -156,8 +156,7 @@ class ArmsWorkspace final : public Mission {
     checks.Add("mirror_followed", mirror_followed,
                "cos " + FormatMeasure(mirror_cosine) + " >= 0.8, length ratio " + FormatMeasure(mirror_ratio) +
                    " in 0.3..3");
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["targets"] = reached;
     summary["mirror_right_min_distance_m"] = std::isfinite(best_mirror) ? best_mirror : -1.0;
     summary["mirror_tracking_error_m"] = mirror_started ? mirror_tracking : -1.0;

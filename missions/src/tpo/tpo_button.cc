@@ -154,8 +154,7 @@ class ButtonBlockingLink final : public Mission {
     checks.AddAtLeast("button_pressed", max_travel, kPressedTravel, "m of cap travel");
     checks.AddAtLeast("button_force_reached", max_force, kPressForce, "N");
     checks.AddAtMost("no_brick_touched", static_cast<double>(brick_contact_cycles), 0.0, "cycles");
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["button_max_travel_m"] = max_travel;
     summary["pressed_travel_m"] = kPressedTravel;
     summary["button_max_force_n"] = max_force;

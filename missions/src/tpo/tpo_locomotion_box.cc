@@ -282,8 +282,7 @@ class LocomotionBox final : public Mission {
     checks.Add("box_at_rest_released", at_rest,
                "speed " + FormatMeasure(box_speed) + " < 0.01, robot contacts " + std::to_string(robot_box_contacts));
     checks.AddAtMost("passage_never_touched", static_cast<double>(passage_contact_cycles), 0.0, "cycles");
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["box_final"] = {b.x(), b.y(), b.z()};
     summary["place_area_centre"] = {place_centre.x(), place_centre.y(), place_centre.z()};
     summary["box_offset_from_target_m"] = {offset.x(), offset.y()};

@@ -140,8 +140,7 @@ class Teaching final : public Mission {
     }
     checks.AddAtMost("replay_passed_every_location", worst_replay, kReplayTolerance, "m");
     checks.AddAtMost("table_never_touched", static_cast<double>(table_contact_cycles), 0.0, "cycles");
-    nlohmann::json summary = rig.recorder().Summary(name(), checks);
-    summary["description"] = description();
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
     summary["locations"] = locations;
     summary["taught_poses"] = rig.tpo().taught_poses().size();
     summary["replay_duration_s"] = rig.tpo().replay_trajectory().duration();

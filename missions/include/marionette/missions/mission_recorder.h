@@ -61,7 +61,8 @@ class MissionRecorder {
   void AddSafetyChecks(MissionChecks* checks) const;
   // Summary with the common fields filled in; `success` is checks (plus the safety checks) all
   // passed, listed under "checks", the failed ones' names under "failed_checks".
-  nlohmann::json Summary(const std::string& mission, MissionChecks checks) const;
+  // Also "mission" and "description" from `mission`.
+  nlohmann::json Summary(const Mission& mission, MissionChecks checks) const;
   // Writes everything; `plots` are drawn from timeseries.csv (one PNG each, file name from
   // the key). Returns the summary as written.
   nlohmann::json Finish(nlohmann::json summary, const std::vector<std::pair<std::string, PlotSpec>>& plots);
