@@ -146,7 +146,7 @@ IkResult WholeBodyController::Solve(RobotCommand* command) {
     if (lower_[i] > upper_[i]) lower_[i] = upper_[i] = 0.5 * (lower_[i] + upper_[i]);
   }
   // Stops: the velocity ramps down linearly to reach rest in the time left; at rest the joint is
-  // held where it is measured.
+  // held where it settles.
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(brake_time_[i])) continue;
     const double v = qdot_previous_[i];

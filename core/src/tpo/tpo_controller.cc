@@ -61,7 +61,6 @@ TpoController::TpoController(const KinematicModel& model, TpoParams params)
   admittance_.qdot_ref = Eigen::VectorXd::Zero(n);
   admittance_active_.assign(n, 0);
   joint_free_.assign(n, 0);
-  braking_.assign(n, 0);
   taught_.reserve(64);
 }
 
@@ -265,8 +264,7 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
   // 5. Stale inputs stop their joints: each ramps down to rest within kBrakeShare of
   // stop_time_s after the input went stale (harder than the acceleration limit when it moves
   // fast: the arms' 6 rad/s² would need 0.225 s from full speed), leaving the rest of
-  // stop_time_s to the joint servos, and is then held where measured.
-  std::fill(braking_.begin(), braking_.end(), 0);
+  // stop_time_s to the joint servos, and is then held where it settles.
   constexpr double kBrakeShare = 0.4;
   for (int s = 0; s < kNumInputs; ++s) {
     const TpoInputStatus& input = inputs_[s];
@@ -275,7 +273,6 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
     const double time_to_rest = kBrakeShare * params_.stop_time_s - (now - input.stale_since);
     auto brake = [&](const ControlPointParams& c) {
       for (int qi : c.joints) {
-        braking_[qi] = 1;
         admittance_.qdot_ref[qi] = 0.0;
         wb->Brake(qi, time_to_rest);
       }

@@ -12,6 +12,7 @@ namespace marionette {
 SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::filesystem::path& robot_config)
     : sim_(Simulation::LoadFile(world)), config_(LoadRobotConfig(robot_config)) {
   kinematics_ = KinematicModelFromMujoco(sim_.model(), config_.root_body);
+  root_body_ = sim_.BodyId(config_.root_body);
   const KinematicModel& model = kinematics_.model;
   const mjModel* m = sim_.model();
 
@@ -123,7 +124,7 @@ void SimulatedRobot::MeasuredConfiguration(Eigen::VectorXd* q) const {
 
 std::vector<BodyCapsule> SimulatedRobot::BodyCapsules() const {
   const mjModel* m = sim_.model();
-  const int root = sim_.BodyId(config_.root_body);
+  const int root = root_body_;
   std::vector<BodyCapsule> capsules;
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
@@ -193,13 +194,14 @@ void SimulatedRobot::BeginCycle() {
   // Collision avoidance: MuJoCo's proximity pairs of robot geoms become distance constraints
   // at the top priority of the IK.
   proximity_.clear();
-  CollectSelfProximity(sim_.model(), sim_.data(), sim_.BodyId(config_.root_body), config_.self_collision_activation,
+  CollectSelfProximity(sim_.model(), sim_.data(), root_body_, config_.self_collision_activation,
                        &proximity_);
   // Static obstacles (bodies welded to the world: tables, walls, bricks) likewise, against the
-  // robot geoms with a proximity margin (not the gripper jaws, which may touch on purpose).
+  // robot geoms with a proximity margin (the jaws through their proximity shells), except the
+  // bodies the task touches on purpose (SetStaticObstacleAvoidance).
   const std::size_t num_self = proximity_.size();
   if (config_.avoid_static_obstacles)
-    CollectObstacleProximity(sim_.model(), sim_.data(), sim_.BodyId(config_.root_body),
+    CollectObstacleProximity(sim_.model(), sim_.data(), root_body_,
                              config_.self_collision_activation, &proximity_);
   for (std::size_t i = 0; i < proximity_.size(); ++i) {
     const ProximityPair& p = proximity_[i];
@@ -245,7 +247,7 @@ double SimulatedRobot::JointLimitViolation(std::string* worst_joint) const {
 
 int SimulatedRobot::TouchingContactsWith(int body, int robot_subtree) const {
   const mjModel* m = sim_.model();
-  const int root = sim_.BodyId(config_.root_body);
+  const int root = root_body_;
   auto on_robot = [&](int b) {
     return m->body_rootid[b] == root && (robot_subtree < 0 || InSubtree(m, b, robot_subtree));
   };
@@ -256,7 +258,7 @@ int SimulatedRobot::TouchingContactsWith(int body, int robot_subtree) const {
 
 int SimulatedRobot::SelfContacts() const {
   const mjModel* m = sim_.model();
-  const int root = sim_.BodyId(config_.root_body);
+  const int root = root_body_;
   return CountTouchingContacts(m, sim_.data(),
                                [&](int b1, int b2) { return m->body_rootid[b1] == root && m->body_rootid[b2] == root; });
 }

@@ -80,15 +80,24 @@ Eigen::Vector3d SitePosition(const Simulation& sim, int site) {
 
 // Touching contacts between the table and robot geoms other than the gripper's (touching the
 // table top with the tip is the task; any other robot contact with the table is a collision).
-int TableCollisions(const Simulation& sim) {
-  const mjModel* m = sim.model();
-  const int table = sim.BodyId("table"), robot_root = sim.BodyId("base_link");
-  const int jaw_base = sim.BodyId("dagana_base"), jaw_top = sim.BodyId("dagana_top_jaw");
-  return CountTouchingContacts(m, sim.data(), [&](int b1, int b2) {
-    const int other = b1 == table ? b2 : (b2 == table ? b1 : -1);
-    return other >= 0 && m->body_rootid[other] == robot_root && other != jaw_base && other != jaw_top;
-  });
-}
+// Bodies are looked up once; Count() runs every control cycle.
+class TableCollisions {
+ public:
+  explicit TableCollisions(const Simulation& sim)
+      : sim_(sim), table_(sim.BodyId("table")), robot_root_(sim.BodyId("base_link")),
+        jaw_base_(sim.BodyId("dagana_base")), jaw_top_(sim.BodyId("dagana_top_jaw")) {}
+  int Count() const {
+    const mjModel* m = sim_.model();
+    return CountTouchingContacts(m, sim_.data(), [&](int b1, int b2) {
+      const int other = b1 == table_ ? b2 : (b2 == table_ ? b1 : -1);
+      return other >= 0 && m->body_rootid[other] == robot_root_ && other != jaw_base_ && other != jaw_top_;
+    });
+  }
+
+ private:
+  const Simulation& sim_;
+  int table_, robot_root_, jaw_base_, jaw_top_;
+};
 
 Eigen::Vector3d LimitNorm(const Eigen::Vector3d& v, double max_norm) {
   const double n = v.norm();
@@ -150,6 +159,7 @@ class ReachDemo final : public Mission {
     for (int qi : io_q) posture_weights[qi] = 1.0;
     std::vector<double> extra(11, 0.0);
     Eigen::Vector3d previous_tip = SitePosition(sim, tip_site);
+    const TableCollisions table_collisions(sim);
     long collision_cycles = 0;
 
     while (current < waypoints.size() && sim.time() < kMaxSimTime) {
@@ -207,7 +217,7 @@ class ReachDemo final : public Mission {
       if (ik.status != IkStatus::kOk) ++saturated_cycles;
 
       // Judge from the simulator.
-      if (TableCollisions(sim) > 0) {
+      if (table_collisions.Count() > 0) {
         ++collision_cycles;
         recorder.CountForbiddenContact();
       }

@@ -109,6 +109,7 @@ class SimulatedRobot {
   std::vector<int> body_of_link_;             // per model link: MuJoCo body or -1
   std::vector<ProximityPair> proximity_;
   std::vector<char> touchable_body_;         // per MuJoCo body: avoidance skips it
+  int root_body_ = -1;                       // MuJoCo body of config_.root_body
   long self_collision_constraints_ = 0;
 };
 

@@ -20,7 +20,7 @@
 //      stale_timeout_s) give zero force and stop their joints: a linear ramp to rest within 40 %
 //      of stop_time_s (WholeBodyController::Brake; harder than the acceleration limit if need
 //      be), the rest of stop_time_s left to the joint servos; at rest they are held where
-//      measured.
+//      they settle.
 //   6. Teaching: RecordPose stores the pose of the input's control point; Replay follows a
 //      minimum-jerk trajectory through the recorded poses with the IK, then returns to teleop.
 // Call after WholeBodyController::Update() and before Solve(); after Solve() call
@@ -147,7 +147,7 @@ class TpoController {
   Eigen::VectorXd tau_;          // total postural torque (num_q)
   Eigen::MatrixXd J_;            // 3 x num_q scratch
   JointAdmittanceState admittance_;
-  std::vector<char> admittance_active_, joint_free_, braking_;
+  std::vector<char> admittance_active_, joint_free_;
   Eigen::Vector3d base_twist_request_ = Eigen::Vector3d::Zero();
   ForceShaper* shaper_ = nullptr;
   bool mirroring_ = false;
