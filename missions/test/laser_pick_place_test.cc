@@ -10,9 +10,14 @@
 namespace marionette {
 namespace {
 
+// Seed 6012 (issue 34): on the way to the block the robot's right arm passes through the beam,
+// the spot lands on the gripper and the tracker loses it; the robot holds. The person used to go
+// on aiming at the block for ever; now they notice the dot is not where they aim and step aside.
 TEST(LaserPickPlace, GraspsTheBlockOnRequestAndReleasesItInsideTheContainer) {
-  const nlohmann::json s = testing::RunMission("laser-pick-place", 2);
+  const nlohmann::json s = testing::RunMission("laser-pick-place", 6012);
   ASSERT_TRUE(s["success"].get<bool>()) << s.dump(2);
+  EXPECT_GE(s["person_steps_aside"].get<int>(), 1);
+  EXPECT_GE(s["spot_lost_events"].get<int>(), 1);
   EXPECT_GT(s["max_block_lift_m"].get<double>(), 0.03);
   EXPECT_TRUE(s["block_inside_container"].get<bool>());
   EXPECT_TRUE(s["block_resting"].get<bool>());

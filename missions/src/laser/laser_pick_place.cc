@@ -9,6 +9,8 @@
 // open container beside the table (laser off meanwhile: the robot holds), points into the
 // container and asks to track again: the robot turns towards it, squats (the container is lower
 // than the arm's range) and brings the block above it; the person asks to open.
+// The person watches the dot: when something (mostly the robot's own arm on its way) has been in
+// the beam for a second, they step aside and go on aiming at the same point.
 // The seed draws the table, block, stand and container placements.
 // Success (from the simulator): the block was lifted off the table in the gripper, and at the
 // end it rests inside the container (centre inside the inner walls, below the rim, still, not
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -39,6 +42,12 @@ constexpr double kBlockBehindSpot = 0.093;
 const Eigen::Vector3d kArmOffset(-0.06, -0.03, 0.15);
 constexpr double kSquatOffsetZ = 0.05;
 constexpr double kHandHeight = 1.45;
+// The person notices that the dot is not where they aim after this long, then steps this far
+// sideways in this time; they give up stepping after kMaxStepsAside steps.
+constexpr double kNoticeDotOff_s = 1.0;
+constexpr double kStepAside_m = 0.4;
+constexpr double kStepAside_s = 1.0;
+constexpr int kMaxStepsAside = 6;
 
 class LaserPickPlace final : public Mission {
  public:
@@ -99,10 +108,46 @@ class LaserPickPlace final : public Mission {
     const int gripper = robot.sim().BodyId("dagana_base");
     auto block_touches_gripper = [&] { return robot.TouchingContactsWith(block, gripper) > 0; };
     // The person stands at `p` (floor), holding the pointer in the right hand.
+    Eigen::Vector2d person_at = Eigen::Vector2d::Zero();
     auto stand_person = [&](const Eigen::Vector2d& p) {
+      person_at = p;
       m->body_pos[3 * person] = p.x();
       m->body_pos[3 * person + 1] = p.y();
       rig.pointer().SetHand(Eigen::Vector3d(p.x() - 0.22, p.y() + 0.1, kHandHeight));
+    };
+    // The person watches the dot. When it has not been where they aim for a second (something
+    // is in the beam: mostly the robot's own arm on its way, and the robot, which then lost the
+    // spot, holds still) they walk a step sideways, to the side of the beam away from the robot,
+    // and go on aiming at the same point, so the dot comes back where it was meant to be.
+    int steps_aside = 0;
+    double dot_off_since = -1.0;
+    Eigen::Vector2d step_from = Eigen::Vector2d::Zero(), step_to = Eigen::Vector2d::Zero();
+    double step_start = -1.0;  // < 0: not walking
+    auto watch_dot = [&] {
+      const double t = rig.time();
+      if (step_start >= 0.0) {
+        const double f = std::min(1.0, (t - step_start) / kStepAside_s);
+        stand_person(step_from + f * (step_to - step_from));
+        if (f >= 1.0) step_start = -1.0;
+        return;
+      }
+      const Eigen::Vector3d aim = rig.pointer().AimPoint(t);
+      const std::optional<Eigen::Vector3d> dot = rig.LaserDot();
+      const bool off = rig.pointer().laser_on() && t > rig.pointer().sweep_end_s() && (!dot || (*dot - aim).norm() > 0.05);
+      if (!off) {
+        dot_off_since = -1.0;
+        return;
+      }
+      if (dot_off_since < 0.0) dot_off_since = t;
+      if (t - dot_off_since < kNoticeDotOff_s || steps_aside >= kMaxStepsAside) return;
+      const Eigen::Vector2d beam = (aim.head<2>() - person_at).normalized();
+      Eigen::Vector2d side(beam.y(), -beam.x());
+      if (side.dot(base() - person_at) > 0.0) side = -side;
+      step_from = person_at;
+      step_to = person_at + kStepAside_m * side;
+      step_start = t;
+      dot_off_since = -1.0;
+      ++steps_aside;
     };
 
     std::vector<double> extra(7, std::nan(""));
@@ -140,7 +185,10 @@ class LaserPickPlace final : public Mission {
     };
     auto wait_still = [&](double timeout, const std::function<bool()>& also) {
       still_since = rig.time();
-      return rig.RunUntil(timeout, [&] { return robot_still() && also(); }, &extra);
+      return rig.RunUntil(timeout, [&] {
+        watch_dot();
+        return robot_still() && also();
+      }, &extra);
     };
     // The gripper is above the point the person pointed at (the tracking offset).
     auto gripper_above = [&](const Eigen::Vector3d& spot_W, double tolerance) {
@@ -191,7 +239,7 @@ class LaserPickPlace final : public Mission {
       rig.SetUserRequest("track");
       const Eigen::Vector2d to_container = (container - base()).normalized();
       const Eigen::Vector2d left(-to_container.y(), to_container.x());
-      const std::vector<Eigen::Vector2d> walk = {pick_stand, table + Eigen::Vector2d(0.6, -0.6),
+      const std::vector<Eigen::Vector2d> walk = {person_at, table + Eigen::Vector2d(0.6, -0.6),
                                                  container + 0.7 * to_container + 0.45 * left};
       Eigen::Vector3d before = rig.SitePosition(tip_site);
       const double walk_start = rig.time();
@@ -263,6 +311,7 @@ class LaserPickPlace final : public Mission {
     summary["block_start"] = {block0.x(), block0.y()};
     summary["container"] = {container.x(), container.y()};
     summary["phases"] = phases;
+    summary["person_steps_aside"] = steps_aside;
     summary["max_block_lift_m"] = max_block_lift;
     summary["block_final"] = {b.x(), b.y(), b.z()};
     summary["block_in_container_frame"] = {in_container.x(), in_container.y(), in_container.z()};

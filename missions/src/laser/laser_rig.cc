@@ -408,6 +408,11 @@ bool LaserRig::RunUntil(double seconds, const std::function<bool()>& done, const
   return false;
 }
 
+std::optional<Eigen::Vector3d> LaserRig::LaserDot() const {
+  if (!impl_->last_hit) return std::nullopt;
+  return impl_->last_hit->point_W;
+}
+
 Eigen::Vector3d LaserRig::SitePosition(const std::string& site) const {
   const int id = robot_->sim().SiteId(site);
   return Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * id);

@@ -86,6 +86,9 @@ class LaserRig {
   bool RunUntil(double seconds, const std::function<bool()>& done, const std::vector<double>* extra = nullptr);
   void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
 
+  // Where the beam landed in the last camera frame: the dot the person sees (simulator); nullopt
+  // while the laser is off or the beam hits nothing.
+  std::optional<Eigen::Vector3d> LaserDot() const;
   // World position of a robot site (simulator), e.g. the end-effector tip.
   Eigen::Vector3d SitePosition(const std::string& site) const;
   const std::vector<ActionInterval>& action_intervals() const { return intervals_; }
