@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 namespace marionette {
 namespace {
 
@@ -35,6 +37,28 @@ int KinematicModelBuilder::AddLink(std::string name) {
   if (FindLink(name) >= 0) throw std::invalid_argument("duplicate link name '" + name + "'");
   links_.push_back(Link{std::move(name), -1, {}});
   return static_cast<int>(links_.size()) - 1;
+}
+
+void KinematicModelBuilder::SetLinkInertia(int link, const LinkInertia& inertia) {
+  if (link < 0 || link >= static_cast<int>(links_.size())) throw std::invalid_argument("SetLinkInertia: no link " + std::to_string(link));
+  const std::string where = "link '" + links_[link].name + "' inertial";
+  if (!std::isfinite(inertia.mass) || inertia.mass < 0)
+    throw std::invalid_argument(where + ": mass " + std::to_string(inertia.mass) + ", expected a finite number >= 0");
+  if (!inertia.com_L.allFinite()) throw std::invalid_argument(where + ": centre of mass has a non-finite value");
+  const Eigen::Matrix3d& I = inertia.inertia_Cm_L;
+  if (!I.allFinite()) throw std::invalid_argument(where + ": inertia has a non-finite value");
+  const double scale = std::max(1e-12, I.cwiseAbs().maxCoeff());
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) throw std::invalid_argument(where + ": inertia is not symmetric");
+  const Eigen::Vector3d d = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+  const double tolerance = 1e-9 * scale;
+  if (d.minCoeff() < -tolerance)
+    throw std::invalid_argument(where + ": inertia has a negative principal moment " + std::to_string(d.minCoeff()) +
+                                ", expected a positive semi-definite matrix");
+  if (d[0] + d[1] < d[2] - tolerance)
+    throw std::invalid_argument(where + ": principal moments " + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
+                                std::to_string(d[2]) + " violate the triangle inequality (no physical body has them)");
+  links_[link].inertia = inertia;
+  links_[link].has_inertia = true;
 }
 
 int KinematicModelBuilder::FindLink(std::string_view name) const {
@@ -212,6 +236,26 @@ Eigen::VectorXd KinematicModel::EffortLimits() const {
 }
 Eigen::VectorXd KinematicModel::NeutralConfiguration() const {
   return Eigen::VectorXd::Zero(num_q()).cwiseMax(LowerLimits()).cwiseMin(UpperLimits());
+}
+
+double KinematicModel::TotalMass() const {
+  double mass = 0.0;
+  for (const Link& link : links_) mass += link.inertia.mass;
+  return mass;
+}
+
+void KinematicModel::CheckDynamics() const {
+  // Mass carried by each link's subtree, leaves first.
+  std::vector<double> subtree(links_.size(), 0.0);
+  for (std::size_t i = 0; i < links_.size(); ++i) subtree[i] = links_[i].inertia.mass;
+  for (auto it = topological_joints_.rbegin(); it != topological_joints_.rend(); ++it)
+    subtree[joints_[*it].parent_link] += subtree[joints_[*it].child_link];
+  for (int j : movable_joints_) {
+    const Joint& joint = joints_[j];
+    if (subtree[joint.child_link] <= 0.0 && joint.armature <= 0.0)
+      throw std::invalid_argument("joint '" + joint.name + "' moves no mass: link '" + links_[joint.child_link].name +
+                                  "' and the links below it have no inertial (mass), expected one");
+  }
 }
 
 }  // namespace marionette

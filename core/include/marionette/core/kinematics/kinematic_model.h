@@ -35,6 +35,15 @@ struct JointLimits {
   double effort = std::numeric_limits<double>::infinity();     // N·m or N
 };
 
+// Mass properties of a link, in the link frame L: mass (kg), centre of mass p_LCm (m), and the
+// rotational inertia about the centre of mass, expressed in L (kg·m²). A link without an
+// inertial (a frame, or a description that gives none) has mass 0.
+struct LinkInertia {
+  double mass = 0.0;
+  Eigen::Vector3d com_L = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_Cm_L = Eigen::Matrix3d::Zero();
+};
+
 struct Joint {
   std::string name;
   JointType type = JointType::kFixed;
@@ -44,6 +53,9 @@ struct Joint {
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitX();   // unit axis in the joint frame
   RigidTransform X_JC;                                  // child link frame in moved joint frame
   JointLimits limits;
+  // Reflected rotor inertia (kg·m² or kg): adds armature·q̈ to the joint's torque, as MuJoCo's
+  // joint armature does. URDF has none (0).
+  double armature = 0.0;
   int q_index = -1;  // index into q, -1 for fixed joints
   bool has_child_offset = false;  // X_JC is not the identity (set by Build)
 
@@ -54,6 +66,8 @@ struct Link {
   std::string name;
   int parent_joint = -1;          // -1 for the root link
   std::vector<int> child_joints;  // joint indices
+  LinkInertia inertia;
+  bool has_inertia = false;       // the description gave one (SetLinkInertia)
 };
 
 // Collects links and joints, then Build() validates them into a KinematicModel.
@@ -66,6 +80,10 @@ class KinematicModelBuilder {
   // names, a child link that already has a parent, non-finite numbers, a zero axis, or
   // lower > upper. The axis is normalised.
   int AddJoint(Joint joint, std::string_view parent_link, std::string_view child_link);
+  // Sets a link's mass properties; throws naming the link on a negative or non-finite mass, a
+  // non-finite centre of mass, or an inertia that is not symmetric positive semi-definite and
+  // satisfying the triangle inequality (what a physical body has).
+  void SetLinkInertia(int link, const LinkInertia& inertia);
   int FindLink(std::string_view name) const;
   // Validates the tree (exactly one root, every link reachable, no cycles) and returns the model.
   class KinematicModel Build() &&;
@@ -114,6 +132,13 @@ class KinematicModel {
   Eigen::VectorXd EffortLimits() const;
   // The configuration nearest to zero inside the position limits.
   Eigen::VectorXd NeutralConfiguration() const;
+
+  // Total mass of all links (kg).
+  double TotalMass() const;
+  // Throws std::invalid_argument when the model cannot carry dynamics: a movable joint that
+  // moves no mass and has no armature (its row of the mass matrix would be zero), naming the
+  // joint and its child link.
+  void CheckDynamics() const;
 
  private:
   friend class KinematicModelBuilder;
