@@ -16,6 +16,8 @@ target_link_libraries(marionette_mujoco PUBLIC marionette::core mujoco::mujoco)
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME mujoco_kinematics_test SOURCES test/mujoco_kinematics_test.cc
                       LIBS marionette::mujoco)
+  marionette_add_test(NAME mujoco_dynamics_test SOURCES test/mujoco_dynamics_test.cc
+                      LIBS marionette::mujoco)
   marionette_add_test(NAME mujoco_proximity_test SOURCES test/proximity_test.cc
                       LIBS marionette::mujoco)
   marionette_add_test(NAME mujoco_robot_io_test SOURCES test/mujoco_robot_io_test.cc

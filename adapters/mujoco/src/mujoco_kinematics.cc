@@ -43,6 +43,20 @@ double VelocityLimit(const mjModel* m, const std::string& joint) {
   return std::isfinite(v) && v > 0 ? v : std::numeric_limits<double>::infinity();
 }
 
+// The body's mass properties in its frame: MuJoCo keeps the principal moments (body_inertia) in
+// the inertial frame (body_ipos, body_iquat).
+LinkInertia BodyInertia(const mjModel* m, int b) {
+  LinkInertia in;
+  in.mass = m->body_mass[b];
+  in.com_L = Eigen::Vector3d(m->body_ipos[3 * b], m->body_ipos[3 * b + 1], m->body_ipos[3 * b + 2]);
+  const mjtNum* iq = m->body_iquat + 4 * b;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(iq[0], iq[1], iq[2], iq[3]).normalized().toRotationMatrix();
+  const Eigen::Vector3d principal(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
+  in.inertia_Cm_L = R * principal.asDiagonal() * R.transpose();
+  in.inertia_Cm_L = 0.5 * (in.inertia_Cm_L + in.inertia_Cm_L.transpose()).eval();
+  return in;
+}
+
 }  // namespace
 
 MujocoKinematics KinematicModelFromMujoco(const mjModel* m, std::string_view root_body) {
@@ -85,7 +99,7 @@ MujocoKinematics KinematicModelFromMujoco(const mjModel* m, std::string_view roo
     }
     const int njnt = m->body_jntnum[b];
     if (njnt == 0) {
-      builder.AddLink(body_name);
+      builder.SetLinkInertia(builder.AddLink(body_name), BodyInertia(m, b));
       Joint fixed;
       fixed.name = body_name + "_fixed";
       fixed.type = JointType::kFixed;
@@ -95,7 +109,8 @@ MujocoKinematics KinematicModelFromMujoco(const mjModel* m, std::string_view roo
     for (int k = 0; k < njnt; ++k) {
       const int j = m->body_jntadr[b] + k;
       const std::string link_name = (k == njnt - 1) ? body_name : body_name + ":" + Name(m, mjOBJ_JOINT, j);
-      builder.AddLink(link_name);
+      const int link = builder.AddLink(link_name);
+      if (k == njnt - 1) builder.SetLinkInertia(link, BodyInertia(m, b));
       const Eigen::Vector3d anchor(m->jnt_pos[3 * j], m->jnt_pos[3 * j + 1], m->jnt_pos[3 * j + 2]);
       Joint joint;
       joint.name = Name(m, mjOBJ_JOINT, j);
@@ -121,6 +136,7 @@ MujocoKinematics KinematicModelFromMujoco(const mjModel* m, std::string_view roo
       }
       joint.limits.effort = EffortLimit(m, j);
       joint.limits.velocity = VelocityLimit(m, joint.name);
+      joint.armature = m->dof_armature[m->jnt_dofadr[j]];
       builder.AddJoint(std::move(joint), parent_link, link_name);
       q_joint.push_back(j);
       parent_link = link_name;

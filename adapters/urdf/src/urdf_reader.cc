@@ -83,7 +83,14 @@ class UrdfParser {
     for (const XMLElement* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
       const std::string name = RequiredName(e, "name");
       if (builder.FindLink(name) >= 0) Fail(e->GetLineNum(), "duplicate link name '" + name + "'");
-      builder.AddLink(name);
+      const int link = builder.AddLink(name);
+      if (const XMLElement* inertial = e->FirstChildElement("inertial")) {
+        try {
+          builder.SetLinkInertia(link, ParseInertial(inertial, name));
+        } catch (const std::invalid_argument& error) {
+          Fail(inertial->GetLineNum(), error.what());
+        }
+      }
     }
     for (const XMLElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
       Joint joint = ParseJoint(e, &result.warnings);
@@ -105,6 +112,34 @@ class UrdfParser {
       Fail(robot->GetLineNum(), error.what());
     }
     return result;
+  }
+
+  // <inertial><origin xyz rpy/><mass value/><inertia ixx ixy ixz iyy iyz izz/></inertial>: the
+  // inertia tensor is about the centre of mass, in the frame the origin's rpy gives.
+  LinkInertia ParseInertial(const XMLElement* e, const std::string& link) const {
+    const std::string where = "link '" + link + "' <inertial>";
+    LinkInertia in;
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (const XMLElement* origin = e->FirstChildElement("origin")) {
+      in.com_L = ParseVector3(origin, "xyz", Eigen::Vector3d::Zero());
+      const Eigen::Vector3d rpy = ParseVector3(origin, "rpy", Eigen::Vector3d::Zero());
+      R = RotationFromRpy(rpy.x(), rpy.y(), rpy.z());
+    }
+    const XMLElement* mass = e->FirstChildElement("mass");
+    if (!mass || !mass->Attribute("value")) Fail(mass ? mass->GetLineNum() : e->GetLineNum(), where + " has no <mass value=\"...\"/>, expected one");
+    in.mass = ParseScalar(mass, "value", 0.0);
+    const XMLElement* inertia = e->FirstChildElement("inertia");
+    if (!inertia) Fail(e->GetLineNum(), where + " has no <inertia ixx ixy ixz iyy iyz izz/>, expected one");
+    double c[6];
+    const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+    for (int k = 0; k < 6; ++k) {
+      if (!inertia->Attribute(names[k])) Fail(inertia->GetLineNum(), where + " <inertia> is missing '" + names[k] + "'");
+      c[k] = ParseScalar(inertia, names[k], 0.0);
+    }
+    Eigen::Matrix3d I;
+    I << c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5];
+    in.inertia_Cm_L = R * I * R.transpose();
+    return in;
   }
 
   Joint ParseJoint(const XMLElement* e, std::vector<std::string>* warnings) const {

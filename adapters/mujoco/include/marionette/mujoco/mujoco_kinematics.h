@@ -9,6 +9,9 @@
 // anchor (jnt_pos) and reference (qpos0) are folded into the joint transforms, so q here equals
 // MuJoCo's qpos for that joint. Free and ball joints are not supported: bodies below them
 // are skipped with a warning (objects, not robot parts).
+// Inertials: each body's mass, centre of mass and inertia go to its link (intermediate links of
+// multi-joint bodies are massless); joint armature to Joint::armature, so RNEA and CRBA on this
+// model equal MuJoCo's mj_rne and mj_fullM for the robot's joints.
 // Limits: position from jnt_range when limited; effort from an actuator driving the joint
 // (ctrlrange × gear, or forcerange); velocity from a custom numeric `vmax_<joint>` if the
 // model has one (MJCF has no velocity limits), else unlimited.
