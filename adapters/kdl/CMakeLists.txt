@@ -19,7 +19,7 @@ foreach(var MARIONETTE_KDL_INCLUDE_DIR MARIONETTE_KDL_LIBRARY MARIONETTE_KDL_PAR
   endif()
 endforeach()
 
-add_library(marionette_kdl src/kdl_chain_kinematics.cc)
+add_library(marionette_kdl src/kdl_tree.cc src/kdl_chain_kinematics.cc src/kdl_chain_dynamics.cc)
 add_library(marionette::kdl ALIAS marionette_kdl)
 marionette_target_defaults(marionette_kdl)
 target_include_directories(marionette_kdl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -31,5 +31,7 @@ target_link_libraries(marionette_kdl PUBLIC marionette::core
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME kdl_cross_check_test SOURCES test/kdl_cross_check_test.cc
+                      LIBS marionette::kdl marionette::urdf)
+  marionette_add_test(NAME kdl_dynamics_test SOURCES test/kdl_dynamics_test.cc
                       LIBS marionette::kdl marionette::urdf)
 endif()

@@ -258,4 +258,30 @@ void KinematicModel::CheckDynamics() const {
   }
 }
 
+KinematicModel ChainModel(const KinematicModel& model, std::string_view base_link, std::string_view tip_link) {
+  const int base = model.LinkIndex(base_link);
+  const int tip = model.LinkIndex(tip_link);
+  std::vector<int> path;  // joints from the tip up to the base
+  for (int link = tip; link != base;) {
+    const int j = model.link(link).parent_joint;
+    if (j < 0)
+      throw std::invalid_argument("tip link '" + std::string(tip_link) + "' is not below base link '" +
+                                  std::string(base_link) + "'");
+    path.push_back(j);
+    link = model.joint(j).parent_link;
+  }
+  KinematicModelBuilder builder;
+  auto add_link = [&](int l) {
+    const int index = builder.AddLink(model.link(l).name);
+    if (model.link(l).has_inertia) builder.SetLinkInertia(index, model.link(l).inertia);
+  };
+  add_link(base);
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    const Joint& joint = model.joint(*it);
+    add_link(joint.child_link);
+    builder.AddJoint(joint, model.link(joint.parent_link).name, model.link(joint.child_link).name);
+  }
+  return std::move(builder).Build();
+}
+
 }  // namespace marionette

@@ -150,4 +150,10 @@ class KinematicModel {
   int root_link_ = -1;
 };
 
+// The serial chain from `base_link` down to `tip_link` as a model of its own: root `base_link`,
+// the links on the path with their inertials and the joints between them (fixed ones included);
+// side branches are left out, as in a KDL::Chain. Throws naming the link when either is unknown
+// or the tip is not below the base.
+KinematicModel ChainModel(const KinematicModel& model, std::string_view base_link, std::string_view tip_link);
+
 }  // namespace marionette
