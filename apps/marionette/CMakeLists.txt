@@ -14,6 +14,7 @@ add_executable(marionette
   command_tpo.cc
   command_laser.cc
   command_bench_laser.cc
+  command_bench_dynamics.cc
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer

@@ -38,6 +38,7 @@ Commands:
   bench tpo                      TPO sample-to-command latency (JSON)
   bench bt                       behavior-tree ns per leaf tick (JSON)
   bench laser                    SpotNet vs HSV ms per 1280x720 frame on one core (JSON)
+  bench dynamics                 RNEA/CRBA on the arms and whole robot vs KDL (JSON)
 
 Run `marionette COMMAND --help` for the options of each command.
 )";

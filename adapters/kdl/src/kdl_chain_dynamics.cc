@@ -65,6 +65,12 @@ KdlChainDynamics::KdlChainDynamics(KdlChainDynamics&&) noexcept = default;
 KdlChainDynamics& KdlChainDynamics::operator=(KdlChainDynamics&&) noexcept = default;
 KdlChainDynamics::~KdlChainDynamics() = default;
 
+KdlChainDynamics::KdlChainDynamics(const KinematicModel& model, std::string_view base_link, std::string_view tip_link,
+                                   const Eigen::Vector3d& gravity_B) {
+  const KDL::Tree tree = kdl_internal::TreeFromModel(model, /*with_inertia=*/true);
+  impl_ = std::make_unique<Impl>(kdl_internal::ExtractChain(tree, base_link, tip_link, "KinematicModel"), gravity_B);
+}
+
 KdlChainDynamics KdlChainDynamics::FromUrdfFile(const std::filesystem::path& path, std::string_view base_link,
                                                 std::string_view tip_link, const Eigen::Vector3d& gravity_B) {
   const KDL::Tree tree = kdl_internal::TreeFromUrdfFile(path);
@@ -133,6 +139,9 @@ KdlTreeInverseDynamics::KdlTreeInverseDynamics(std::unique_ptr<Impl> impl) : imp
 KdlTreeInverseDynamics::KdlTreeInverseDynamics(KdlTreeInverseDynamics&&) noexcept = default;
 KdlTreeInverseDynamics& KdlTreeInverseDynamics::operator=(KdlTreeInverseDynamics&&) noexcept = default;
 KdlTreeInverseDynamics::~KdlTreeInverseDynamics() = default;
+
+KdlTreeInverseDynamics::KdlTreeInverseDynamics(const KinematicModel& model, const Eigen::Vector3d& gravity_root)
+    : impl_(std::make_unique<Impl>(kdl_internal::TreeFromModel(model, /*with_inertia=*/true), gravity_root)) {}
 
 KdlTreeInverseDynamics KdlTreeInverseDynamics::FromUrdfFile(const std::filesystem::path& path,
                                                             const Eigen::Vector3d& gravity_root) {

@@ -85,34 +85,7 @@ KdlChainKinematics::KdlChainKinematics(std::unique_ptr<Impl> impl) : impl_(std::
 
 KdlChainKinematics::KdlChainKinematics(const KinematicModel& model, std::string_view base_link,
                                        std::string_view tip_link) {
-  // One KDL segment per joint, named after the child link, hooked onto the parent link's segment.
-  // KDL::Segment(joint, f_tip) has pose(q) = joint.pose(q) * joint.pose(0)⁻¹ * f_tip; with the
-  // joint placed at p_PJ with axis R_PJ * axis_J (both in P) and f_tip = X_PJ * X_JC this is
-  // X_PJ * M(q) * X_JC.
-  KDL::Tree tree(model.link(model.root_link()).name);
-  for (int j : model.topological_joints()) {
-    const Joint& joint = model.joint(j);
-    const KDL::Vector origin_P = ToKdl(joint.X_PJ.translation);
-    const KDL::Vector axis_P = ToKdl(joint.X_PJ.rotation * joint.axis_J);
-    KDL::Joint kdl_joint(joint.name, KDL::Joint::None);
-    switch (joint.type) {
-      case JointType::kFixed:
-        break;
-      case JointType::kRevolute:
-      case JointType::kContinuous:
-        kdl_joint = KDL::Joint(joint.name, origin_P, axis_P, KDL::Joint::RotAxis);
-        break;
-      case JointType::kPrismatic:
-        kdl_joint = KDL::Joint(joint.name, origin_P, axis_P, KDL::Joint::TransAxis);
-        break;
-    }
-    const KDL::Segment segment(model.link(joint.child_link).name, kdl_joint,
-                               ToKdl(joint.X_PJ * joint.X_JC));
-    if (!tree.addSegment(segment, model.link(joint.parent_link).name)) {
-      throw std::invalid_argument("KinematicModel: KDL rejected joint '" + joint.name + "' (child link '" +
-                                  model.link(joint.child_link).name + "')");
-    }
-  }
+  const KDL::Tree tree = kdl_internal::TreeFromModel(model, /*with_inertia=*/false);
   impl_ = std::make_unique<Impl>(ExtractChain(tree, base_link, tip_link, "KinematicModel"));
 }
 

@@ -61,6 +61,45 @@ ExtractedChain ExtractChain(const KDL::Tree& tree, std::string_view base_link, s
   return result;
 }
 
+KDL::Tree TreeFromModel(const KinematicModel& model, bool with_inertia) {
+  // One KDL segment per joint, named after the child link, hooked onto the parent link's segment.
+  // KDL::Segment(joint, f_tip) has pose(q) = joint.pose(q) * joint.pose(0)⁻¹ * f_tip; with the
+  // joint placed at p_PJ with axis R_PJ * axis_J (both in P) and f_tip = X_PJ * X_JC this is
+  // X_PJ * M(q) * X_JC.
+  KDL::Tree tree(model.link(model.root_link()).name);
+  for (int j : model.topological_joints()) {
+    const Joint& joint = model.joint(j);
+    const KDL::Vector origin_P = ToKdl(joint.X_PJ.translation);
+    const KDL::Vector axis_P = ToKdl(joint.X_PJ.rotation * joint.axis_J);
+    KDL::Joint kdl_joint(joint.name, KDL::Joint::None);
+    switch (joint.type) {
+      case JointType::kFixed:
+        break;
+      case JointType::kRevolute:
+      case JointType::kContinuous:
+        kdl_joint = KDL::Joint(joint.name, origin_P, axis_P, KDL::Joint::RotAxis);
+        break;
+      case JointType::kPrismatic:
+        kdl_joint = KDL::Joint(joint.name, origin_P, axis_P, KDL::Joint::TransAxis);
+        break;
+    }
+    KDL::RigidBodyInertia inertia = KDL::RigidBodyInertia::Zero();
+    if (with_inertia) {
+      const LinkInertia& in = model.link(joint.child_link).inertia;
+      const Eigen::Matrix3d& I = in.inertia_Cm_L;
+      inertia = KDL::RigidBodyInertia(in.mass, ToKdl(in.com_L),
+                                      KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+    }
+    const KDL::Segment segment(model.link(joint.child_link).name, kdl_joint, ToKdl(joint.X_PJ * joint.X_JC),
+                               inertia);
+    if (!tree.addSegment(segment, model.link(joint.parent_link).name)) {
+      throw std::invalid_argument("KinematicModel: KDL rejected joint '" + joint.name + "' (child link '" +
+                                  model.link(joint.child_link).name + "')");
+    }
+  }
+  return tree;
+}
+
 KDL::Tree TreeFromUrdfFile(const std::filesystem::path& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {

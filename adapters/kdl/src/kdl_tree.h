@@ -10,7 +10,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/tree.hpp>
 
-#include "marionette/core/kinematics/rigid_transform.h"
+#include "marionette/core/kinematics/kinematic_model.h"
 
 namespace marionette::kdl_internal {
 
@@ -27,6 +27,11 @@ struct ExtractedChain {
 // the tip is not below the base. `source` names the model in messages.
 ExtractedChain ExtractChain(const KDL::Tree& tree, std::string_view base_link, std::string_view tip_link,
                             const std::string& source);
+
+// The model as a KDL tree: one segment per joint, named after its child link, hooked onto the
+// parent link's segment; with_inertia: each link's inertial on its segment (in the child link
+// frame, as kdl_parser puts a URDF link's). Throws when KDL rejects a joint.
+KDL::Tree TreeFromModel(const KinematicModel& model, bool with_inertia);
 
 // Reads a URDF with kdl_parser; throws naming the file when it is missing or unreadable.
 KDL::Tree TreeFromUrdfFile(const std::filesystem::path& path);

@@ -1,6 +1,7 @@
 #include "marionette/core/dynamics/rigid_body_dynamics.h"
 
 #include <cassert>
+#include <cmath>
 
 namespace marionette {
 namespace {
@@ -38,8 +39,20 @@ void AddTo(const SpatialVector& from, SpatialVector* to) {
   to->linear += from.linear;
 }
 
-// Forward kinematics, each joint's motion subspace and each link's inertia, all in R.
-void UpdateGeometry(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsData* data) {
+// A motion vector in R (about R's origin) seen in link frame L (about L's origin), and a force
+// the other way: the links' inertias stay constant in their own frames, so the Newton–Euler
+// products cost two rotations each instead of rotating every inertia into R.
+SpatialVector MotionToLink(const RigidTransform& X_RL, const SpatialVector& m) {
+  return {X_RL.rotation.transpose() * m.angular,
+          X_RL.rotation.transpose() * (m.linear + m.angular.cross(X_RL.translation))};
+}
+SpatialVector ForceToRoot(const RigidTransform& X_RL, const SpatialVector& f_L) {
+  const Eigen::Vector3d f = X_RL.rotation * f_L.linear;
+  return {X_RL.rotation * f_L.angular + X_RL.translation.cross(f), f};
+}
+
+// Forward kinematics and each joint's motion subspace in R.
+void UpdateMotion(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsData* data) {
   ForwardKinematics(model, q, &data->kinematics);
   const std::vector<Joint>& joints = model.joints();
   for (int j = 0; j < model.num_joints(); ++j) {
@@ -61,6 +74,10 @@ void UpdateGeometry(const KinematicModel& model, const Eigen::Ref<const Eigen::V
         break;
     }
   }
+}
+
+// Each link's inertia about R's origin, in R (for the composite inertias of the CRBA).
+void UpdateRootInertias(const KinematicModel& model, DynamicsData* data) {
   const std::vector<Link>& links = model.links();
   for (int l = 0; l < model.num_links(); ++l) {
     const LinkInertia& body = links[l].inertia;
@@ -80,31 +97,93 @@ void UpdateGeometry(const KinematicModel& model, const Eigen::Ref<const Eigen::V
   }
 }
 
-// The Newton–Euler passes after UpdateGeometry. kVelocity: q̇ terms present; kAcceleration: q̈.
-template <bool kVelocity, bool kAcceleration>
-void NewtonEuler(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& v,
-                 const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Vector3d& gravity_R, DynamicsData* data,
+// Gravity alone, after UpdateMotion, in R: each link's force is I·(0, −g) = (g × h, −m g), which
+// needs only its first moment h in R.
+void GravityPass(const KinematicModel& model, const Eigen::Vector3d& gravity_R, DynamicsData* data,
                  Eigen::Ref<Eigen::VectorXd> tau) {
   const std::vector<Joint>& joints = model.joints();
+  data->force[model.root_link()] = SpatialVector{};
+  for (int j : model.topological_joints()) {
+    const int c = joints[j].child_link;
+    const SpatialInertia& I_L = data->inertia_L[c];
+    const RigidTransform& X_RL = data->kinematics.X_RL[c];
+    const Eigen::Vector3d h = I_L.mass * X_RL.translation + X_RL.rotation * I_L.first_moment;
+    data->force[c] = {gravity_R.cross(h), -I_L.mass * gravity_R};  // h × (−g) = g × h
+  }
+  const std::vector<int>& order = model.topological_joints();
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const Joint& joint = joints[*it];
+    const SpatialVector& f = data->force[joint.child_link];
+    if (joint.is_movable()) tau[joint.q_index] = Dot(data->joint_motion[*it], f);
+    AddTo(f, &data->force[joint.parent_link]);
+  }
+}
+
+// The pose of each joint's child link in its parent link, X_PC(q) = X_PJ · M(q) · X_JC.
+void ParentToChild(const Joint& joint, double q, RigidTransform* X_PC) {
+  switch (joint.type) {
+    case JointType::kFixed:
+      *X_PC = joint.has_child_offset ? joint.X_PJ * joint.X_JC : joint.X_PJ;
+      return;
+    case JointType::kPrismatic:
+      X_PC->rotation = joint.X_PJ.rotation;
+      X_PC->translation = joint.X_PJ.translation + joint.X_PJ.rotation * (joint.axis_J * q);
+      break;
+    case JointType::kRevolute:
+    case JointType::kContinuous:
+      if (joint.aligned_axis >= 0) {
+        const int k = joint.aligned_axis, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        const double angle = joint.axis_J[k] * q;
+        const double c = std::cos(angle), s = std::sin(angle);
+        const Eigen::Matrix3d& R = joint.X_PJ.rotation;
+        X_PC->rotation.col(k) = R.col(k);
+        X_PC->rotation.col(k1) = c * R.col(k1) + s * R.col(k2);
+        X_PC->rotation.col(k2) = c * R.col(k2) - s * R.col(k1);
+      } else {
+        X_PC->rotation = joint.X_PJ.rotation * RotationAboutAxis(joint.axis_J, q);
+      }
+      X_PC->translation = joint.X_PJ.translation;
+      break;
+  }
+  if (joint.has_child_offset) *X_PC = *X_PC * joint.X_JC;
+}
+
+// Recursive Newton–Euler in the links' own frames (Featherstone's form): each joint's motion
+// subspace and each link's inertia are constants there, and one parent-to-child transform per
+// joint replaces the root-frame kinematics. kVelocity: q̇ terms; kAcceleration: q̈ terms.
+template <bool kVelocity, bool kAcceleration>
+void LocalNewtonEuler(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a,
+                      const Eigen::Vector3d& gravity_R, DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
+  const std::vector<Joint>& joints = model.joints();
   const int root = model.root_link();
-  data->velocity[root] = SpatialVector{};
-  // Gravity as an upward acceleration of the base: every body then "falls" against it.
-  data->acceleration[root] = SpatialVector{Eigen::Vector3d::Zero(), -gravity_R};
-  data->force[root] = SpatialVector{};
+  data->velocity_L[root] = SpatialVector{};
+  data->acceleration_L[root] = SpatialVector{Eigen::Vector3d::Zero(), -gravity_R};
+  data->force_L[root] = SpatialVector{};
   for (int j : model.topological_joints()) {
     const Joint& joint = joints[j];
     const int p = joint.parent_link, c = joint.child_link;
-    SpatialVector& vel = data->velocity[c];
-    SpatialVector& acc = data->acceleration[c];
-    vel = data->velocity[p];
-    acc = data->acceleration[p];
+    RigidTransform& X = data->X_PC[j];
+    ParentToChild(joint, joint.is_movable() ? q[joint.q_index] : 0.0, &X);
+    const Eigen::Matrix3d& R = X.rotation;
+    SpatialVector& vel = data->velocity_L[c];
+    SpatialVector& acc = data->acceleration_L[c];
+    const SpatialVector& vel_p = data->velocity_L[p];
+    const SpatialVector& acc_p = data->acceleration_L[p];
+    // Motion vectors from P's origin to C's: ω_C = Rᵀ ω, v_C = Rᵀ (v + ω × p).
+    if constexpr (kVelocity) {
+      vel.angular.noalias() = R.transpose() * vel_p.angular;
+      vel.linear.noalias() = R.transpose() * (vel_p.linear + vel_p.angular.cross(X.translation));
+    }
+    acc.angular.noalias() = R.transpose() * acc_p.angular;
+    acc.linear.noalias() = R.transpose() * (acc_p.linear + acc_p.angular.cross(X.translation));
     if (joint.is_movable()) {
-      const SpatialVector& S = data->joint_motion[j];
+      const SpatialVector& S = data->joint_motion_C[j];
       if constexpr (kVelocity) {
         const double qd = v[joint.q_index];
         vel.angular += S.angular * qd;
         vel.linear += S.linear * qd;
-        const SpatialVector dS = CrossMotion(vel, S);  // Ṡ q̇
+        const SpatialVector dS = CrossMotion(vel, S);
         acc.angular += dS.angular * qd;
         acc.linear += dS.linear * qd;
       }
@@ -114,21 +193,31 @@ void NewtonEuler(const KinematicModel& model, const Eigen::Ref<const Eigen::Vect
         acc.linear += S.linear * qdd;
       }
     }
-    const SpatialInertia& I = data->inertia[c];
-    SpatialVector& f = data->force[c];
+    const SpatialInertia& I = data->inertia_L[c];
+    SpatialVector& f = data->force_L[c];
+    if (I.mass == 0.0) {
+      f = SpatialVector{};
+      continue;
+    }
     f = Apply(I, acc);
     if constexpr (kVelocity) AddTo(CrossForce(vel, Apply(I, vel)), &f);
   }
   const std::vector<int>& order = model.topological_joints();
   for (auto it = order.rbegin(); it != order.rend(); ++it) {
     const Joint& joint = joints[*it];
-    const SpatialVector& f = data->force[joint.child_link];
+    const SpatialVector& f = data->force_L[joint.child_link];
     if (joint.is_movable()) {
-      double t = Dot(data->joint_motion[*it], f);
+      double t = Dot(data->joint_motion_C[*it], f);
       if constexpr (kAcceleration) t += joint.armature * a[joint.q_index];
       tau[joint.q_index] = t;
     }
-    AddTo(f, &data->force[joint.parent_link]);
+    // Forces from C's origin to P's: f_P = R f, n_P = R n + p × f_P.
+    const RigidTransform& X = data->X_PC[*it];
+    SpatialVector& f_p = data->force_L[joint.parent_link];
+    const Eigen::Vector3d linear = X.rotation * f.linear;
+    f_p.linear += linear;
+    f_p.angular.noalias() += X.rotation * f.angular;
+    f_p.angular += X.translation.cross(linear);
   }
 }
 
@@ -140,10 +229,40 @@ DynamicsData::DynamicsData(const KinematicModel& model)
       inertia(model.num_links()),
       composite(model.num_links()),
       velocity(model.num_links()),
-      acceleration(model.num_links()),
       force(model.num_links()),
       momentum(model.num_links()),
-      parent_movable(model.num_q(), -1) {
+      parent_movable(model.num_q(), -1),
+      inertia_L(model.num_links()),
+      joint_motion_C(model.num_joints()),
+      X_PC(model.num_joints()),
+      velocity_L(model.num_links()),
+      acceleration_L(model.num_links()),
+      force_L(model.num_links()) {
+  for (int j = 0; j < model.num_joints(); ++j) {
+    // The joint's motion in its child frame C: a constant. The axis through the joint origin,
+    // which sits at −R_JCᵀ p_JC in C.
+    const Joint& joint = model.joint(j);
+    const Eigen::Matrix3d R_CJ = joint.X_JC.rotation.transpose();
+    const Eigen::Vector3d axis_C = R_CJ * joint.axis_J;
+    const Eigen::Vector3d origin_C = -(R_CJ * joint.X_JC.translation);
+    SpatialVector& S = joint_motion_C[j];
+    if (joint.type == JointType::kRevolute || joint.type == JointType::kContinuous) {
+      S.angular = axis_C;
+      S.linear = origin_C.cross(axis_C);
+    } else if (joint.type == JointType::kPrismatic) {
+      S.linear = axis_C;
+    }
+  }
+  for (int l = 0; l < model.num_links(); ++l) {
+    // About the link origin, in L: Ī = I_cm + m (|c|² 1 − c cᵀ).
+    const LinkInertia& body = model.link(l).inertia;
+    SpatialInertia& I = inertia_L[l];
+    I.mass = body.mass;
+    I.first_moment = body.mass * body.com_L;
+    I.rotational = body.inertia_Cm_L;
+    I.rotational.diagonal().array() += body.mass * body.com_L.squaredNorm();
+    I.rotational -= body.mass * body.com_L * body.com_L.transpose();
+  }
   for (int qi = 0; qi < model.num_q(); ++qi) {
     int link = model.joint(model.movable_joints()[qi]).parent_link;
     while (link >= 0 && model.link(link).parent_joint >= 0) {
@@ -162,29 +281,28 @@ void InverseDynamics(const KinematicModel& model, const Eigen::Ref<const Eigen::
                      const Eigen::Vector3d& gravity_R, DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
   assert(q.size() == model.num_q() && v.size() == model.num_q() && a.size() == model.num_q() &&
          tau.size() == model.num_q());
-  UpdateGeometry(model, q, data);
-  NewtonEuler<true, true>(model, v, a, gravity_R, data, tau);
+  LocalNewtonEuler<true, true>(model, q, v, a, gravity_R, data, tau);
 }
 
 void NonlinearEffects(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Vector3d& gravity_R,
                       DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
   assert(q.size() == model.num_q() && v.size() == model.num_q() && tau.size() == model.num_q());
-  UpdateGeometry(model, q, data);
-  NewtonEuler<true, false>(model, v, v, gravity_R, data, tau);
+  LocalNewtonEuler<true, false>(model, q, v, v, gravity_R, data, tau);
 }
 
 void GravityTorques(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Vector3d& gravity_R, DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
   assert(q.size() == model.num_q() && tau.size() == model.num_q());
-  UpdateGeometry(model, q, data);
-  NewtonEuler<false, false>(model, q, q, gravity_R, data, tau);
+  UpdateMotion(model, q, data);
+  GravityPass(model, gravity_R, data, tau);
 }
 
 void MassMatrix(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsData* data,
                 Eigen::Ref<Eigen::MatrixXd> M) {
   assert(q.size() == model.num_q() && M.rows() == model.num_q() && M.cols() == model.num_q());
-  UpdateGeometry(model, q, data);
+  UpdateMotion(model, q, data);
+  UpdateRootInertias(model, data);
   const std::vector<Joint>& joints = model.joints();
   for (int l = 0; l < model.num_links(); ++l) data->composite[l] = data->inertia[l];
   const std::vector<int>& order = model.topological_joints();
@@ -211,7 +329,7 @@ void GeneralizedMomentum(const KinematicModel& model, const Eigen::Ref<const Eig
                          Eigen::Ref<Eigen::VectorXd> p, Eigen::Ref<Eigen::VectorXd> coriolis_transpose_v) {
   assert(q.size() == model.num_q() && v.size() == model.num_q() && p.size() == model.num_q() &&
          coriolis_transpose_v.size() == model.num_q());
-  UpdateGeometry(model, q, data);
+  UpdateMotion(model, q, data);
   const std::vector<Joint>& joints = model.joints();
   const int root = model.root_link();
   data->velocity[root] = SpatialVector{};
@@ -225,7 +343,10 @@ void GeneralizedMomentum(const KinematicModel& model, const Eigen::Ref<const Eig
       vel.angular += data->joint_motion[j].angular * qd;
       vel.linear += data->joint_motion[j].linear * qd;
     }
-    data->momentum[joint.child_link] = Apply(data->inertia[joint.child_link], vel);
+    const SpatialInertia& I_L = data->inertia_L[joint.child_link];
+    const RigidTransform& X_RL = data->kinematics.X_RL[joint.child_link];
+    data->momentum[joint.child_link] =
+        I_L.mass == 0.0 ? SpatialVector{} : ForceToRoot(X_RL, Apply(I_L, MotionToLink(X_RL, vel)));
   }
   const std::vector<int>& order = model.topological_joints();
   for (auto it = order.rbegin(); it != order.rend(); ++it) {

@@ -1,6 +1,7 @@
 #include "marionette/core/kinematics/forward_kinematics.h"
 
 #include <cassert>
+#include <cmath>
 
 namespace marionette {
 
@@ -18,7 +19,7 @@ void ForwardKinematics(const KinematicModel& model, const Eigen::Ref<const Eigen
     const Joint& joint = joints[j];
     const RigidTransform& X_RP = data->X_RL[joint.parent_link];
     // Joint frame in the root frame at q = 0 of this joint.
-    const Eigen::Matrix3d R_RJ = X_RP.rotation * joint.X_PJ.rotation;
+    const Eigen::Matrix3d R_RJ = joint.has_frame_rotation ? Eigen::Matrix3d(X_RP.rotation * joint.X_PJ.rotation) : X_RP.rotation;
     const Eigen::Vector3d p_RJ = X_RP.rotation * joint.X_PJ.translation + X_RP.translation;
     data->joint_origin_R[j] = p_RJ;
     RigidTransform& X_RC = data->X_RL[joint.child_link];
@@ -30,7 +31,17 @@ void ForwardKinematics(const KinematicModel& model, const Eigen::Ref<const Eigen
       case JointType::kRevolute:
       case JointType::kContinuous: {
         data->joint_axis_R[j] = R_RJ * joint.axis_J;
-        X_RC.rotation = R_RJ * RotationAboutAxis(joint.axis_J, q[joint.q_index]);
+        if (joint.aligned_axis >= 0) {
+          // About ±e_k: only the other two columns of R_RJ turn (a third of the work).
+          const int k = joint.aligned_axis, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+          const double angle = joint.axis_J[k] * q[joint.q_index];
+          const double c = std::cos(angle), s = std::sin(angle);
+          X_RC.rotation.col(k) = R_RJ.col(k);
+          X_RC.rotation.col(k1) = c * R_RJ.col(k1) + s * R_RJ.col(k2);
+          X_RC.rotation.col(k2) = c * R_RJ.col(k2) - s * R_RJ.col(k1);
+        } else {
+          X_RC.rotation = R_RJ * RotationAboutAxis(joint.axis_J, q[joint.q_index]);
+        }
         X_RC.translation = p_RJ;
         break;
       }

@@ -148,6 +148,10 @@ KinematicModel KinematicModelBuilder::Build() && {
   // q indices in the order joints were added.
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     joints_[j].has_child_offset = !joints_[j].X_JC.IsIdentity();
+    joints_[j].has_frame_rotation = !joints_[j].X_PJ.rotation.isIdentity(0.0);
+    joints_[j].aligned_axis = -1;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(joints_[j].axis_J[k]) == 1.0) joints_[j].aligned_axis = k;
     if (joints_[j].is_movable()) {
       joints_[j].q_index = static_cast<int>(model.movable_joints_.size());
       model.movable_joints_.push_back(static_cast<int>(j));

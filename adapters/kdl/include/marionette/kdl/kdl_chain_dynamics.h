@@ -21,10 +21,15 @@
 
 #include <Eigen/Core>
 
+#include "marionette/core/kinematics/kinematic_model.h"
+
 namespace marionette {
 
 class KdlChainDynamics {
  public:
+  // From our model (inertials on KDL segments as kdl_parser would put them; armature dropped).
+  KdlChainDynamics(const KinematicModel& model, std::string_view base_link, std::string_view tip_link,
+                   const Eigen::Vector3d& gravity_B);
   static KdlChainDynamics FromUrdfFile(const std::filesystem::path& path, std::string_view base_link,
                                        std::string_view tip_link, const Eigen::Vector3d& gravity_B);
   KdlChainDynamics(KdlChainDynamics&&) noexcept;
@@ -51,6 +56,7 @@ class KdlChainDynamics {
 
 class KdlTreeInverseDynamics {
  public:
+  KdlTreeInverseDynamics(const KinematicModel& model, const Eigen::Vector3d& gravity_root);
   // The whole tree from the URDF's root link (fixed in an inertial frame), gravity in it.
   static KdlTreeInverseDynamics FromUrdfFile(const std::filesystem::path& path, const Eigen::Vector3d& gravity_root);
   KdlTreeInverseDynamics(KdlTreeInverseDynamics&&) noexcept;

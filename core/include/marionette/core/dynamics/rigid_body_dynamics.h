@@ -13,9 +13,11 @@
 //   moved by joint i, Ṡ_i = v_i × S_i.
 //
 // Conventions
-// - Everything is computed in the root frame R (the root link's frame, fixed in an inertial
-//   frame): spatial velocities [ω; v_o] with v_o the velocity of the body point at R's origin,
-//   spatial forces [n_o; f], inertias about R's origin. A floating base is a chain of joints
+// - Results are in the root frame R (the root link's frame, fixed in an inertial frame).
+//   Spatial velocities are [ω; v_o] with v_o the velocity of the body point at the frame's
+//   origin, spatial forces [n_o; f]. InverseDynamics and NonlinearEffects run in the links' own
+//   frames (where inertias and motion subspaces are constants); MassMatrix, GravityTorques and
+//   GeneralizedMomentum in R. A floating base is a chain of joints
 //   from the root (MJCF slides and hinges, or a planar base x, y, yaw) like every other joint.
 // - `gravity_R`: the gravitational acceleration in R (default (0, 0, −9.81)).
 // - Joint armature (Joint::armature) adds armature_i · q̈_i to τ_i and armature_i to M_ii, as in
@@ -56,13 +58,19 @@ struct DynamicsData {
 
   KinematicData kinematics;                // link poses, joint axes (ForwardKinematics)
   std::vector<SpatialVector> joint_motion;  // S_j per joint (zero for fixed joints), in R
-  std::vector<SpatialInertia> inertia;      // per link, about R's origin
+  std::vector<SpatialInertia> inertia;      // per link, about R's origin (MassMatrix)
   std::vector<SpatialInertia> composite;    // per link: the link and everything below it
-  std::vector<SpatialVector> velocity;      // per link
-  std::vector<SpatialVector> acceleration;  // per link (gravity folded in as a base acceleration)
-  std::vector<SpatialVector> force;         // per link: the subtree's net force (backward pass)
-  std::vector<SpatialVector> momentum;      // per link: the subtree's spatial momentum
+  std::vector<SpatialVector> velocity;      // per link, in R (GeneralizedMomentum)
+  std::vector<SpatialVector> force;         // per link, in R: the subtree's gravity force (GravityTorques)
+  std::vector<SpatialVector> momentum;      // per link, in R: the subtree's spatial momentum
   std::vector<int> parent_movable;          // per movable joint (q order): nearest movable ancestor's q index, or -1
+  std::vector<SpatialInertia> inertia_L;    // per link, constant: about the link origin, in the link frame
+  // Newton–Euler in the links' own frames (InverseDynamics, NonlinearEffects).
+  std::vector<SpatialVector> joint_motion_C;  // per joint, constant: S in the child link frame
+  std::vector<RigidTransform> X_PC;           // per joint: child link pose in the parent link
+  std::vector<SpatialVector> velocity_L;      // per link, in its frame
+  std::vector<SpatialVector> acceleration_L;  // per link, in its frame (gravity as a base acceleration)
+  std::vector<SpatialVector> force_L;         // per link, in its frame: the subtree's net force
 };
 
 // τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (recursive Newton–Euler).

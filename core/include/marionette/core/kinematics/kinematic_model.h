@@ -58,6 +58,8 @@ struct Joint {
   double armature = 0.0;
   int q_index = -1;  // index into q, -1 for fixed joints
   bool has_child_offset = false;  // X_JC is not the identity (set by Build)
+  bool has_frame_rotation = true;  // X_PJ's rotation is not the identity (set by Build)
+  int aligned_axis = -1;           // 0, 1, 2: axis_J is ±x, ±y, ±z (set by Build); -1: general
 
   bool is_movable() const { return type != JointType::kFixed; }
 };
