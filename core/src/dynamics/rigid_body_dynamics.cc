@@ -13,11 +13,6 @@ SpatialVector CrossMotion(const SpatialVector& a, const SpatialVector& b) {
   return {a.angular.cross(b.angular), a.angular.cross(b.linear) + a.linear.cross(b.angular)};
 }
 
-// (ω, v) ×f (n, f) = (ω × n + v × f, ω × f).
-SpatialVector CrossForce(const SpatialVector& m, const SpatialVector& f) {
-  return {m.angular.cross(f.angular) + m.linear.cross(f.linear), m.angular.cross(f.linear)};
-}
-
 // I · (ω, v) = (Ī ω + h × v, m v − h × ω).
 SpatialVector Apply(const SpatialInertia& I, const SpatialVector& m) {
   return {I.rotational * m.angular + I.first_moment.cross(m.linear),
@@ -97,127 +92,141 @@ void UpdateRootInertias(const KinematicModel& model, DynamicsData* data) {
   }
 }
 
-// Gravity alone, after UpdateMotion, in R: each link's force is I·(0, −g) = (g × h, −m g), which
-// needs only its first moment h in R.
-void GravityPass(const KinematicModel& model, const Eigen::Vector3d& gravity_R, DynamicsData* data,
-                 Eigen::Ref<Eigen::VectorXd> tau) {
-  const std::vector<Joint>& joints = model.joints();
-  data->force[model.root_link()] = SpatialVector{};
-  for (int j : model.topological_joints()) {
-    const int c = joints[j].child_link;
-    const SpatialInertia& I_L = data->inertia_L[c];
-    const RigidTransform& X_RL = data->kinematics.X_RL[c];
-    const Eigen::Vector3d h = I_L.mass * X_RL.translation + X_RL.rotation * I_L.first_moment;
-    data->force[c] = {gravity_R.cross(h), -I_L.mass * gravity_R};  // h × (−g) = g × h
-  }
-  const std::vector<int>& order = model.topological_joints();
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const Joint& joint = joints[*it];
-    const SpatialVector& f = data->force[joint.child_link];
-    if (joint.is_movable()) tau[joint.q_index] = Dot(data->joint_motion[*it], f);
-    AddTo(f, &data->force[joint.parent_link]);
-  }
-}
-
-// The pose of each joint's child link in its parent link, X_PC(q) = X_PJ · M(q) · X_JC.
-void ParentToChild(const Joint& joint, double q, RigidTransform* X_PC) {
-  switch (joint.type) {
-    case JointType::kFixed:
-      *X_PC = joint.has_child_offset ? joint.X_PJ * joint.X_JC : joint.X_PJ;
-      return;
-    case JointType::kPrismatic:
-      X_PC->rotation = joint.X_PJ.rotation;
-      X_PC->translation = joint.X_PJ.translation + joint.X_PJ.rotation * (joint.axis_J * q);
-      break;
-    case JointType::kRevolute:
-    case JointType::kContinuous:
-      if (joint.aligned_axis >= 0) {
-        const int k = joint.aligned_axis, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-        const double angle = joint.axis_J[k] * q;
-        const double c = std::cos(angle), s = std::sin(angle);
-        const Eigen::Matrix3d& R = joint.X_PJ.rotation;
-        X_PC->rotation.col(k) = R.col(k);
-        X_PC->rotation.col(k1) = c * R.col(k1) + s * R.col(k2);
-        X_PC->rotation.col(k2) = c * R.col(k2) - s * R.col(k1);
-      } else {
-        X_PC->rotation = joint.X_PJ.rotation * RotationAboutAxis(joint.axis_J, q);
-      }
-      X_PC->translation = joint.X_PJ.translation;
-      break;
-  }
-  if (joint.has_child_offset) *X_PC = *X_PC * joint.X_JC;
-}
-
-// Recursive Newton–Euler in the links' own frames (Featherstone's form): each joint's motion
-// subspace and each link's inertia are constants there, and one parent-to-child transform per
-// joint replaces the root-frame kinematics. kVelocity: q̇ terms; kAcceleration: q̈ terms.
+// Recursive Newton–Euler in its classical form (Luh, Walker and Paul) over the moving bodies: one
+// per movable joint, in the joint's frame, with every link rigidly attached below it folded in at
+// construction. Each body tracks ω, α and the classical acceleration of its origin a_o (gravity as
+// an upward acceleration of the root); linear velocities are never needed. kVelocity: q̇ terms;
+// kAcceleration: q̈ terms.
 template <bool kVelocity, bool kAcceleration>
-void LocalNewtonEuler(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a,
-                      const Eigen::Vector3d& gravity_R, DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
+void BodyNewtonEuler(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+                     const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Vector3d& gravity_R, DynamicsData* data,
+                     Eigen::Ref<Eigen::VectorXd> tau) {
+  const std::vector<DynamicsBody>& bodies = data->bodies;
+  std::vector<DynamicsBodyState>& state = data->body_state;
+  const int n = static_cast<int>(bodies.size());
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), root_acceleration = -gravity_R;
+  for (int i = 0; i < n; ++i) {
+    const DynamicsBody& b = bodies[i];
+    DynamicsBodyState& s = state[i];
+    const double qi = q[b.q_index];
+    // Pose in the parent body: R = R0 · Rot(axis, q) (revolute) or a translation along the axis.
+    const Eigen::Matrix3d& R0 = b.X_parent_joint.rotation;
+    if (b.prismatic) {
+      s.R = R0;
+      s.p = b.X_parent_joint.translation + R0 * (b.axis * qi);
+    } else {
+      if (b.aligned_axis >= 0) {
+        const int k = b.aligned_axis, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        const double angle = b.axis[k] * qi;
+        const double c = std::cos(angle), sn = std::sin(angle);
+        s.R.col(k) = R0.col(k);
+        s.R.col(k1) = c * R0.col(k1) + sn * R0.col(k2);
+        s.R.col(k2) = c * R0.col(k2) - sn * R0.col(k1);
+      } else {
+        s.R.noalias() = R0 * RotationAboutAxis(b.axis, qi);
+      }
+      s.p = b.X_parent_joint.translation;
+    }
+    const bool at_root = b.parent < 0;
+    const Eigen::Vector3d& w_p = at_root ? zero : state[b.parent].omega;
+    const Eigen::Vector3d& dw_p = at_root ? zero : state[b.parent].alpha;
+    const Eigen::Vector3d& a_p = at_root ? root_acceleration : state[b.parent].acceleration;
+    // a_o = Rᵀ (a_o,parent + α_p × p + ω_p × (ω_p × p)), then the joint's own terms.
+    Eigen::Vector3d a_origin = a_p + dw_p.cross(s.p);
+    if constexpr (kVelocity) a_origin += w_p.cross(w_p.cross(s.p));
+    s.acceleration.noalias() = s.R.transpose() * a_origin;
+    s.alpha.noalias() = s.R.transpose() * dw_p;
+    if constexpr (kVelocity) {
+      s.omega.noalias() = s.R.transpose() * w_p;
+      const double qd = v[b.q_index];
+      if (b.prismatic) {
+        s.acceleration += 2.0 * qd * s.omega.cross(b.axis);
+      } else {
+        s.alpha += qd * s.omega.cross(b.axis);
+        s.omega += qd * b.axis;
+      }
+    } else {
+      s.omega.setZero();
+    }
+    if constexpr (kAcceleration) {
+      const double qdd = a[b.q_index];
+      if (b.prismatic) {
+        s.acceleration += qdd * b.axis;
+      } else {
+        s.alpha += qdd * b.axis;
+      }
+    }
+    // The body's own force and moment about its origin: F = m a_c, n = I_c α + ω × I_c ω + c × F.
+    Eigen::Vector3d a_com = s.acceleration + s.alpha.cross(b.com);
+    if constexpr (kVelocity) a_com += s.omega.cross(s.omega.cross(b.com));
+    s.force = b.mass * a_com;
+    s.moment.noalias() = b.inertia_com * s.alpha;
+    if constexpr (kVelocity) s.moment += s.omega.cross(b.inertia_com * s.omega);
+    s.moment += b.com.cross(s.force);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const DynamicsBody& b = bodies[i];
+    const DynamicsBodyState& s = state[i];  // force and moment now include every child's
+    double t = b.prismatic ? b.axis.dot(s.force) : b.axis.dot(s.moment);
+    if constexpr (kAcceleration) t += b.armature * a[b.q_index];
+    tau[b.q_index] = t;
+    if (b.parent < 0) continue;
+    DynamicsBodyState& parent = state[b.parent];
+    const Eigen::Vector3d f = s.R * s.force;
+    parent.force += f;
+    parent.moment.noalias() += s.R * s.moment;
+    parent.moment += s.p.cross(f);
+  }
+}
+
+// The moving bodies of `model` (see BodyNewtonEuler): one per movable joint, parents first.
+void BuildBodies(const KinematicModel& model, std::vector<DynamicsBody>* bodies) {
   const std::vector<Joint>& joints = model.joints();
-  const int root = model.root_link();
-  data->velocity_L[root] = SpatialVector{};
-  data->acceleration_L[root] = SpatialVector{Eigen::Vector3d::Zero(), -gravity_R};
-  data->force_L[root] = SpatialVector{};
+  // For each link: the body it moves with (-1: fixed to the root) and its pose in that body's
+  // frame (the joint frame after M(q)).
+  std::vector<int> body_of_link(model.num_links(), -1);
+  std::vector<RigidTransform> X_BL(model.num_links());  // link in its body's frame (or in R)
   for (int j : model.topological_joints()) {
     const Joint& joint = joints[j];
     const int p = joint.parent_link, c = joint.child_link;
-    RigidTransform& X = data->X_PC[j];
-    ParentToChild(joint, joint.is_movable() ? q[joint.q_index] : 0.0, &X);
-    const Eigen::Matrix3d& R = X.rotation;
-    SpatialVector& vel = data->velocity_L[c];
-    SpatialVector& acc = data->acceleration_L[c];
-    const SpatialVector& vel_p = data->velocity_L[p];
-    const SpatialVector& acc_p = data->acceleration_L[p];
-    // Motion vectors from P's origin to C's: ω_C = Rᵀ ω, v_C = Rᵀ (v + ω × p).
-    if constexpr (kVelocity) {
-      vel.angular.noalias() = R.transpose() * vel_p.angular;
-      vel.linear.noalias() = R.transpose() * (vel_p.linear + vel_p.angular.cross(X.translation));
-    }
-    acc.angular.noalias() = R.transpose() * acc_p.angular;
-    acc.linear.noalias() = R.transpose() * (acc_p.linear + acc_p.angular.cross(X.translation));
-    if (joint.is_movable()) {
-      const SpatialVector& S = data->joint_motion_C[j];
-      if constexpr (kVelocity) {
-        const double qd = v[joint.q_index];
-        vel.angular += S.angular * qd;
-        vel.linear += S.linear * qd;
-        const SpatialVector dS = CrossMotion(vel, S);
-        acc.angular += dS.angular * qd;
-        acc.linear += dS.linear * qd;
-      }
-      if constexpr (kAcceleration) {
-        const double qdd = a[joint.q_index];
-        acc.angular += S.angular * qdd;
-        acc.linear += S.linear * qdd;
-      }
-    }
-    const SpatialInertia& I = data->inertia_L[c];
-    SpatialVector& f = data->force_L[c];
-    if (I.mass == 0.0) {
-      f = SpatialVector{};
+    if (!joint.is_movable()) {
+      body_of_link[c] = body_of_link[p];
+      X_BL[c] = X_BL[p] * joint.X_PJ * joint.X_JC;
       continue;
     }
-    f = Apply(I, acc);
-    if constexpr (kVelocity) AddTo(CrossForce(vel, Apply(I, vel)), &f);
+    DynamicsBody b;
+    b.q_index = joint.q_index;
+    b.parent = body_of_link[p];
+    b.prismatic = joint.type == JointType::kPrismatic;
+    b.axis = joint.axis_J;
+    b.aligned_axis = joint.aligned_axis;
+    b.X_parent_joint = X_BL[p] * joint.X_PJ;
+    b.armature = joint.armature;
+    body_of_link[c] = static_cast<int>(bodies->size());
+    X_BL[c] = joint.X_JC;
+    bodies->push_back(b);
   }
-  const std::vector<int>& order = model.topological_joints();
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const Joint& joint = joints[*it];
-    const SpatialVector& f = data->force_L[joint.child_link];
-    if (joint.is_movable()) {
-      double t = Dot(data->joint_motion_C[*it], f);
-      if constexpr (kAcceleration) t += joint.armature * a[joint.q_index];
-      tau[joint.q_index] = t;
-    }
-    // Forces from C's origin to P's: f_P = R f, n_P = R n + p × f_P.
-    const RigidTransform& X = data->X_PC[*it];
-    SpatialVector& f_p = data->force_L[joint.parent_link];
-    const Eigen::Vector3d linear = X.rotation * f.linear;
-    f_p.linear += linear;
-    f_p.angular.noalias() += X.rotation * f.angular;
-    f_p.angular += X.translation.cross(linear);
+  // Fold every link's mass into its body: mass, centre of mass and inertia about it, in the
+  // body frame.
+  std::vector<Eigen::Vector3d> first_moment(bodies->size(), Eigen::Vector3d::Zero());
+  for (int l = 0; l < model.num_links(); ++l) {
+    const int i = body_of_link[l];
+    if (i < 0) continue;
+    const LinkInertia& in = model.link(l).inertia;
+    (*bodies)[i].mass += in.mass;
+    first_moment[i] += in.mass * (X_BL[l] * in.com_L);
+  }
+  for (std::size_t i = 0; i < bodies->size(); ++i)
+    if ((*bodies)[i].mass > 0.0) (*bodies)[i].com = first_moment[i] / (*bodies)[i].mass;
+  for (int l = 0; l < model.num_links(); ++l) {
+    const int i = body_of_link[l];
+    if (i < 0) continue;
+    const LinkInertia& in = model.link(l).inertia;
+    DynamicsBody& b = (*bodies)[i];
+    const Eigen::Vector3d d = X_BL[l] * in.com_L - b.com;
+    b.inertia_com += X_BL[l].rotation * in.inertia_Cm_L * X_BL[l].rotation.transpose();
+    b.inertia_com.diagonal().array() += in.mass * d.squaredNorm();
+    b.inertia_com -= in.mass * d * d.transpose();
   }
 }
 
@@ -229,30 +238,11 @@ DynamicsData::DynamicsData(const KinematicModel& model)
       inertia(model.num_links()),
       composite(model.num_links()),
       velocity(model.num_links()),
-      force(model.num_links()),
       momentum(model.num_links()),
       parent_movable(model.num_q(), -1),
-      inertia_L(model.num_links()),
-      joint_motion_C(model.num_joints()),
-      X_PC(model.num_joints()),
-      velocity_L(model.num_links()),
-      acceleration_L(model.num_links()),
-      force_L(model.num_links()) {
-  for (int j = 0; j < model.num_joints(); ++j) {
-    // The joint's motion in its child frame C: a constant. The axis through the joint origin,
-    // which sits at −R_JCᵀ p_JC in C.
-    const Joint& joint = model.joint(j);
-    const Eigen::Matrix3d R_CJ = joint.X_JC.rotation.transpose();
-    const Eigen::Vector3d axis_C = R_CJ * joint.axis_J;
-    const Eigen::Vector3d origin_C = -(R_CJ * joint.X_JC.translation);
-    SpatialVector& S = joint_motion_C[j];
-    if (joint.type == JointType::kRevolute || joint.type == JointType::kContinuous) {
-      S.angular = axis_C;
-      S.linear = origin_C.cross(axis_C);
-    } else if (joint.type == JointType::kPrismatic) {
-      S.linear = axis_C;
-    }
-  }
+      inertia_L(model.num_links()) {
+  BuildBodies(model, &bodies);
+  body_state.resize(bodies.size());
   for (int l = 0; l < model.num_links(); ++l) {
     // About the link origin, in L: Ī = I_cm + m (|c|² 1 − c cᵀ).
     const LinkInertia& body = model.link(l).inertia;
@@ -281,21 +271,23 @@ void InverseDynamics(const KinematicModel& model, const Eigen::Ref<const Eigen::
                      const Eigen::Vector3d& gravity_R, DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
   assert(q.size() == model.num_q() && v.size() == model.num_q() && a.size() == model.num_q() &&
          tau.size() == model.num_q());
-  LocalNewtonEuler<true, true>(model, q, v, a, gravity_R, data, tau);
+  (void)model;  // sizes only (the bodies were built from it)
+  BodyNewtonEuler<true, true>(q, v, a, gravity_R, data, tau);
 }
 
 void NonlinearEffects(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Vector3d& gravity_R,
                       DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
   assert(q.size() == model.num_q() && v.size() == model.num_q() && tau.size() == model.num_q());
-  LocalNewtonEuler<true, false>(model, q, v, v, gravity_R, data, tau);
+  (void)model;
+  BodyNewtonEuler<true, false>(q, v, v, gravity_R, data, tau);
 }
 
 void GravityTorques(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Vector3d& gravity_R, DynamicsData* data, Eigen::Ref<Eigen::VectorXd> tau) {
   assert(q.size() == model.num_q() && tau.size() == model.num_q());
-  UpdateMotion(model, q, data);
-  GravityPass(model, gravity_R, data, tau);
+  (void)model;
+  BodyNewtonEuler<false, false>(q, q, q, gravity_R, data, tau);
 }
 
 void MassMatrix(const KinematicModel& model, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsData* data,

@@ -15,9 +15,9 @@
 // Conventions
 // - Results are in the root frame R (the root link's frame, fixed in an inertial frame).
 //   Spatial velocities are [ω; v_o] with v_o the velocity of the body point at the frame's
-//   origin, spatial forces [n_o; f]. InverseDynamics and NonlinearEffects run in the links' own
-//   frames (where inertias and motion subspaces are constants); MassMatrix, GravityTorques and
-//   GeneralizedMomentum in R. A floating base is a chain of joints
+//   origin, spatial forces [n_o; f]. InverseDynamics and NonlinearEffects run the classical
+//   Newton–Euler recursion over one body per movable joint (rigidly attached links folded in,
+//   each body in its joint's frame); MassMatrix, GravityTorques and GeneralizedMomentum run in R. A floating base is a chain of joints
 //   from the root (MJCF slides and hinges, or a planar base x, y, yaw) like every other joint.
 // - `gravity_R`: the gravitational acceleration in R (default (0, 0, −9.81)).
 // - Joint armature (Joint::armature) adds armature_i · q̈_i to τ_i and armature_i to M_ii, as in
@@ -53,6 +53,31 @@ struct SpatialInertia {
   Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
 };
 
+// A moving body: the child link of one movable joint with every link rigidly attached below
+// it, in the joint's frame after its motion (constants built from the model).
+struct DynamicsBody {
+  int q_index = -1;
+  int parent = -1;  // parent body (index into DynamicsData::bodies), -1: the root
+  bool prismatic = false;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the body frame
+  int aligned_axis = -1;                             // Joint::aligned_axis
+  RigidTransform X_parent_joint;  // the joint frame at q = 0 in the parent body's frame (or R)
+  double armature = 0.0;
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();             // in the body frame
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();     // about the centre of mass
+};
+
+// Per-cycle state of a moving body in its own frame: pose in the parent, ω, α, the classical
+// acceleration of its origin, and (backward pass) the force and moment its subtree needs.
+struct DynamicsBodyState {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+};
+
 struct DynamicsData {
   explicit DynamicsData(const KinematicModel& model);
 
@@ -61,16 +86,12 @@ struct DynamicsData {
   std::vector<SpatialInertia> inertia;      // per link, about R's origin (MassMatrix)
   std::vector<SpatialInertia> composite;    // per link: the link and everything below it
   std::vector<SpatialVector> velocity;      // per link, in R (GeneralizedMomentum)
-  std::vector<SpatialVector> force;         // per link, in R: the subtree's gravity force (GravityTorques)
   std::vector<SpatialVector> momentum;      // per link, in R: the subtree's spatial momentum
   std::vector<int> parent_movable;          // per movable joint (q order): nearest movable ancestor's q index, or -1
   std::vector<SpatialInertia> inertia_L;    // per link, constant: about the link origin, in the link frame
-  // Newton–Euler in the links' own frames (InverseDynamics, NonlinearEffects).
-  std::vector<SpatialVector> joint_motion_C;  // per joint, constant: S in the child link frame
-  std::vector<RigidTransform> X_PC;           // per joint: child link pose in the parent link
-  std::vector<SpatialVector> velocity_L;      // per link, in its frame
-  std::vector<SpatialVector> acceleration_L;  // per link, in its frame (gravity as a base acceleration)
-  std::vector<SpatialVector> force_L;         // per link, in its frame: the subtree's net force
+  // Newton–Euler over the moving bodies (InverseDynamics, NonlinearEffects).
+  std::vector<DynamicsBody> bodies;  // constant, parents first
+  std::vector<DynamicsBodyState> body_state;
 };
 
 // τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (recursive Newton–Euler).
