@@ -121,6 +121,37 @@ TEST(CliHelp, EverySubcommandHasHelp) {
   EXPECT_NE(RunCli("missions").out.find("reach-demo"), std::string::npos);
 }
 
+TEST(CliBenchDynamics, TimesOursAndKdlOnTheSameChainsWithTheSameNumbers) {
+  const Output o = RunCli("bench dynamics");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json j = json::parse(o.out);
+  ASSERT_EQ(j["chains"].size(), 2u);
+  for (const json& chain : j["chains"]) {
+    EXPECT_EQ(chain["num_q"], 8) << chain["tip"];
+    for (const char* what : {"rnea", "crba", "gravity", "coriolis"}) {
+      EXPECT_GT(chain[what]["ours"]["median_us"].get<double>(), 0.0) << what;
+      if (j.contains("min_speedup_vs_kdl")) {
+        EXPECT_GT(chain[what]["speedup_vs_kdl"].get<double>(), 0.0) << what;
+      }
+    }
+    if (chain.contains("max_abs_difference_vs_kdl")) {
+      EXPECT_LT(chain["max_abs_difference_vs_kdl"]["rnea"].get<double>(), 1e-9);
+      EXPECT_LT(chain["max_abs_difference_vs_kdl"]["crba"].get<double>(), 1e-9);
+    }
+  }
+  EXPECT_EQ(j["whole_robot"]["num_q"], 21);
+  EXPECT_GT(j["whole_robot"]["rnea"]["ours"]["median_us"].get<double>(), 0.0);
+  // A URDF whose joint moves no mass cannot carry dynamics: one line naming the joint and link.
+  const auto urdf = WriteFile("cli_massless.urdf",
+                              "<robot name='r'><link name='base'/><link name='arm'/>"
+                              "<joint name='j' type='continuous'><parent link='base'/><child link='arm'/></joint></robot>");
+  const Output bad = RunCli("bench dynamics --urdf " + urdf.string() + " --base base --tips arm");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("joint 'j'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("link 'arm'"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+}
+
 TEST(CliModelInfo, ReadsOurMjcfRobot) {
   const Output o = RunCli(std::string("model info ") + MARIONETTE_TEST_DATA_DIR + "/worlds/centauro_empty.xml");
   ASSERT_EQ(o.status, 0) << o.err;
