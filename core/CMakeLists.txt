@@ -4,6 +4,7 @@ add_library(marionette_core
   src/kinematics/kinematic_model.cc
   src/kinematics/forward_kinematics.cc
   src/dynamics/rigid_body_dynamics.cc
+  src/dynamics/momentum_observer.cc
   src/control/joint_velocity_bounds.cc
   src/control/differential_ik.cc
   src/control/whole_body_controller.cc

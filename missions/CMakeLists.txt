@@ -38,6 +38,7 @@ target_link_libraries(marionette_missions
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME mission_checks_test SOURCES test/mission_checks_test.cc LIBS marionette::missions)
+  marionette_add_test(NAME pointing_operator_test SOURCES test/pointing_operator_test.cc LIBS marionette::missions)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc

@@ -30,5 +30,15 @@ TEST(LaserPickPlace, GraspsTheBlockOnRequestAndReleasesItInsideTheContainer) {
   testing::ExpectLaserSummary(s);
 }
 
+// Seed 7023 (issue 34): over the container the gripper hides the dot from the head camera; the
+// tracker loses it and the robot holds 5 cm short. The person now nudges the dot aside and back
+// when the robot stands still short of the goal. (It also found PointingOperator::FollowPath
+// starting from a stale point.)
+TEST(LaserPickPlace, PersonNudgesTheDotWhenTheGripperHidesItFromTheCamera) {
+  const nlohmann::json s = testing::RunMission("laser-pick-place", 7023);
+  ASSERT_TRUE(s["success"].get<bool>()) << s.dump(2);
+  EXPECT_GE(s["person_nudges"].get<int>(), 1);
+}
+
 }  // namespace
 }  // namespace marionette

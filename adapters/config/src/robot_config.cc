@@ -62,6 +62,23 @@ class Reader : public YamlFields {
       }
       c.joints.push_back(jc);
     }
+    if (const YAML::Node sensors = root["torque_sensors"]) {
+      if (!sensors.IsMap()) Fail(sensors, "torque_sensors", "expected a mapping {noise_std, bias_max, resolution}");
+      for (const auto& item : sensors) {
+        const std::string key = item.first.as<std::string>();
+        const std::string field = "torque_sensors." + key;
+        const double value = YamlFields::Number(item.second, field, Sign::kNonNegative);
+        if (key == "noise_std") {
+          c.torque_sensor_noise_std = value;
+        } else if (key == "bias_max") {
+          c.torque_sensor_bias_max = value;
+        } else if (key == "resolution") {
+          c.torque_sensor_resolution = value;
+        } else {
+          Fail(item.first, field, "unknown key, expected noise_std, bias_max or resolution (N·m)");
+        }
+      }
+    }
     if (const YAML::Node postures = root["postures"]) {
       if (!postures.IsMap()) Fail(postures, "postures", "expected a mapping name -> list of joint values");
       for (const auto& item : postures) {

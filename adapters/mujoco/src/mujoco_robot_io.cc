@@ -35,6 +35,13 @@ MujocoRobotIo::MujocoRobotIo(Simulation* sim, MujocoRobotIoParams params)
     gripper_actuator_ = sim_->ActuatorId(params_.gripper_joint);
     gripper_force_limit_ = std::abs(m->actuator_forcerange[2 * gripper_actuator_ + 1]);
   }
+  const JointTorqueSensorParams& sensor = params_.torque_sensor;
+  if (!(sensor.noise_std_nm >= 0) || !(sensor.bias_max_nm >= 0) || !(sensor.resolution_nm >= 0) ||
+      !std::isfinite(sensor.noise_std_nm + sensor.bias_max_nm + sensor.resolution_nm))
+    throw std::invalid_argument("MujocoRobotIo: torque sensor noise, bias and resolution must be finite and >= 0");
+  sensor_rng_.seed(sensor.seed);
+  std::uniform_real_distribution<double> bias(-sensor.bias_max_nm, sensor.bias_max_nm);
+  for (std::size_t i = 0; i < params_.joints.size(); ++i) sensor_bias_.push_back(bias(sensor_rng_));
   const int n = static_cast<int>(params_.joints.size());
   command_.q_ref.resize(n);
   for (int i = 0; i < n; ++i) command_.q_ref[i] = sim_->data()->qpos[qpos_[i]];
@@ -54,7 +61,13 @@ void MujocoRobotIo::Read(RobotState* state) {
   for (int i = 0; i < n; ++i) {
     state->q[i] = d->qpos[qpos_[i]];
     state->qdot[i] = d->qvel[dof_[i]];
-    state->tau[i] = d->actuator_force[actuator_[i]];
+    // Transmitted to the link: motor torque at the joint, less rotor inertia and joint losses.
+    const int v = dof_[i];
+    double tau = d->qfrc_actuator[v] + d->qfrc_passive[v] - m->dof_armature[v] * d->qacc[v];
+    const JointTorqueSensorParams& sensor = params_.torque_sensor;
+    tau += sensor_bias_[i] + sensor.noise_std_nm * sensor_noise_(sensor_rng_);
+    if (sensor.resolution_nm > 0) tau = sensor.resolution_nm * std::round(tau / sensor.resolution_nm);
+    state->tau[i] = tau;
   }
   if (has_base()) {
     const double yaw = d->qpos[base_qpos_[2]];

@@ -29,6 +29,8 @@ SimulatedRobot::SimulatedRobot(const std::filesystem::path& world, const std::fi
   io_params.gripper_joint = config_.gripper_joint;
   io_params.gripper_closed = config_.gripper_closed;
   io_params.gripper_open = config_.gripper_open;
+  io_params.torque_sensor = {config_.torque_sensor_noise_std, config_.torque_sensor_bias_max,
+                             config_.torque_sensor_resolution, 1};
   io_ = std::make_unique<MujocoRobotIo>(&sim_, io_params);
 
   // Whole-body controller over the full model (base joints included).

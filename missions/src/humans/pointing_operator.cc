@@ -49,9 +49,10 @@ void PointingOperator::AimAt(double t, const Eigen::Vector3d& target_W) {
 
 void PointingOperator::FollowPath(double t, const std::vector<Eigen::Vector3d>& points_W, double speed_m_s) {
   if (points_W.empty() || !(speed_m_s > 0)) throw std::invalid_argument("PointingOperator::FollowPath: points and a positive speed expected");
+  const Eigen::Vector3d from = AimPoint(t);  // before the current path is cleared
   path_.clear();
   arc_.clear();
-  path_.push_back(AimPoint(t));
+  path_.push_back(from);
   arc_.push_back(0.0);
   for (const Eigen::Vector3d& p : points_W) {
     arc_.push_back(arc_.back() + (p - path_.back()).norm());

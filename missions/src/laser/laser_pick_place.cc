@@ -10,7 +10,9 @@
 // container and asks to track again: the robot turns towards it, squats (the container is lower
 // than the arm's range) and brings the block above it; the person asks to open.
 // The person watches the dot: when something (mostly the robot's own arm on its way) has been in
-// the beam for a second, they step aside and go on aiming at the same point.
+// the beam for a second, they step aside and go on aiming at the same point; when the robot
+// stands still short of the goal (its camera may not see the dot behind the gripper), they nudge
+// the dot aside and back.
 // The seed draws the table, block, stand and container placements.
 // Success (from the simulator): the block was lifted off the table in the gripper, and at the
 // end it rests inside the container (centre inside the inner walls, below the rim, still, not
@@ -48,6 +50,12 @@ constexpr double kNoticeDotOff_s = 1.0;
 constexpr double kStepAside_m = 0.4;
 constexpr double kStepAside_s = 1.0;
 constexpr int kMaxStepsAside = 6;
+// The person nudges the dot when the robot has stood still this long short of the goal: this far
+// aside and back at this speed, at most kMaxNudges times per phase.
+constexpr double kNudgeAfter_s = 2.5;
+constexpr double kNudge_m = 0.06;
+constexpr double kNudgeSpeed_m_s = 0.15;
+constexpr int kMaxNudges = 8;
 
 class LaserPickPlace final : public Mission {
  public:
@@ -183,11 +191,30 @@ class LaserPickPlace final : public Mission {
       }
       return rig.time() - still_since > 0.7;
     };
+    // The person also watches the robot: when it has stood still for a while short of what they
+    // asked (the camera may not see the dot: the gripper or the block hides it), they nudge the
+    // dot a few centimetres aside and back, as one does to wake a pointer-following robot; the
+    // side alternates, and they give up nudging after kMaxNudges in one phase.
+    int nudges = 0;
     auto wait_still = [&](double timeout, const std::function<bool()>& also) {
       still_since = rig.time();
+      int nudges_here = 0;
       return rig.RunUntil(timeout, [&] {
         watch_dot();
-        return robot_still() && also();
+        const bool still = robot_still();
+        if (still && also()) return true;
+        const double t = rig.time();
+        if (still && t - still_since > kNudgeAfter_s && t > rig.pointer().sweep_end_s() && rig.pointer().laser_on() &&
+            step_start < 0.0 && nudges_here < kMaxNudges) {
+          const Eigen::Vector3d aim = rig.pointer().AimPoint(t);
+          Eigen::Vector2d across = aim.head<2>() - base();
+          across = Eigen::Vector2d(-across.y(), across.x()).normalized() * ((nudges_here % 2) ? -kNudge_m : kNudge_m);
+          rig.pointer().FollowPath(t, {aim + Eigen::Vector3d(across.x(), across.y(), 0.0), aim}, kNudgeSpeed_m_s);
+          still_since = rig.pointer().sweep_end_s();  // judge the robot again once the dot is back
+          ++nudges_here;
+          ++nudges;
+        }
+        return false;
       }, &extra);
     };
     // The gripper is above the point the person pointed at (the tracking offset).
@@ -312,6 +339,7 @@ class LaserPickPlace final : public Mission {
     summary["container"] = {container.x(), container.y()};
     summary["phases"] = phases;
     summary["person_steps_aside"] = steps_aside;
+    summary["person_nudges"] = nudges;
     summary["max_block_lift_m"] = max_block_lift;
     summary["block_final"] = {b.x(), b.y(), b.z()};
     summary["block_in_container_frame"] = {in_container.x(), in_container.y(), in_container.z()};

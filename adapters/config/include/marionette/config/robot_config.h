@@ -48,6 +48,11 @@ struct RobotConfig {
   double self_collision_activation = 0.05;        // m: closer pairs get a constraint
   double self_collision_gain = 5.0;               // 1/s
   bool avoid_static_obstacles = false;            // also keep links away from world-welded bodies
+  // Joint torque sensors (N·m): white noise RMS, per-joint constant bias bound, quantisation
+  // (robot.yaml `torque_sensors:`; defaults: the CENTAURO arm's, see JointTorqueSensorParams).
+  double torque_sensor_noise_std = 0.05;
+  double torque_sensor_bias_max = 0.2;
+  double torque_sensor_resolution = 0.005;
   double velocity_fraction = 0.95;                 // IK plans within this fraction of the
                                                    // velocity limits (tracking headroom)
 
