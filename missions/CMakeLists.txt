@@ -39,6 +39,8 @@ target_link_libraries(marionette_missions
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME mission_checks_test SOURCES test/mission_checks_test.cc LIBS marionette::missions)
   marionette_add_test(NAME pointing_operator_test SOURCES test/pointing_operator_test.cc LIBS marionette::missions)
+  # Contact forces from joint torque sensing (momentum observer) against MuJoCo's contact forces.
+  marionette_add_test(NAME force_estimation_test SOURCES test/force_estimation_test.cc LIBS marionette::missions)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc

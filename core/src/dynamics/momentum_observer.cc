@@ -13,7 +13,7 @@ MomentumObserver::MomentumObserver(const KinematicModel& model, const MomentumOb
   if (!params.gravity_R.allFinite()) throw std::invalid_argument("momentum observer: gravity has a non-finite value");
   model.CheckDynamics();
   const int n = model.num_q();
-  p_ = ctv_ = g_ = integral_ = r_ = armature_ = Eigen::VectorXd::Zero(n);
+  p_ = ctv_ = g_ = integral_ = r_ = armature_ = tare_ = external_ = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < n; ++i) armature_[i] = model.joint(model.movable_joints()[i]).armature;
 }
 
@@ -55,12 +55,16 @@ ContactForceEstimator::ContactForceEstimator(const KinematicModel& model, std::v
     if (row < 0 || row >= model.num_q())
       throw std::invalid_argument("contact force estimator: joint row " + std::to_string(row) + " outside 0.." +
                                   std::to_string(model.num_q() - 1));
-  const int k = 3 * static_cast<int>(contacts_.size());
+  int k = 0;
+  for (const ContactPoint& c : contacts_) {
+    offset_.push_back(k);
+    k += c.with_moment ? 6 : 3;
+  }
   if (static_cast<int>(rows_.size()) < k)
     throw std::invalid_argument("contact force estimator: " + std::to_string(rows_.size()) + " joint rows for " +
-                                std::to_string(k) + " force components, expected at least as many rows");
+                                std::to_string(k) + " force and moment components, expected at least as many rows");
   if (!(damping_ >= 0)) throw std::invalid_argument("contact force estimator: damping must be >= 0");
-  J_point_.resize(3, model.num_q());
+  J_point_.resize(6, model.num_q());
   A_.resize(static_cast<int>(rows_.size()), k);
   normal_.resize(k, k);
   b_.resize(static_cast<int>(rows_.size()));
@@ -70,12 +74,13 @@ ContactForceEstimator::ContactForceEstimator(const KinematicModel& model, std::v
 }
 
 void ContactForceEstimator::Estimate(const KinematicData& kinematics, const Eigen::Ref<const Eigen::VectorXd>& residual,
-                                     std::vector<Eigen::Vector3d>* forces) {
-  // r_rows = A F with A = [J_1,rowsᵀ ... J_k,rowsᵀ].
+                                     std::vector<ContactWrench>* wrenches) {
+  // r_rows = A x with A = [J_1,rowsᵀ ... J_k,rowsᵀ] (linear rows, and angular ones for wrenches).
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    PointLinearJacobian(model_, kinematics, contacts_[c].link, contacts_[c].p_LP, J_point_);
+    PointJacobian(model_, kinematics, contacts_[c].link, contacts_[c].p_LP, J_point_);
+    const int width = contacts_[c].with_moment ? 6 : 3;
     for (std::size_t r = 0; r < rows_.size(); ++r)
-      A_.block<1, 3>(static_cast<int>(r), 3 * static_cast<int>(c)) = J_point_.col(rows_[r]).transpose();
+      for (int i = 0; i < width; ++i) A_(static_cast<int>(r), offset_[c] + i) = J_point_(i, rows_[r]);
   }
   for (std::size_t r = 0; r < rows_.size(); ++r) b_[static_cast<int>(r)] = residual[rows_[r]];
   normal_.noalias() = A_.transpose() * A_;
@@ -83,8 +88,11 @@ void ContactForceEstimator::Estimate(const KinematicData& kinematics, const Eige
   rhs_.noalias() = A_.transpose() * b_;
   solver_.compute(normal_);
   x_ = solver_.solve(rhs_);
-  forces->resize(contacts_.size());
-  for (std::size_t c = 0; c < contacts_.size(); ++c) (*forces)[c] = x_.segment<3>(3 * static_cast<int>(c));
+  wrenches->resize(contacts_.size());
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    (*wrenches)[c].force = x_.segment<3>(offset_[c]);
+    (*wrenches)[c].moment = contacts_[c].with_moment ? Eigen::Vector3d(x_.segment<3>(offset_[c] + 3)) : Eigen::Vector3d::Zero();
+  }
 }
 
 }  // namespace marionette

@@ -124,6 +124,28 @@ void SimulatedRobot::MeasuredConfiguration(Eigen::VectorXd* q) const {
     if (base[k] >= 0) (*q)[base[k]] = state_.base_pose[k];
 }
 
+void SimulatedRobot::MeasuredVelocity(Eigen::VectorXd* v) const {
+  v->setZero(model().num_q());
+  const std::vector<int>& io_q = controller_->params().io_joint_q;
+  for (std::size_t i = 0; i < io_q.size() && static_cast<Eigen::Index>(i) < state_.qdot.size(); ++i)
+    (*v)[io_q[i]] = state_.qdot[static_cast<Eigen::Index>(i)];
+  const std::array<int, 3>& base = controller_->params().base_q;
+  if (base[0] >= 0 && base[1] >= 0 && base[2] >= 0) {
+    // Base twist (base frame) -> slide and yaw rates (odometry frame).
+    const double yaw = state_.base_pose.z(), c = std::cos(yaw), s = std::sin(yaw);
+    (*v)[base[0]] = c * state_.base_twist.x() - s * state_.base_twist.y();
+    (*v)[base[1]] = s * state_.base_twist.x() + c * state_.base_twist.y();
+    (*v)[base[2]] = state_.base_twist.z();
+  }
+}
+
+void SimulatedRobot::MeasuredJointTorques(Eigen::VectorXd* tau) const {
+  tau->setZero(model().num_q());
+  const std::vector<int>& io_q = controller_->params().io_joint_q;
+  for (std::size_t i = 0; i < io_q.size() && static_cast<Eigen::Index>(i) < state_.tau.size(); ++i)
+    (*tau)[io_q[i]] = state_.tau[static_cast<Eigen::Index>(i)];
+}
+
 std::vector<BodyCapsule> SimulatedRobot::BodyCapsules() const {
   const mjModel* m = sim_.model();
   const int root = root_body_;

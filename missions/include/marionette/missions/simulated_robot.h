@@ -55,6 +55,12 @@ class SimulatedRobot {
   // The model configuration as measured this cycle: RobotIo joints from state(), base from
   // odometry, joints RobotIo does not report from the controller's references. Sized num_q.
   void MeasuredConfiguration(Eigen::VectorXd* q) const;
+  // The same for velocities (base: odometry twist in the odometry frame; joints RobotIo does
+  // not report: 0) and for the joint torque sensors (RobotIo joints; others 0). Sized num_q.
+  void MeasuredVelocity(Eigen::VectorXd* v) const;
+  void MeasuredJointTorques(Eigen::VectorXd* tau) const;
+  // q indices of the RobotIo joints (those with torque sensors), in RobotIo order.
+  const std::vector<int>& sensed_joints() const { return controller_->params().io_joint_q; }
   // Capsules (spheres, segments) covering the robot's collision geoms, on model links: the
   // robot's own body for RobotBodyFilter. Boxes get the capsule along their longest axis that
   // contains them, meshes and ellipsoids their bounding sphere.

@@ -43,6 +43,13 @@ class MomentumObserver {
               const Eigen::Ref<const Eigen::VectorXd>& tau, double dt);
 
   const Eigen::VectorXd& residual() const { return r_; }  // ≈ τ_ext, filtered (num_q)
+  // The residual less the one at the last Tare(): removes what a constant sensor bias (or a
+  // known load) adds. Call Tare() while nothing touches the robot.
+  void Tare() { tare_ = r_; }
+  const Eigen::VectorXd& external_torque() {
+    external_ = r_ - tare_;
+    return external_;
+  }
   bool started() const { return started_; }
   const KinematicModel& model() const { return model_; }
   const MomentumObserverParams& params() const { return params_; }
@@ -53,14 +60,22 @@ class MomentumObserver {
   const KinematicModel& model_;
   MomentumObserverParams params_;
   DynamicsData data_;
-  Eigen::VectorXd p_, ctv_, g_, integral_, r_, armature_;
+  Eigen::VectorXd p_, ctv_, g_, integral_, r_, armature_, tare_, external_;
   bool started_ = false;
 };
 
-// A point fixed on a link where an external force may act.
+// A point fixed on a link where an external force (with_moment: a wrench, i.e. a contact
+// anywhere on that link, reduced to the point) may act.
 struct ContactPoint {
   int link = -1;
   Eigen::Vector3d p_LP = Eigen::Vector3d::Zero();
+  bool with_moment = false;
+};
+
+// Force and moment (about the contact point), root frame.
+struct ContactWrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N·m (zero without with_moment)
 };
 
 class ContactForceEstimator {
@@ -73,14 +88,15 @@ class ContactForceEstimator {
   // Forces (root frame, N) at the contacts, in the order given, from the residual at the
   // configuration in `kinematics` (ForwardKinematics done).
   void Estimate(const KinematicData& kinematics, const Eigen::Ref<const Eigen::VectorXd>& residual,
-                std::vector<Eigen::Vector3d>* forces);
+                std::vector<ContactWrench>* wrenches);
 
  private:
   const KinematicModel& model_;
   std::vector<ContactPoint> contacts_;
   std::vector<int> rows_;
   double damping_;
-  Eigen::MatrixXd J_point_, A_, normal_;  // 3 x num_q, rows x 3k, 3k x 3k
+  std::vector<int> offset_;               // first unknown of each contact
+  Eigen::MatrixXd J_point_, A_, normal_;  // 6 x num_q, rows x unknowns, unknowns²
   Eigen::VectorXd b_, rhs_, x_;
   Eigen::LDLT<Eigen::MatrixXd> solver_;
 };
