@@ -5,6 +5,7 @@ add_library(marionette_core
   src/kinematics/forward_kinematics.cc
   src/dynamics/rigid_body_dynamics.cc
   src/dynamics/momentum_observer.cc
+  src/autonomy/vtr.cc
   src/control/joint_velocity_bounds.cc
   src/control/differential_ik.cc
   src/control/whole_body_controller.cc
@@ -44,6 +45,8 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME kinematics_test SOURCES test/kinematics_test.cc LIBS marionette::core)
   # Rigid-body dynamics: RNEA, CRBA, gravity, Coriolis against independent routes.
   marionette_add_test(NAME dynamics_test SOURCES test/dynamics_test.cc LIBS marionette::core)
+  # Manipulability-aware arm/base sharing: VTR, weights, split.
+  marionette_add_test(NAME vtr_test SOURCES test/autonomy/vtr_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
   # Laser spot 3D tracking: filter, gating, depth lookup, robot-body filter.

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace marionette::cli {
 
 struct Timing {
@@ -31,6 +33,11 @@ Timing TimeCalls(F&& f, int batches = 200, int calls_per_batch = 50) {
   t.p99_us = per_call[std::min(per_call.size() - 1, per_call.size() * 99 / 100)];
   t.calls = static_cast<long>(batches) * calls_per_batch;
   return t;
+}
+
+// {"median_us", "p99_us", "calls"}: how every bench prints a timing.
+inline nlohmann::json TimingJson(const Timing& t) {
+  return {{"median_us", t.median_us}, {"p99_us", t.p99_us}, {"calls", t.calls}};
 }
 
 }  // namespace marionette::cli

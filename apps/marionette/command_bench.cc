@@ -28,8 +28,6 @@ namespace {
 
 using nlohmann::json;
 
-json TimingJson(const Timing& t) { return {{"median_us", t.median_us}, {"p99_us", t.p99_us}, {"calls", t.calls}}; }
-
 json BenchKinematics(const std::filesystem::path& data_dir) {
   SimulatedRobot robot(data_dir / "worlds/centauro_empty.xml", data_dir / "robots/centauro_like/robot.yaml");
   const KinematicModel& model = robot.model();

@@ -26,8 +26,6 @@ namespace {
 
 using nlohmann::json;
 
-json TimingJson(const Timing& t) { return {{"median_us", t.median_us}, {"p99_us", t.p99_us}, {"calls", t.calls}}; }
-
 struct State {
   Eigen::VectorXd q, v, a;
 };

@@ -63,6 +63,20 @@ TEST(RobotConfig, ErrorsNameFileLineAndField) {
             std::string::npos);
 }
 
+TEST(RobotConfig, TorqueSensorsDefaultsAndErrors) {
+  const RobotConfig defaults = LoadRobotConfig(Write("marionette_good.yaml", kGood));
+  EXPECT_DOUBLE_EQ(defaults.torque_sensor_noise_std, 0.05);
+  const RobotConfig c = LoadRobotConfig(
+      Write("marionette_sensors.yaml", std::string(kGood) + "torque_sensors: {noise_std: 0.1, bias_max: 0, resolution: 0.01}\n"));
+  EXPECT_DOUBLE_EQ(c.torque_sensor_noise_std, 0.1);
+  EXPECT_DOUBLE_EQ(c.torque_sensor_bias_max, 0.0);
+  EXPECT_DOUBLE_EQ(c.torque_sensor_resolution, 0.01);
+  const std::string negative = ErrorOf(std::string(kGood) + "torque_sensors: {noise_std: -0.1}\n");
+  EXPECT_NE(negative.find("torque_sensors.noise_std: is -0.1, expected a number >= 0"), std::string::npos) << negative;
+  const std::string unknown = ErrorOf(std::string(kGood) + "torque_sensors: {noise: 0.1}\n");
+  EXPECT_NE(unknown.find("torque_sensors.noise: unknown key"), std::string::npos) << unknown;
+}
+
 TEST(TpoConfig, ReadsTheShippedCentauroSetUp) {
   const TpoConfig c = LoadTpoConfig(std::filesystem::path(MARIONETTE_TEST_DATA_DIR) / "robots/centauro_like/tpo.yaml");
   EXPECT_DOUBLE_EQ(c.k_cam, 1.8);

@@ -35,8 +35,7 @@ void AddTo(const SpatialVector& from, SpatialVector* to) {
 }
 
 // A motion vector in R (about R's origin) seen in link frame L (about L's origin), and a force
-// the other way: the links' inertias stay constant in their own frames, so the Newton–Euler
-// products cost two rotations each instead of rotating every inertia into R.
+// the other way (GeneralizedMomentum: a link's momentum from its constant inertia in L).
 SpatialVector MotionToLink(const RigidTransform& X_RL, const SpatialVector& m) {
   return {X_RL.rotation.transpose() * m.angular,
           X_RL.rotation.transpose() * (m.linear + m.angular.cross(X_RL.translation))};

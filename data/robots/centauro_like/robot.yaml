@@ -15,6 +15,10 @@ base:
 
 gripper: {joint: dagana_jaw, closed: 0.0, open: 1.0}   # joint values, rad
 
+# Joint torque sensors between gearbox and link (N·m): white-noise RMS, bound of each joint's
+# constant bias, quantisation. The simulated RobotIo reports this as the measured τ.
+torque_sensors: {noise_std: 0.05, bias_max: 0.2, resolution: 0.005}
+
 joints:
   - {name: pelvis_z,  velocity: 0.15, acceleration: 0.8, kp: 60000, kd: 6000}   # squat
   - {name: torso_yaw, velocity: 1.0,  acceleration: 4.0, kp: 2000,  kd: 200}
