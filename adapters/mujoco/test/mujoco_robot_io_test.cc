@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "marionette/mujoco/mujoco_robot_io.h"
@@ -45,6 +46,8 @@ class MujocoRobotIoTest : public ::testing::Test {
     params.gains = {{200.0, 20.0}};
     params.base_joints = {"bx", "by", "byaw"};
     params.gripper_joint = "grip";
+    params.torque_sensor = {0.0, 0.0, 0.0, 1};  // an ideal sensor; TorqueSensorNoiseBiasAndQuantisation below
+    params_ = params;
     io_ = std::make_unique<MujocoRobotIo>(&sim_, params);
   }
   void Run(double seconds, const RobotCommand* command) {
@@ -56,6 +59,7 @@ class MujocoRobotIoTest : public ::testing::Test {
     }
   }
   Simulation sim_;
+  MujocoRobotIoParams params_;
   std::unique_ptr<MujocoRobotIo> io_;
 };
 
@@ -67,8 +71,36 @@ TEST_F(MujocoRobotIoTest, TracksJointReferenceAgainstGravity) {
   Run(2.0, &command);
   io_->Read(&state);
   EXPECT_NEAR(state.q[0], -0.5, 2e-3);
-  // Holding a 2 kg, 0.5 m link at -0.5 rad needs about m g l/2 cos(q) ≈ 4.3 N·m of torque.
-  EXPECT_NEAR(std::abs(state.tau[0]), 2.0 * 9.81 * 0.25 * std::cos(0.5), 0.5);
+  // Holding the 2 kg, 0.5 m link and the 0.1 kg jaw at its end at -0.5 rad takes
+  // (2 · 0.25 + 0.1 · 0.5) g cos(q) ≈ 4.73 N·m; the sensor reads what the joint transmits.
+  EXPECT_NEAR(std::abs(state.tau[0]), (2.0 * 0.25 + 0.1 * 0.5) * 9.81 * std::cos(0.5), 0.02);
+}
+
+TEST_F(MujocoRobotIoTest, TorqueSensorNoiseBiasAndQuantisation) {
+  RobotState state;
+  io_->Read(&state);
+  RobotCommand command = io_->HoldCommand(state);
+  command.q_ref[0] = -0.5;
+  Run(2.0, &command);
+  io_->Read(&state);
+  const double ideal = state.tau[0];
+  MujocoRobotIoParams noisy = params_;
+  noisy.torque_sensor = {0.05, 0.2, 0.01, 9};
+  MujocoRobotIo sensor(&sim_, noisy);
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    sensor.Read(&state);
+    const double t = state.tau[0];
+    EXPECT_NEAR(t / 0.01, std::round(t / 0.01), 1e-6);  // quantised
+    sum += t - ideal;
+    sum2 += (t - ideal) * (t - ideal);
+  }
+  const double bias = sum / n, rms = std::sqrt(sum2 / n - bias * bias);
+  EXPECT_LE(std::abs(bias), 0.2 + 0.01);
+  EXPECT_NEAR(rms, 0.05, 0.01);
+  noisy.torque_sensor.noise_std_nm = -1.0;
+  EXPECT_THROW(MujocoRobotIo(&sim_, noisy), std::invalid_argument);
 }
 
 TEST_F(MujocoRobotIoTest, DrivesBaseInItsOwnFrame) {
