@@ -1,5 +1,7 @@
 #include "marionette/core/dynamics/rigid_body_dynamics.h"
 
+#include "marionette/core/kinematics/axis_rotation.h"
+
 #include <cassert>
 #include <cmath>
 
@@ -70,12 +72,12 @@ void UpdateMotion(const KinematicModel& model, const Eigen::Ref<const Eigen::Vec
   }
 }
 
-// Each link's inertia about R's origin, in R (for the composite inertias of the CRBA).
+// Each link's inertia about R's origin, in R, into `composite` (the CRBA then adds the subtrees).
 void UpdateRootInertias(const KinematicModel& model, DynamicsData* data) {
   const std::vector<Link>& links = model.links();
   for (int l = 0; l < model.num_links(); ++l) {
     const LinkInertia& body = links[l].inertia;
-    SpatialInertia& I = data->inertia[l];
+    SpatialInertia& I = data->composite[l];
     if (body.mass == 0.0 && !links[l].has_inertia) {
       I = SpatialInertia{};
       continue;
@@ -115,12 +117,7 @@ void BodyNewtonEuler(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Re
       s.p = b.X_parent_joint.translation + R0 * (b.axis * qi);
     } else {
       if (b.aligned_axis >= 0) {
-        const int k = b.aligned_axis, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-        const double angle = b.axis[k] * qi;
-        const double c = std::cos(angle), sn = std::sin(angle);
-        s.R.col(k) = R0.col(k);
-        s.R.col(k1) = c * R0.col(k1) + sn * R0.col(k2);
-        s.R.col(k2) = c * R0.col(k2) - sn * R0.col(k1);
+        RotateAboutAlignedAxis(R0, b.aligned_axis, b.axis[b.aligned_axis] * qi, &s.R);
       } else {
         s.R.noalias() = R0 * RotationAboutAxis(b.axis, qi);
       }
@@ -234,7 +231,6 @@ void BuildBodies(const KinematicModel& model, std::vector<DynamicsBody>* bodies)
 DynamicsData::DynamicsData(const KinematicModel& model)
     : kinematics(model),
       joint_motion(model.num_joints()),
-      inertia(model.num_links()),
       composite(model.num_links()),
       velocity(model.num_links()),
       momentum(model.num_links()),
@@ -295,7 +291,6 @@ void MassMatrix(const KinematicModel& model, const Eigen::Ref<const Eigen::Vecto
   UpdateMotion(model, q, data);
   UpdateRootInertias(model, data);
   const std::vector<Joint>& joints = model.joints();
-  for (int l = 0; l < model.num_links(); ++l) data->composite[l] = data->inertia[l];
   const std::vector<int>& order = model.topological_joints();
   for (auto it = order.rbegin(); it != order.rend(); ++it)
     AddTo(data->composite[joints[*it].child_link], &data->composite[joints[*it].parent_link]);

@@ -1,5 +1,7 @@
 #include "marionette/core/kinematics/forward_kinematics.h"
 
+#include "marionette/core/kinematics/axis_rotation.h"
+
 #include <cassert>
 #include <cmath>
 
@@ -32,13 +34,8 @@ void ForwardKinematics(const KinematicModel& model, const Eigen::Ref<const Eigen
       case JointType::kContinuous: {
         data->joint_axis_R[j] = R_RJ * joint.axis_J;
         if (joint.aligned_axis >= 0) {
-          // About ±e_k: only the other two columns of R_RJ turn (a third of the work).
-          const int k = joint.aligned_axis, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-          const double angle = joint.axis_J[k] * q[joint.q_index];
-          const double c = std::cos(angle), s = std::sin(angle);
-          X_RC.rotation.col(k) = R_RJ.col(k);
-          X_RC.rotation.col(k1) = c * R_RJ.col(k1) + s * R_RJ.col(k2);
-          X_RC.rotation.col(k2) = c * R_RJ.col(k2) - s * R_RJ.col(k1);
+          RotateAboutAlignedAxis(R_RJ, joint.aligned_axis, joint.axis_J[joint.aligned_axis] * q[joint.q_index],
+                                 &X_RC.rotation);
         } else {
           X_RC.rotation = R_RJ * RotationAboutAxis(joint.axis_J, q[joint.q_index]);
         }

@@ -83,8 +83,7 @@ struct DynamicsData {
 
   KinematicData kinematics;                // link poses, joint axes (ForwardKinematics)
   std::vector<SpatialVector> joint_motion;  // S_j per joint (zero for fixed joints), in R
-  std::vector<SpatialInertia> inertia;      // per link, about R's origin (MassMatrix)
-  std::vector<SpatialInertia> composite;    // per link: the link and everything below it
+  std::vector<SpatialInertia> composite;    // per link, about R's origin: the link and everything below it (MassMatrix)
   std::vector<SpatialVector> velocity;      // per link, in R (GeneralizedMomentum)
   std::vector<SpatialVector> momentum;      // per link, in R: the subtree's spatial momentum
   std::vector<int> parent_movable;          // per movable joint (q order): nearest movable ancestor's q index, or -1
