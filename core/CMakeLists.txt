@@ -6,6 +6,7 @@ add_library(marionette_core
   src/dynamics/rigid_body_dynamics.cc
   src/dynamics/momentum_observer.cc
   src/autonomy/vtr.cc
+  src/autonomy/vtr_force_shaper.cc
   src/control/joint_velocity_bounds.cc
   src/control/differential_ik.cc
   src/control/whole_body_controller.cc
@@ -46,7 +47,8 @@ if(MARIONETTE_BUILD_TESTS)
   # Rigid-body dynamics: RNEA, CRBA, gravity, Coriolis against independent routes.
   marionette_add_test(NAME dynamics_test SOURCES test/dynamics_test.cc LIBS marionette::core)
   # Manipulability-aware arm/base sharing: VTR, weights, split.
-  marionette_add_test(NAME vtr_test SOURCES test/autonomy/vtr_test.cc LIBS marionette::core)
+  marionette_add_test(NAME vtr_test SOURCES test/autonomy/vtr_test.cc test/autonomy/vtr_force_shaper_test.cc
+                      LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
   # Laser spot 3D tracking: filter, gating, depth lookup, robot-body filter.

@@ -21,6 +21,8 @@ add_library(marionette_missions
   src/tpo/tpo_teaching.cc
   src/tpo/tpo_button.cc
   src/tpo/tpo_locomotion_box.cc
+  # autonomy/: autonomy for TPO (thesis ch. 6)
+  src/autonomy/vtr_three_buttons.cc
   # laser/: laser-guided locomanipulation (thesis ch. 7)
   src/laser/laser_rig.cc
   src/laser/laser_waypoints.cc
@@ -42,6 +44,9 @@ if(MARIONETTE_BUILD_TESTS)
   # Contact forces from joint torque sensing (momentum observer) against MuJoCo's contact forces.
   marionette_add_test(NAME force_estimation_test SOURCES test/force_estimation_test.cc LIBS marionette::missions)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
+                      LIBS marionette::missions LABELS integration)
+  # Manipulability-aware sharing (VTR) against the thesis's control-point switching.
+  marionette_add_test(NAME autonomy_missions_test SOURCES test/autonomy_missions_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc
                       LIBS marionette::missions marionette::operator_input LABELS integration)

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <set>
+#include <string>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -26,8 +28,25 @@ int RunMissionsCommand(const std::vector<std::string>& argv) {
   return 0;
 }
 
+namespace {
+
+// Every mission's own options, and the help lines that list them.
+void MissionFlagSets(std::set<std::string>* with_value, std::set<std::string>* switches, std::string* help) {
+  for (const auto& m : AllMissions())
+    for (const MissionFlag& f : m->flags()) {
+      (f.takes_value ? with_value : switches)->insert(f.name);
+      *help += "  " + m->name() + ": " + f.name + " " + f.help + "\n";
+    }
+}
+
+}  // namespace
+
 int RunRunCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--seed", "--data", "--world", "--operator", "--tree", "--detector"}, {"--video", "--viewer"});
+  std::set<std::string> with_value = {"--out", "--seed", "--data", "--world", "--operator", "--tree", "--detector"};
+  std::set<std::string> switches = {"--video", "--viewer"};
+  std::string mission_help;
+  MissionFlagSets(&with_value, &switches, &mission_help);
+  const Args args = Parse(argv, with_value, switches);
   if (args.help || args.positional.empty()) {
     std::cout << R"(usage: marionette run MISSION --out DIR [--seed S] [--video] [--viewer] [--operator F.csv|udp:PORT] [--world F] [--data DIR]
                       [--tree F.xml] [--detector nn|hsv]
@@ -60,7 +79,8 @@ Options:
               of data/trees/laser/*.xml) instead of the mission's own
   --detector nn|hsv
               laser missions: the laser-spot detector in the loop (default nn, SpotNet)
-Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
+Mission options (only the named mission takes them):
+)" << mission_help << R"(Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors.
 )";
     return args.help ? 0 : 2;
   }
@@ -81,6 +101,21 @@ Exit status: 0 when the mission succeeded, 3 when it ran but failed, 1 on errors
   options.detector = args.Get("--detector", "nn");
   if (options.detector != "nn" && options.detector != "hsv")
     throw std::invalid_argument("--detector " + options.detector + ": expected nn or hsv");
+  // The mission's own options; another mission's are an error naming who takes them.
+  std::set<std::string> own;
+  for (const MissionFlag& f : mission.flags()) own.insert(f.name);
+  for (const auto& [name, value] : args.options) {
+    if (own.count(name)) {
+      options.flags[name] = value;
+      continue;
+    }
+    std::string takers;
+    for (const auto& m : AllMissions())
+      for (const MissionFlag& f : m->flags())
+        if (f.name == name) takers += (takers.empty() ? "" : ", ") + m->name();
+    if (!takers.empty())
+      throw std::invalid_argument("run: " + name + " is not an option of " + mission.name() + " (it is for: " + takers + ")");
+  }
   const nlohmann::json summary = mission.Run(options);
   std::cout << summary.dump(2) << "\n";
   std::cerr << mission.name() << ": " << (summary.value("success", false) ? "SUCCESS" : "FAILURE") << "; report: "

@@ -33,6 +33,64 @@ class TpoReader : public YamlFields {
     return a;
   }
 
+  TpoVtrConfig Vtr(const YAML::Node& node, const std::set<std::string>& names) const {
+    TpoVtrConfig v;
+    v.present = true;
+    v.line = node.Mark().line + 1;
+    if (!node.IsMap()) Fail(node, "vtr", "expected a mapping (enabled, control_points, d, delta, ...)");
+    for (const auto& item : node) {
+      const std::string key = item.first.as<std::string>();
+      const std::string field = "vtr." + key;
+      const YAML::Node value = item.second;
+      if (key == "enabled") {
+        v.enabled = Bool(value, field);
+      } else if (key == "control_points") {
+        if (!value.IsSequence() || value.size() == 0) Fail(value, field, "expected a non-empty list of control point names");
+        for (std::size_t k = 0; k < value.size(); ++k) {
+          const std::string name = Text(value[k], field);
+          if (!names.count(name)) Fail(value[k], field, "'" + name + "' is not a control point");
+          v.control_points.push_back(name);
+        }
+      } else if (key == "d") {
+        v.d = Vector(value, field, 3, Sign::kNonNegative);
+      } else if (key == "delta") {
+        v.delta = Vector(value, field, 3, Sign::kPositive);
+      } else if (key == "normalised") {
+        v.normalised = Bool(value, field);
+      } else if (key == "base_gain") {
+        v.base_gain = Vector(value, field, 3, Sign::kNonNegative);
+      } else if (key == "planar_control_point" || key == "height_control_point") {
+        const std::string name = Text(value, field);
+        if (!names.count(name)) Fail(value, field, "'" + name + "' is not a control point");
+        (key == "planar_control_point" ? v.planar_control_point : v.height_control_point) = name;
+      } else {
+        Fail(item.first, "vtr", "unknown key '" + key +
+                                    "' (expected enabled, control_points, d, delta, normalised, base_gain, "
+                                    "planar_control_point, height_control_point)");
+      }
+    }
+    if (v.control_points.empty()) Fail(node, "vtr.control_points", "missing (the end-effectors to shape)");
+    const char* axis[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+      if (v.d[i] - v.delta[i] < 0)
+        Fail(node["d"] ? node["d"] : node, "vtr.d", std::string("d.") + axis[i] + " - delta." + axis[i] +
+                                                        " < 0 (expected d >= delta: a VTR is never negative)");
+      if (v.normalised && v.d[i] + v.delta[i] > 1)
+        Fail(node["d"] ? node["d"] : node, "vtr.d", std::string("d.") + axis[i] + " + delta." + axis[i] +
+                                                        " > 1 (expected thresholds within [0, 1] with normalised: true)");
+    }
+    return v;
+  }
+
+  bool Bool(const YAML::Node& node, const std::string& field) const {
+    if (node.IsScalar()) {
+      const std::string& t = node.Scalar();
+      if (t == "true") return true;
+      if (t == "false") return false;
+    }
+    Fail(node, field, "'" + Scalar(node) + "', expected true or false");
+  }
+
   TpoConfig Read() {
     const YAML::Node root = LoadRoot();
     TpoConfig c;
@@ -103,6 +161,7 @@ class TpoReader : public YamlFields {
       if (!cp.twin.empty() && !names.count(cp.twin))
         throw std::invalid_argument(path().string() + ":" + std::to_string(cp.line) + ": control point '" + cp.name +
                                     "': twin '" + cp.twin + "' is not a control point");
+    if (const YAML::Node vtr = root["vtr"]) c.vtr = Vtr(vtr, names);
     for (const std::string& initial_name : c.initial_control_point)
       if (!names.count(initial_name))
         Fail(initial, "initial_control_points", "'" + initial_name + "' is not a control point");

@@ -107,5 +107,42 @@ TEST(TpoConfig, ErrorsNameTheControlPointField) {
   }
 }
 
+TEST(TpoConfig, VtrSectionIsReadAndChecked) {
+  const TpoConfig c = LoadTpoConfig(std::filesystem::path(MARIONETTE_TEST_DATA_DIR) / "robots/centauro_like/tpo.yaml");
+  ASSERT_TRUE(c.vtr.present);
+  EXPECT_FALSE(c.vtr.enabled);
+  EXPECT_EQ(c.vtr.control_points.front(), "left_ee");
+  EXPECT_EQ(c.vtr.planar_control_point, "locomotion");
+  EXPECT_EQ(c.vtr.height_control_point, "squat");
+  EXPECT_GT(c.vtr.delta.minCoeff(), 0.0);
+  const std::string head = "base_link: b\ninitial_control_points: {left: a, right: a}\n"
+                           "control_points:\n  - {name: a, kind: postural, link: x, joints: [j]}\n";
+  auto error = [&](const std::string& name, const std::string& vtr) {
+    try {
+      LoadTpoConfig(Write(name, head + vtr));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("marionette_vtr1.yaml", "vtr: {control_points: [a], d: [0.1, 0.1, 0.05], delta: [0.05, 0.05, 0.1]}\n")
+                .find("marionette_vtr1.yaml:5: vtr.d: d.z - delta.z < 0"),
+            std::string::npos)
+      << error("marionette_vtr1.yaml", "");
+  EXPECT_NE(error("marionette_vtr2.yaml", "vtr: {control_points: [zz]}\n").find("vtr.control_points: 'zz' is not a control point"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_vtr3.yaml", "vtr: {control_points: [a], delta: [0.1, 0, 0.1]}\n").find("vtr.delta[1]"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_vtr4.yaml", "vtr: {control_points: [a], enabled: yes please}\n").find("vtr.enabled"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_vtr5.yaml", "vtr: {control_points: [a], speed: 3}\n").find("unknown key 'speed'"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_vtr6.yaml", "vtr: {control_points: [a], normalised: true, d: [0.98, 0.5, 0.5]}\n")
+                .find("within [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_vtr7.yaml", "vtr: {d: [0.2, 0.2, 0.2]}\n").find("vtr.control_points: missing"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace marionette

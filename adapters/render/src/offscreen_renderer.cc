@@ -53,6 +53,35 @@ bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene) {
   return true;
 }
 
+bool AppendEllipsoidGeom(const OverlayEllipsoid& e, mjvScene* scene) {
+  if (scene->ngeom >= scene->maxgeom) return false;
+  if (!e.centre_W.allFinite() || !e.axes_W.allFinite() || !e.semi_axes_m.allFinite() || (e.semi_axes_m.array() < 0).any())
+    return false;
+  const Eigen::Vector3d size = e.semi_axes_m.cwiseMax(Eigen::Vector3d::Constant(1e-3));
+  mjtNum pos[3] = {e.centre_W.x(), e.centre_W.y(), e.centre_W.z()};
+  mjtNum half[3] = {size.x(), size.y(), size.z()};
+  // mjvGeom wants a right-handed frame, row-major.
+  Eigen::Matrix3d R = e.axes_W;
+  if (R.determinant() < 0) R.col(2) = -R.col(2);
+  mjtNum mat[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) mat[3 * r + c] = R(r, c);
+  mjvGeom* geom = scene->geoms + scene->ngeom;
+  mjv_initGeom(geom, mjGEOM_ELLIPSOID, half, pos, mat, e.rgba.data());
+  geom->category = mjCAT_DECOR;
+  geom->objtype = mjOBJ_UNKNOWN;
+  geom->objid = -1;
+  geom->segid = -1;
+  geom->transparent = e.rgba[3] < 1.0f;
+  mjtNum head[3], forward[3], up[3];
+  mjv_cameraInModel(head, forward, up, scene);
+  geom->camdist = static_cast<float>((e.centre_W - Eigen::Vector3d(head[0], head[1], head[2])).norm());
+  std::strncpy(geom->label, e.label.c_str(), sizeof(geom->label) - 1);
+  geom->label[sizeof(geom->label) - 1] = '\0';
+  ++scene->ngeom;
+  return true;
+}
+
 struct OffscreenRenderer::Impl {
   const mjModel* model;
   OffscreenRendererOptions options;

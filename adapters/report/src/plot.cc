@@ -103,6 +103,7 @@ std::size_t LegendWidth(const PlotSpec& spec) {
   for (const ShadedInterval& interval : spec.intervals) {
     width = std::max(width, interval.label.size());
   }
+  for (const ReferenceLine& line : spec.lines) width = std::max(width, line.label.size());
   return width;
 }
 
@@ -171,6 +172,13 @@ std::string PanelScript(const CsvColumns& columns, const PlotSpec& spec, bool sh
             std::to_string(y) + " skip 1 with lines lw " + FormatNumber(series.line_width) +
             (series.dashed ? " dt (8,5)" : " dt solid") + " lc rgb " + GnuplotString(colour) +
             " title " + GnuplotString(series.label.empty() ? series.column : series.label);
+  }
+  for (const ReferenceLine& line : spec.lines) {
+    if (!std::isfinite(line.y))
+      throw std::invalid_argument("plot '" + spec.title + "': reference line '" + line.label + "' is not finite");
+    plot += ", \\\n     " + FormatNumber(line.y) + " with lines lw 1.5 dt (4,4) lc rgb " +
+            GnuplotString(CheckedColour(line.colour, "line '" + line.label + "'")) +
+            (line.label.empty() ? std::string(" notitle") : " title " + GnuplotString(line.label));
   }
   for (std::size_t i = 0; i < interval_legend.size(); ++i) {
     plot += ", \\\n     keyentry with boxes fillcolor rgb " +

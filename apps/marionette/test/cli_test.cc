@@ -119,6 +119,16 @@ TEST(CliHelp, EverySubcommandHasHelp) {
     EXPECT_NE(o.out.find("usage"), std::string::npos) << command;
   }
   EXPECT_NE(RunCli("missions").out.find("reach-demo"), std::string::npos);
+  // Missions' own options are listed in run's help.
+  EXPECT_NE(RunCli("run --help").out.find("vtr-three-buttons: --no-vtr"), std::string::npos);
+}
+
+TEST(CliRun, AMissionsOwnOptionIsRefusedByOtherMissions) {
+  const Output o = RunCli("run tpo-teaching --out /tmp/marionette_cli_out --no-vtr");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("--no-vtr is not an option of tpo-teaching (it is for: vtr-three-buttons)"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
 }
 
 TEST(CliBenchDynamics, TimesOursAndKdlOnTheSameChainsWithTheSameNumbers) {

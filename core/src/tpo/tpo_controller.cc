@@ -39,6 +39,14 @@ TpoController::TpoController(const KinematicModel& model, TpoParams params)
     if (cp.kind == ControlPointKind::kCartesian && cp.task_rows.isZero())
       throw std::invalid_argument(where + ": a Cartesian control point needs task rows");
   }
+  for (int share : {params_.base_share_planar_control_point, params_.base_share_height_control_point}) {
+    if (share < 0) continue;
+    if (share >= static_cast<int>(params_.control_points.size()))
+      throw std::invalid_argument("TPO: base-share control point index out of range");
+    if (params_.control_points[share].kind != ControlPointKind::kCartesian)
+      throw std::invalid_argument("TPO: base-share control point '" + params_.control_points[share].name +
+                                  "' must be Cartesian");
+  }
   twin_.assign(params_.control_points.size(), -1);
   for (std::size_t i = 0; i < params_.control_points.size(); ++i) {
     const std::string& twin = params_.control_points[i].twin;
@@ -168,7 +176,7 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
   tau_.setZero();
   for (auto& t : input_tau_) t.setZero();
   applied_.clear();
-  base_twist_request_.setZero();
+  base_share_B_.setZero();
   std::fill(joint_free_.begin(), joint_free_.end(), 0);
 
   // Teaching replay takes over until the trajectory ends.
@@ -212,9 +220,10 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
     }
   }
   // 2. Shaping hook (VTR weights, base velocity share).
+  if (shaper_) shaper_->BeginCycle();
   for (AppliedForce& force : applied_) {
     force.W.setIdentity();
-    if (shaper_) shaper_->Shape(data, params_.control_points[force.control_point], &force, &base_twist_request_);
+    if (shaper_) shaper_->Shape(data, q_measured, force.control_point, &force, &base_share_B_);
     force.f_shaped_B = force.W * force.f_B;
   }
   // 3. Postural torques; 4. Cartesian tasks.
@@ -237,6 +246,25 @@ void TpoController::Step(double now, const Eigen::Ref<const Eigen::VectorXd>& q_
       for (int qi : cp.joints) joint_free_[qi] = 1;
     }
   }
+  // 2b. The base share: planar velocity to the locomotion control point, height rate to the
+  // squat one (their own task rows; yaw held).
+  auto share_task = [&](int index, const Eigen::Vector3d& v_W) {
+    const ControlPointParams& cp = params_.control_points[index];
+    CartesianTask task;
+    task.priority = params_.cartesian_priority;
+    task.link = cp.link;
+    task.p_LP = cp.p_LP;
+    task.velocity.head<3>() = v_W;
+    task.velocity.tail<3>().setZero();
+    task.weights = cp.task_rows;
+    wb->ik().AddTask(task);
+    for (int qi : cp.joints) joint_free_[qi] = 1;
+  };
+  const Eigen::Vector3d planar_B(base_share_B_.x(), base_share_B_.y(), 0.0);
+  if (params_.base_share_planar_control_point >= 0 && planar_B.squaredNorm() > 0.0)
+    share_task(params_.base_share_planar_control_point, R_WB * planar_B);
+  if (params_.base_share_height_control_point >= 0 && base_share_B_.z() != 0.0)
+    share_task(params_.base_share_height_control_point, Eigen::Vector3d(0, 0, base_share_B_.z()));
   // Teaching replay: the taught control point follows the trajectory through the IK.
   if (mode_ == TpoMode::kReplay) {
     const ControlPointParams& cp = params_.control_points[taught_control_point_];

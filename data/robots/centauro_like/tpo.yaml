@@ -52,3 +52,19 @@ control_points:
   - {name: right_ee_cartesian, kind: cartesian, site: right_ee, twin: left_ee_cartesian,
      joints: [torso_yaw, j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7],
      linear_gain: [0.6, 0.6, 0.6], task_rows: [1, 1, 1, 1, 1, 1]}
+
+# Manipulability-aware shared locomanipulation (thesis §6.2): a force on a listed end-effector
+# moves the arm by W f and the base by K_nu (I - W) f, W from the arm's velocity transmission
+# ratio (VTR) along base x, y, z: w = 1 above d + delta, 0 below d - delta, a smooth step between.
+# Thresholds in m/s per rad/s of this arm (home posture: about 0.25, 0.27, 0.38; 0.13 along x
+# with the arm stretched 0.4 m forward). The base's share goes to the locomotion control point
+# (x, y) and the squat one (z, the pelvis height).
+vtr:
+  enabled: false                 # missions switch it on (vtr-three-buttons), or set true here
+  control_points: [left_ee, right_ee, left_ee_cartesian, right_ee_cartesian]
+  d: [0.20, 0.20, 0.22]
+  delta: [0.03, 0.03, 0.03]
+  normalised: false              # true: thresholds on beta / (the arm's largest beta), in [0, 1]
+  base_gain: [0.8, 0.8, 0.3]     # K_nu for postural control points, m/(N s) (as locomotion, squat)
+  planar_control_point: locomotion
+  height_control_point: squat

@@ -1,6 +1,7 @@
 #include "marionette/missions/mission_recorder.h"
 
 #include <fstream>
+#include <functional>
 #include <iostream>
 
 #include "marionette/render/offscreen_renderer.h"
@@ -30,6 +31,7 @@ class SceneVideo {
     renderer_.SetShadows(true);
   }
   void SetArrows(std::vector<OverlayArrow> arrows) { renderer_.SetOverlayArrows(std::move(arrows)); }
+  void SetOverlayCallback(std::function<void(mjvScene*)> callback) { renderer_.SetOverlayCallback(std::move(callback)); }
   void AddFrame() {
     renderer_.RenderCamera(sim_->data(), "scene_camera", width_, height_, false, &frame_);
     writer_.AddFrame(frame_.rgb.data());
@@ -87,6 +89,26 @@ void MissionRecorder::SetArrows(const std::vector<SceneArrow>& arrows) {
   }
   if (video_) video_->SetArrows(overlay);
   if (viewer_) viewer_->SetOverlayArrows(std::move(overlay));
+}
+
+void MissionRecorder::SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids) {
+  if (!video_ && !viewer_) return;
+  std::vector<OverlayEllipsoid> overlay;
+  overlay.reserve(ellipsoids.size());
+  for (const SceneEllipsoid& e : ellipsoids) {
+    OverlayEllipsoid o;
+    o.centre_W = e.centre_W;
+    o.axes_W = e.axes_W;
+    o.semi_axes_m = e.semi_axes_m;
+    o.rgba = e.rgba;
+    o.label = e.label;
+    overlay.push_back(o);
+  }
+  auto draw = [overlay](mjvScene* scene) {
+    for (const OverlayEllipsoid& o : overlay) AppendEllipsoidGeom(o, scene);
+  };
+  if (video_) video_->SetOverlayCallback(draw);
+  if (viewer_) viewer_->SetOverlayCallback(draw);
 }
 
 bool MissionRecorder::RowDue() const { return robot_->sim().time() + 1e-9 >= next_log_time_; }

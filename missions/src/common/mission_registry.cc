@@ -1,6 +1,9 @@
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "marionette/missions/mission.h"
+#include "autonomy/autonomy_missions.h"
 #include "laser/laser_missions.h"
 #include "reach/reach_demo.h"
 #include "tpo/tpo_missions.h"
@@ -15,12 +18,30 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeTpoTeachingMission());
     all.push_back(MakeTpoButtonMission());
     all.push_back(MakeTpoLocomotionBoxMission());
+    all.push_back(MakeVtrThreeButtonsMission());
     all.push_back(MakeLaserWaypointsMission());
     all.push_back(MakeLaserPathMission());
     all.push_back(MakeLaserPickPlaceMission());
     return all;
   }();
   return missions;
+}
+
+double FlagNumber(const MissionOptions& options, const std::string& flag, double fallback, double lo, double hi,
+                  const std::string& unit) {
+  const auto it = options.flags.find(flag);
+  if (it == options.flags.end()) return fallback;
+  std::istringstream in(it->second);
+  double v = 0.0;
+  in >> v;
+  const bool parsed = !it->second.empty() && in && (in >> std::ws).eof();
+  if (!parsed || !std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream range;
+    range << "[" << lo << ", " << hi << "]";
+    throw std::invalid_argument(flag + " " + it->second + ": expected a number in " + range.str() +
+                                (unit.empty() ? "" : " (" + unit + ")"));
+  }
+  return v;
 }
 
 Mission& FindMission(const std::string& name) {

@@ -21,7 +21,9 @@ const std::array<float, 4> kYellow = {1.0f, 0.85f, 0.0f, 1.0f};      // teleoper
 const std::array<float, 4> kGreen = {0.1f, 0.85f, 0.2f, 1.0f};       // postural
 const std::array<float, 4> kLightBlue = {0.35f, 0.75f, 1.0f, 1.0f};  // Cartesian
 
-std::vector<std::string> TpoColumns(const SimulatedRobot& robot, const std::vector<std::string>& extra) {
+constexpr double kEllipsoidMetresPerVtr = 0.6;  // drawn semi-axis per unit of β (m/s per rad/s)
+
+std::vector<std::string> TpoColumns(const SimulatedRobot& robot, const std::vector<std::string>& extra, bool vtr) {
   std::vector<std::string> c = {"f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z",
                                 "left_active", "right_active", "left_cp", "right_cp", "mirror", "blocking",
                                 "replay", "left_ee_x", "left_ee_y", "left_ee_z", "right_ee_x", "right_ee_y",
@@ -29,6 +31,9 @@ std::vector<std::string> TpoColumns(const SimulatedRobot& robot, const std::vect
                                 "right_ee_vz"};
   for (const char* side : {"left", "right"})
     for (const JointConfig& j : robot.config().joints) c.push_back(std::string("tau_") + side + "_" + j.name);
+  if (vtr)
+    for (const char* quantity : {"beta", "w", "f", "wf", "nu"})
+      for (const char* axis : {"x", "y", "z"}) c.push_back(std::string("vtr_") + quantity + "_" + axis);
   c.insert(c.end(), extra.begin(), extra.end());
   return c;
 }
@@ -68,10 +73,29 @@ TpoRig::TpoRig(const MissionOptions& options, const std::filesystem::path& world
 
 TpoRig::~TpoRig() = default;
 
+void TpoRig::SetInitialControlPoint(InputSide side, const std::string& control_point) {
+  initial_control_point_override_[Index(side)] = control_point;
+}
+
 void TpoRig::Start() {
   const TpoConfig config = LoadTpoConfig(options_.data_dir / "robots/centauro_like/tpo.yaml");
-  tpo_ = std::make_unique<TpoController>(robot_->model(), ResolveTpoConfig(config, *robot_));
-  recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, TpoColumns(*robot_, extra_columns_));
+  TpoParams params = ResolveTpoConfig(config, *robot_);
+  for (int s = 0; s < kNumInputs; ++s)
+    if (!initial_control_point_override_[s].empty()) params.initial_control_point[s] = initial_control_point_override_[s];
+  VtrShaperParams vtr_params;
+  if (config.vtr.present) vtr_params = ResolveVtrConfig(config, *robot_, &params);
+  else if (vtr_enabled_override_ == 1)
+    throw std::invalid_argument(config.source.string() + ": this mission needs a vtr section (manipulability-aware sharing)");
+  tpo_ = std::make_unique<TpoController>(robot_->model(), std::move(params));
+  if (config.vtr.present) {
+    vtr_ = std::make_unique<VtrForceShaper>(robot_->model(), tpo_->params(), vtr_params);
+    vtr_enabled_ = vtr_enabled_override_ >= 0 ? vtr_enabled_override_ == 1 : config.vtr.enabled;
+    if (vtr_enabled_) tpo_->SetForceShaper(vtr_.get());
+    vtr_focus_ = vtr_focus_name_.empty() ? vtr_params.control_points.front() : tpo_->FindControlPoint(vtr_focus_name_);
+    if (!vtr_->shapes(vtr_focus_))
+      throw std::invalid_argument(config.source.string() + ": vtr.control_points does not list '" + vtr_focus_name_ + "'");
+  }
+  recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, TpoColumns(*robot_, extra_columns_, vtr_ != nullptr));
   last_left_ee_ = Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * left_ee_site_);
   last_right_ee_ = Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * right_ee_site_);
 }
@@ -117,6 +141,41 @@ void TpoRig::UpdateArrows() {
     if (!input.active && !input.stale) add(input.control_point, input.force.f_B, false);
   }
   recorder_->SetArrows(arrows);
+  if (!vtr_) return;
+  // The focus end-effector's manipulability ellipsoid (thesis Fig. 6.6), labelled with the axes
+  // where the base shares the motion ("VTR ON").
+  VtrShapingState measured;
+  vtr_->Measure(robot_->controller().data(), vtr_focus_, &measured, &vtr_ellipsoid_B_);
+  SceneEllipsoid e;
+  e.centre_W = ControlPointPosition(tpo_->params().control_points[vtr_focus_], *robot_);
+  e.axes_W = R_WB * vtr_ellipsoid_B_.axes;
+  e.semi_axes_m = kEllipsoidMetresPerVtr * vtr_ellipsoid_B_.semi_axes;
+  std::string on;
+  const char* axis[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    if (vtr_focus_state_.weights[i] < 1.0) on += std::string(on.empty() ? "" : " ") + axis[i];
+  if (vtr_enabled_ && !on.empty()) {
+    e.label = "VTR ON " + on;
+    e.rgba = {1.0f, 0.45f, 0.0f, 0.4f};
+  }
+  recorder_->SetEllipsoids({e});
+}
+
+void TpoRig::UpdateVtr() {
+  if (!vtr_) return;
+  if (vtr_enabled_ && vtr_->state(vtr_focus_).shaped) {
+    vtr_focus_state_ = vtr_->state(vtr_focus_);
+  } else {
+    // Not shaping (off, or no force on it): what the VTR is, and the force as applied.
+    vtr_->Measure(robot_->controller().data(), vtr_focus_, &vtr_focus_state_);
+    if (!vtr_enabled_) vtr_focus_state_.weights.setOnes();
+    vtr_focus_state_.force_B.setZero();
+    for (const AppliedForce& f : tpo_->applied_forces())
+      if (f.control_point == vtr_focus_) vtr_focus_state_.force_B += f.f_B;
+    vtr_focus_state_.base_share_B.setZero();
+    vtr_focus_state_.height_saturated = false;
+  }
+  min_vtr_ = min_vtr_.cwiseMin(vtr_focus_state_.beta);
 }
 
 
@@ -140,6 +199,12 @@ std::vector<double> TpoRig::TpoRow() const {
   const std::vector<int>& io_q = robot_->controller().params().io_joint_q;
   for (InputSide side : {InputSide::kLeft, InputSide::kRight})
     for (int qi : io_q) row.push_back(tpo_->input_torque(side)[qi]);
+  if (vtr_) {
+    const VtrShapingState& v = vtr_focus_state_;
+    const Eigen::Vector3d wf = v.weights.cwiseProduct(v.force_B);
+    for (const Eigen::Vector3d* x : {&v.beta_used, &v.weights, &v.force_B, &wf, &v.base_share_B})
+      for (int k = 0; k < 3; ++k) row.push_back((*x)[k]);
+  }
   return row;
 }
 
@@ -162,6 +227,7 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   for (const WristPoseSample& s : samples_) tpo_->HandleSample(s);
   // TPO -> IK -> robot -> physics.
   tpo_->Step(now, wb.q(), &wb);
+  UpdateVtr();
   robot_->EndCycle();
   tpo_->AfterSolve(wb);
   ++cycles_;
@@ -317,6 +383,16 @@ void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
   for (const PhaseRecord& p : phase_log_)
     phases.push_back({{"phase", p.name}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"completed", p.completed}});
   (*summary)["phases"] = phases;
+  if (vtr_) {
+    const VtrShaperParams& p = vtr_->params();
+    auto xyz = [](const Eigen::Vector3d& v) { return nlohmann::json{{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; };
+    (*summary)["vtr"] = {{"enabled", vtr_enabled_},
+                         {"control_point", tpo_->params().control_points[vtr_focus_].name},
+                         {"normalised", p.normalised},
+                         {"d", xyz(p.thresholds.d)},
+                         {"delta", xyz(p.thresholds.delta)}};
+    (*summary)["min_vtr"] = xyz(min_vtr_.allFinite() ? min_vtr_ : Eigen::Vector3d::Zero());
+  }
 }
 
 std::vector<std::pair<std::string, PlotSpec>> TpoRig::StandardPlots() const {
@@ -363,6 +439,50 @@ std::vector<std::pair<std::string, PlotSpec>> TpoRig::StandardPlots() const {
     velocity.series = {{s + "_ee_vx", "vx"}, {s + "_ee_vy", "vy"}, {s + "_ee_vz", "vz"}};
     plots.emplace_back("ee_velocity_" + s + ".png", velocity);
   }
+  return plots;
+}
+
+std::vector<std::pair<std::string, PlotSpec>> TpoRig::VtrPlots() const {
+  std::vector<std::pair<std::string, PlotSpec>> plots;
+  if (!vtr_) return plots;
+  const TimeSeriesLog& log = const_cast<TpoRig*>(this)->recorder().log();
+  const std::string cp = tpo_->params().control_points[vtr_focus_].name;
+  const VtrThresholds& th = vtr_->params().thresholds;
+  const char* axes[3] = {"x", "y", "z"};
+  // Shaded where the VTR is under d + Δ on that axis (w < 1: the base shares the motion).
+  auto low_vtr = [&](int axis) {
+    std::vector<ShadedInterval> out;
+    if (log.num_rows() == 0) return out;
+    const std::vector<double> t = log.Column("t"), w = log.Column(std::string("vtr_w_") + axes[axis]);
+    for (std::size_t i = 0; i < t.size();) {
+      if (w[i] >= 1.0) { ++i; continue; }
+      std::size_t j = i;
+      while (j + 1 < t.size() && w[j + 1] < 1.0) ++j;
+      out.push_back({t[i], t[j], std::string("VTR under d+delta (") + axes[axis] + ")", "", 0.18});
+      i = j + 1;
+    }
+    return out;
+  };
+  const std::string scale = vtr_->params().normalised ? " (normalised)" : "";
+  for (int a = 0; a < 3; ++a) {
+    const std::string x = axes[a];
+    PlotSpec p = TimePlot("VTR and weight along base " + x + ", " + cp + scale + (vtr_enabled_ ? "" : " (VTR off)"),
+                          "beta [m/s per rad/s], w [-]");
+    p.series = {{"vtr_beta_" + x, "beta " + x}, {"vtr_w_" + x, "w " + x}};
+    p.lines = {{th.d[a] - th.delta[a], "d - delta", "#808080"}, {th.d[a], "d", "#404040"},
+               {th.d[a] + th.delta[a], "d + delta", "#808080"}};
+    p.intervals = low_vtr(a);
+    plots.emplace_back("vtr_" + x + ".png", p);
+  }
+  PlotSpec forces = TimePlot("Virtual force on " + cp + ": applied f and weighted W f (base frame)", "[N]");
+  for (const char* x : axes) {
+    forces.series.push_back({std::string("vtr_f_") + x, std::string("f ") + x, true});
+    forces.series.push_back({std::string("vtr_wf_") + x, std::string("w f ") + x});
+  }
+  plots.emplace_back("vtr_forces.png", forces);
+  PlotSpec nu = TimePlot("Base velocity share nu = K (I - W) f (x, y: wheels; z: pelvis)", "[m/s]");
+  for (const char* x : axes) nu.series.push_back({std::string("vtr_nu_") + x, std::string("nu ") + x});
+  plots.emplace_back("vtr_base_velocity.png", nu);
   return plots;
 }
 

@@ -1,5 +1,6 @@
 #include "marionette/missions/tpo_setup.h"
 
+#include <cmath>
 #include <stdexcept>
 
 
@@ -68,6 +69,57 @@ TpoParams ResolveTpoConfig(const TpoConfig& config, const SimulatedRobot& robot)
     const Eigen::VectorXd& posture = robot.config().Posture(config.equilibrium_posture);
     const std::vector<int>& io_q = robot.controller().params().io_joint_q;
     for (std::size_t i = 0; i < io_q.size(); ++i) p.admittance.q_eq[io_q[i]] = posture[static_cast<Eigen::Index>(i)];
+  }
+  return p;
+}
+
+VtrShaperParams ResolveVtrConfig(const TpoConfig& config, const SimulatedRobot& robot, TpoParams* tpo) {
+  const TpoVtrConfig& v = config.vtr;
+  const std::string where = config.source.string() + ":" + std::to_string(v.line) + ": vtr";
+  auto index = [&](const std::string& name) {
+    for (std::size_t i = 0; i < tpo->control_points.size(); ++i)
+      if (tpo->control_points[i].name == name) return static_cast<int>(i);
+    throw std::invalid_argument(where + ": '" + name + "' is not a control point");
+  };
+  VtrShaperParams p;
+  p.thresholds.d = v.d;
+  p.thresholds.delta = v.delta;
+  p.normalised = v.normalised;
+  p.postural_base_gain = v.base_gain;
+  p.base_link = tpo->base_link;
+  for (const std::string& name : v.control_points) p.control_points.push_back(index(name));
+  auto cartesian = [&](const std::string& field, const std::string& name) {
+    if (name.empty()) return -1;
+    const int i = index(name);
+    if (tpo->control_points[i].kind != ControlPointKind::kCartesian)
+      throw std::invalid_argument(where + ": " + field + " '" + name + "' must be a Cartesian control point");
+    return i;
+  };
+  tpo->base_share_planar_control_point = cartesian("planar_control_point", v.planar_control_point);
+  tpo->base_share_height_control_point = cartesian("height_control_point", v.height_control_point);
+  if (tpo->base_share_height_control_point >= 0) {
+    const ControlPointParams& h = tpo->control_points[tpo->base_share_height_control_point];
+    if (h.joints.size() == 1) {
+      p.height_joint = h.joints[0];
+      p.height_lower = robot.model().LowerLimits()[p.height_joint];
+      p.height_upper = robot.model().UpperLimits()[p.height_joint];
+      if (!std::isfinite(p.height_lower) || !std::isfinite(p.height_upper)) p.height_joint = -1;
+    }
+  }
+  if (p.normalised) {
+    // β_max per axis: the largest over the shaped control points (one set of thresholds
+    // serves both arms of a symmetric robot).
+    Eigen::Vector3d beta_max = Eigen::Vector3d::Zero();
+    for (int cp : p.control_points) {
+      const ControlPointParams& c = tpo->control_points[cp];
+      beta_max = beta_max.cwiseMax(EstimateMaxVtr(robot.model(), c.link, c.p_LP, c.joints, tpo->base_link));
+    }
+    p.beta_max = beta_max.cwiseMax(Eigen::Vector3d::Constant(1e-6));
+  }
+  try {
+    VtrForceShaper check(robot.model(), *tpo, p);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + ": " + e.what());
   }
   return p;
 }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,7 +37,22 @@ struct MissionOptions {
   int video_width = 960;
   int video_height = 540;
   double video_fps = 30.0;
+  // The mission's own options (Mission::flags()) as given: "--mass" -> "2.5", switches -> "".
+  std::map<std::string, std::string> flags;
 };
+
+// A mission's own command-line option: `marionette run MISSION --name [VALUE]`.
+struct MissionFlag {
+  std::string name;  // "--mass"
+  bool takes_value = true;
+  std::string help;  // one line, e.g. "KG  object mass, 0.5..4 (default 1.958)"
+};
+
+// The number given for `flag`, or `fallback` when absent; throws std::invalid_argument
+// "--mass 7: expected a number in [0.5, 4] (kg)" for text that is not a number or is out of range.
+double FlagNumber(const MissionOptions& options, const std::string& flag, double fallback, double lo, double hi,
+                  const std::string& unit);
+inline bool FlagSet(const MissionOptions& options, const std::string& flag) { return options.flags.count(flag) > 0; }
 
 class Mission {
  public:
@@ -44,6 +60,8 @@ class Mission {
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
   virtual nlohmann::json Run(const MissionOptions& options) = 0;
+  // Options only this mission takes (none by default).
+  virtual std::vector<MissionFlag> flags() const { return {}; }
 };
 
 // All missions, in listing order.

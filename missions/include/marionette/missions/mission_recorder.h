@@ -36,6 +36,15 @@ struct SceneArrow {
   std::array<float, 4> rgba = {1.0f, 1.0f, 0.0f, 1.0f};
 };
 
+// An ellipsoid drawn into videos and the viewer (e.g. a manipulability ellipsoid).
+struct SceneEllipsoid {
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes_W = Eigen::Matrix3d::Identity();  // principal axes (columns)
+  Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Zero();
+  std::array<float, 4> rgba = {1.0f, 0.85f, 0.0f, 0.35f};
+  std::string label;
+};
+
 class MissionRecorder {
  public:
   // Standard columns: t, base_x, base_y, base_yaw, then q_<joint> for the RobotIo joints,
@@ -52,6 +61,8 @@ class MissionRecorder {
   TimeSeriesLog& log() { return log_; }
   // Arrows shown in the next video frames and the viewer (replaces the previous set).
   void SetArrows(const std::vector<SceneArrow>& arrows);
+  // Ellipsoids likewise (replaces the previous set).
+  void SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids);
   // Counts this cycle as one in which the robot touched something the mission forbids (a wall,
   // an obstacle, a passage); reported as forbidden_contact_cycles.
   void CountForbiddenContact() { ++forbidden_contact_cycles_; }

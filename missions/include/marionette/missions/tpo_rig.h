@@ -8,10 +8,12 @@
 // then the metrics. Missions script the operator through RunPhase().
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "marionette/core/autonomy/vtr_force_shaper.h"
 #include "marionette/core/tpo/tpo_controller.h"
 #include "marionette/missions/mission_recorder.h"
 #include "marionette/missions/simulated_operator.h"
@@ -50,6 +52,14 @@ class TpoRig {
   SimulatedOperator* simulated_operator() { return operator_; }
   bool scripted() const { return operator_ != nullptr; }
 
+  // Before Start(): the mission's own set-up on top of tpo.yaml.
+  void SetInitialControlPoint(InputSide side, const std::string& control_point);
+  // Manipulability-aware arm/base sharing on or off (default: tpo.yaml's vtr.enabled).
+  void SetVtrEnabled(bool enabled) { vtr_enabled_override_ = enabled ? 1 : 0; }
+  // The shaped control point whose VTR, weights and base share are logged and drawn (default:
+  // the first of vtr.control_points).
+  void SetVtrFocus(const std::string& control_point) { vtr_focus_name_ = control_point; }
+
   // Call once the scene is placed (initial posture set): builds the controller and recorder.
   void Start();
   // One control cycle. Returns false when the viewer was closed or the input ended
@@ -67,10 +77,20 @@ class TpoRig {
   // track their metrics and extra columns here).
   void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
 
+  // VTR (null when tpo.yaml has no vtr section; measured for plots even when not enabled).
+  const VtrForceShaper* vtr() const { return vtr_.get(); }
+  bool vtr_enabled() const { return vtr_enabled_; }
+  // The focus control point's VTR this cycle and its minimum per axis since Start().
+  const VtrShapingState& vtr_focus_state() const { return vtr_focus_state_; }
+  const Eigen::Vector3d& min_vtr() const { return min_vtr_; }
+
   // Mission-side summary fields added to the common ones (TPO metrics, phases).
   void AddTpoSummary(nlohmann::json* summary) const;
   // Standard TPO plots (forces with control-point intervals, torques, joints, EE velocities).
   std::vector<std::pair<std::string, PlotSpec>> StandardPlots() const;
+  // The thesis's VTR figure (Fig. 6.7): per axis VTR with thresholds, weights, the virtual force,
+  // the weighted force and the base velocity; one PNG per row. Empty without a vtr section.
+  std::vector<std::pair<std::string, PlotSpec>> VtrPlots() const;
   // What the operator did: each phase RunPhase() ran, when, and whether it completed.
   struct PhaseRecord {
     std::string name;
@@ -92,11 +112,21 @@ class TpoRig {
   bool RunPhaseCycles(const OperatorPhase& phase, const std::vector<double>* extra);
   void ObserveForOperator();
   void UpdateArrows();
+  void UpdateVtr();
   std::vector<double> TpoRow() const;
 
   MissionOptions options_;
   std::unique_ptr<SimulatedRobot> robot_;
   std::unique_ptr<TpoController> tpo_;
+  std::unique_ptr<VtrForceShaper> vtr_;
+  bool vtr_enabled_ = false;
+  int vtr_enabled_override_ = -1;  // -1: as tpo.yaml says
+  std::string vtr_focus_name_;
+  int vtr_focus_ = -1;
+  VtrShapingState vtr_focus_state_;
+  ManipulabilityEllipsoid vtr_ellipsoid_B_;
+  Eigen::Vector3d min_vtr_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  std::array<std::string, kNumInputs> initial_control_point_override_;
   std::unique_ptr<PoseSource> source_;
   SimulatedOperator* operator_ = nullptr;
   std::unique_ptr<MissionRecorder> recorder_;

@@ -33,6 +33,20 @@ struct TpoAdmittanceConfig {
   double mass = 0.06, stiffness = 0.0, damping = 0.6;
 };
 
+// Manipulability-aware arm/base sharing (VTR, thesis §6.2; core/autonomy/vtr_force_shaper.h).
+struct TpoVtrConfig {
+  bool present = false;                   // the file has a vtr section
+  bool enabled = false;                   // on from the start (a mission or the user switches it)
+  std::vector<std::string> control_points;  // shaped control points (end-effectors)
+  Eigen::Vector3d d = Eigen::Vector3d::Constant(0.2);       // thresholds per base axis x, y, z
+  Eigen::Vector3d delta = Eigen::Vector3d::Constant(0.04);
+  bool normalised = false;                // thresholds on β / β_max (then d ± Δ within [0, 1])
+  Eigen::Vector3d base_gain = Eigen::Vector3d(0.8, 0.8, 0.3);  // K_ν for postural control points
+  std::string planar_control_point;       // takes (ν_x, ν_y): the locomotion control point
+  std::string height_control_point;       // takes ν_z: the squat control point
+  int line = 0;
+};
+
 struct TpoConfig {
   std::filesystem::path source;
   double k_cam = 1.8;
@@ -47,6 +61,7 @@ struct TpoConfig {
   std::map<std::string, TpoAdmittanceConfig> admittance_joints;
   std::string equilibrium_posture;                   // robot.yaml posture name ("" = start pose)
   std::vector<TpoControlPointConfig> control_points;
+  TpoVtrConfig vtr;
 };
 
 TpoConfig LoadTpoConfig(const std::filesystem::path& path);

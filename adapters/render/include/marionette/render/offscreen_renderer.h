@@ -74,6 +74,16 @@ struct OverlayArrow {
   std::string label;  // drawn next to the arrow when not empty (at most 99 characters)
 };
 
+// An ellipsoid (e.g. a manipulability ellipsoid) centred at `centre_W`, principal axes the
+// columns of `axes_W` (a rotation), semi-axis lengths `semi_axes_m`.
+struct OverlayEllipsoid {
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes_W = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Constant(0.1);
+  std::array<float, 4> rgba = {1.0f, 0.85f, 0.0f, 0.35f};
+  std::string label;
+};
+
 // A free (orbiting) viewpoint, as MuJoCo's interactive camera: it looks at `lookat_W` from
 // `distance_m` away; azimuth about world z, elevation above the horizontal (negative = from
 // above), degrees.
@@ -87,6 +97,9 @@ struct FreeViewpoint {
 // Appends `arrow` as an mjGEOM_ARROW decor geom to `scene`. Returns false (and leaves the scene
 // unchanged) when the scene is full or the arrow has zero length. For use in overlay callbacks.
 bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene);
+// Appends `ellipsoid` as an mjGEOM_ELLIPSOID decor geom; false when the scene is full or a
+// semi-axis is not positive (a degenerate ellipsoid is drawn with a 1 mm floor instead of 0).
+bool AppendEllipsoidGeom(const OverlayEllipsoid& ellipsoid, mjvScene* scene);
 
 class OffscreenRenderer {
  public:

@@ -36,6 +36,13 @@ struct ShadedInterval {
   double opacity = 0.18;
 };
 
+// A constant y value drawn across the plot (thresholds, limits), dashed.
+struct ReferenceLine {
+  double y = 0.0;
+  std::string label;
+  std::string colour = "#606060";
+};
+
 struct PlotSpec {
   std::string title;
   std::string x_label;
@@ -43,6 +50,7 @@ struct PlotSpec {
   std::string x_column;
   std::vector<PlotSeries> series;
   std::vector<ShadedInterval> intervals;
+  std::vector<ReferenceLine> lines;
   std::optional<std::array<double, 2>> y_range;  // [min, max]; empty = autoscale
 };
 

@@ -7,7 +7,9 @@
 //      Mirroring Motion, the force on a control point with a twin is also applied to the twin,
 //      mirrored about the robot's sagittal plane (base frame x-z: f_y -> −f_y).
 //   2. Force shaping hook (ForceShaper): lets autonomy features scale a force by W and request
-//      a base velocity ν (SPEC §3); identity by default.
+//      a base velocity ν (SPEC §3; autonomy/vtr_force_shaper.h); identity by default. The
+//      cycle's base share ν (base frame x, y, z) drives the planar-base control point (x, y) and
+//      the body-height control point (z) named in TpoParams, as Cartesian tasks.
 //   3. Postural control points: τ_cp = J_cpᵀ f_cp over the control point's joints (its chain);
 //      forces on the same chain sum [T eq. 4.6]. Blocking Link: when force A's link is an
 //      ancestor of force B's link on the same chain, τ_B is zeroed on the joints root..A, so
@@ -68,6 +70,10 @@ struct TpoParams {
   double replay_angular_speed = 0.5;      // rad/s
   double replay_gain = 4.0;               // 1/s, feedback on the replayed pose
   int cartesian_priority = 1;
+  // Where a ForceShaper's base share goes: Cartesian control points (-1: dropped). The planar
+  // one gets (ν_x, ν_y) and zero yaw rate, the height one ν_z.
+  int base_share_planar_control_point = -1;
+  int base_share_height_control_point = -1;
 };
 
 // One force applied this cycle.
@@ -80,13 +86,15 @@ struct AppliedForce {
   Eigen::Vector3d f_shaped_B = Eigen::Vector3d::Zero();  // W f
 };
 
-// Autonomy hook (SPEC §3): may set force.W and add a base velocity request (base frame: v_x,
-// v_y, ω_z). Must not allocate or throw.
+// Autonomy hook (SPEC §3): may set force.W and add to the cycle's base share ν (robot base
+// frame: v_x, v_y of the planar base, v_z of the body height; m/s). `q` is the measured
+// configuration. Must not allocate or throw.
 class ForceShaper {
  public:
   virtual ~ForceShaper() = default;
-  virtual void Shape(const KinematicData& data, const ControlPointParams& cp, AppliedForce* force,
-                     Eigen::Vector3d* base_twist_request) = 0;
+  virtual void BeginCycle() {}
+  virtual void Shape(const KinematicData& data, const Eigen::Ref<const Eigen::VectorXd>& q, int control_point,
+                     AppliedForce* force, Eigen::Vector3d* base_share_B) = 0;
 };
 
 struct TpoInputStatus {
@@ -122,7 +130,8 @@ class TpoController {
   const std::vector<AppliedForce>& applied_forces() const { return applied_; }
   // Joint torques τ (num_q) produced by each input's force(s) this cycle (after Blocking Link).
   const Eigen::VectorXd& input_torque(InputSide side) const { return input_tau_[Index(side)]; }
-  const Eigen::Vector3d& base_twist_request() const { return base_twist_request_; }
+  // ν this cycle (base frame x, y, z; m/s), after the shaper.
+  const Eigen::Vector3d& base_share() const { return base_share_B_; }
   bool mirroring() const { return mirroring_; }
   bool blocking() const { return blocking_; }
   TpoMode mode() const { return mode_; }
@@ -148,7 +157,7 @@ class TpoController {
   Eigen::MatrixXd J_;            // 3 x num_q scratch
   JointAdmittanceState admittance_;
   std::vector<char> admittance_active_, joint_free_;
-  Eigen::Vector3d base_twist_request_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_share_B_ = Eigen::Vector3d::Zero();
   ForceShaper* shaper_ = nullptr;
   bool mirroring_ = false;
   bool blocking_ = false;

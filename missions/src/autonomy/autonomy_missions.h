@@ -1,0 +1,12 @@
+#pragma once
+// Missions of the autonomy chapter (thesis ch. 6): manipulability-aware shared locomanipulation,
+// bimanual transport of unknown masses.
+#include <memory>
+
+#include "marionette/missions/mission.h"
+
+namespace marionette {
+
+std::unique_ptr<Mission> MakeVtrThreeButtonsMission();
+
+}  // namespace marionette
