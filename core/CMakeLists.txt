@@ -7,6 +7,7 @@ add_library(marionette_core
   src/dynamics/momentum_observer.cc
   src/autonomy/vtr.cc
   src/autonomy/vtr_force_shaper.cc
+  src/autonomy/bimanual_grasp.cc
   src/control/joint_velocity_bounds.cc
   src/control/differential_ik.cc
   src/control/whole_body_controller.cc
@@ -48,6 +49,7 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME dynamics_test SOURCES test/dynamics_test.cc LIBS marionette::core)
   # Manipulability-aware arm/base sharing: VTR, weights, split.
   marionette_add_test(NAME vtr_test SOURCES test/autonomy/vtr_test.cc test/autonomy/vtr_force_shaper_test.cc
+                              test/autonomy/bimanual_grasp_test.cc
                       LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)

@@ -19,6 +19,7 @@ PACKAGES=(
   nlohmann-json3-dev                    # JSON output
   libstb-dev                            # PNG writing
   libopencv-dev                         # laser-spot perception: image I/O, HSV baseline
+  libopencv-contrib-dev                 # ArUco marker pose (bimanual grasp)
   libtorch-dev libopenblas0-pthread     # SpotNet laser-spot detector (libtorch, fast BLAS)
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev   # KDL cross-checks and baseline
   libgtest-dev libgmock-dev             # tests

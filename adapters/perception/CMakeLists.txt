@@ -1,6 +1,7 @@
 # marionette::perception — laser-spot detection in colour images (OpenCV inside): the
-# classical HSV baseline, image reading/writing with clear errors.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+# classical HSV baseline, image reading/writing with clear errors; ArUco marker pose (aruco module,
+# Debian libopencv-contrib-dev).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(marionette_perception
@@ -8,6 +9,7 @@ add_library(marionette_perception
   src/image_io.cc
   src/image_augment.cc
   src/laser_labels.cc
+  src/aruco_marker.cc
 )
 add_library(marionette::perception ALIAS marionette_perception)
 marionette_target_defaults(marionette_perception)

@@ -33,6 +33,7 @@ Commands:
   bt validate FILE.xml | bt nodes | bt replay FILE.btlog
   tpo stream FILE.csv [--to ADDRESS:PORT] [--speed S]
                                  send an operator CSV over UDP in real time (live TPO input)
+  marker --out FILE.png [--id N] write an ArUco marker image (to print, or as a texture)
   laser dataset|train|eval|detect
                                  laser-spot datasets (COCO), SpotNet training, evaluation, detection
   bench tpo                      TPO sample-to-command latency (JSON)
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     if (command == "bt") return marionette::cli::RunBtCommand(args);
     if (command == "tpo") return marionette::cli::RunTpoCommand(args);
     if (command == "laser") return marionette::cli::RunLaserCommand(args);
+    if (command == "marker") return marionette::cli::RunMarkerCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -1,0 +1,31 @@
+// `marionette marker`: writes an ArUco marker image (to print, or as a simulator texture).
+
+#include <iostream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "marionette/perception/aruco_marker.h"
+
+namespace marionette::cli {
+
+int RunMarkerCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {"--dictionary", "--id", "--pixels", "--margin", "--out"}, {});
+  if (args.help || !args.Has("--out")) {
+    std::cout << R"(usage: marionette marker --out FILE.png [--dictionary DICT_4X4_50] [--id 7] [--pixels 400] [--margin 50]
+
+Writes an ArUco marker: a --pixels square (its black border included) in a white margin of
+--margin pixels. The bimanual missions' objects carry DICT_4X4_50 id 7 (data/textures/);
+print it at the side length given in bimanual.yaml (marker.size_m) for a real object.
+)";
+    return args.help ? 0 : 2;
+  }
+  ArucoMarkerParams params;
+  params.dictionary = args.Get("--dictionary", params.dictionary);
+  params.id = static_cast<int>(args.GetInt("--id", params.id));
+  WriteArucoMarkerPng(params, static_cast<int>(args.GetInt("--pixels", 400)), static_cast<int>(args.GetInt("--margin", 50)),
+                      args.Get("--out"));
+  std::cout << args.Get("--out") << "\n";
+  return 0;
+}
+
+}  // namespace marionette::cli
