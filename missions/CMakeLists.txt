@@ -54,6 +54,9 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME laser_perception_test SOURCES test/laser_perception_test.cc
                       LIBS marionette::laser_nn marionette::laser_sim marionette::render marionette::perception marionette::mujoco
                       LABELS integration)
+  # The bimanual objects' ArUco marker through the rendered head camera.
+  marionette_add_test(NAME marker_pose_test SOURCES test/marker_pose_test.cc
+                      LIBS marionette::missions marionette::render marionette::perception marionette::mujoco)
   # The laser-guided missions with the shipped SpotNet in the loop (about 3 minutes).
   marionette_add_test(NAME laser_missions_test SOURCES test/laser_missions_test.cc
                       LIBS marionette::missions LABELS integration)

@@ -9,13 +9,15 @@
 namespace marionette::cli {
 
 int RunMarkerCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--dictionary", "--id", "--pixels", "--margin", "--out"}, {});
+  const Args args = Parse(argv, {"--dictionary", "--id", "--pixels", "--margin", "--out"}, {"--texture"});
   if (args.help || !args.Has("--out")) {
-    std::cout << R"(usage: marionette marker --out FILE.png [--dictionary DICT_4X4_50] [--id 7] [--pixels 400] [--margin 50]
+    std::cout << R"(usage: marionette marker --out FILE.png [--dictionary DICT_4X4_50] [--id 7] [--pixels 400] [--margin 50] [--texture]
 
 Writes an ArUco marker: a --pixels square (its black border included) in a white margin of
 --margin pixels. The bimanual missions' objects carry DICT_4X4_50 id 7 (data/textures/);
 print it at the side length given in bimanual.yaml (marker.size_m) for a real object.
+--texture writes it transposed, as a MuJoCo texture for a box's -z face (MuJoCo maps it there
+transposed, so the simulated camera sees the true marker).
 )";
     return args.help ? 0 : 2;
   }
@@ -23,7 +25,7 @@ print it at the side length given in bimanual.yaml (marker.size_m) for a real ob
   params.dictionary = args.Get("--dictionary", params.dictionary);
   params.id = static_cast<int>(args.GetInt("--id", params.id));
   WriteArucoMarkerPng(params, static_cast<int>(args.GetInt("--pixels", 400)), static_cast<int>(args.GetInt("--margin", 50)),
-                      args.Get("--out"));
+                      args.Get("--out"), args.Has("--texture"));
   std::cout << args.Get("--out") << "\n";
   return 0;
 }

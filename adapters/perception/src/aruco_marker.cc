@@ -63,6 +63,9 @@ std::optional<MarkerObservation> ArucoMarkerDetector::Detect(const RgbImageView&
   const cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(dictionary_);
   cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
   parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  // A marker on a small plate: the plate's outline and the marker's black square are close
+  // nested candidates, and the default spacing filter (0.05 of the perimeter) drops the marker.
+  parameters->minMarkerDistanceRate = 0.01;
   std::vector<int> ids;
   std::vector<std::vector<cv::Point2f>> corners, rejected;
   cv::aruco::detectMarkers(grey, dictionary, corners, ids, parameters, rejected);
@@ -99,7 +102,7 @@ std::optional<MarkerObservation> ArucoMarkerDetector::Detect(const RgbImageView&
 }
 
 void WriteArucoMarkerPng(const ArucoMarkerParams& params, int marker_px, int margin_px,
-                         const std::filesystem::path& path) {
+                         const std::filesystem::path& path, bool transposed) {
   ValidateArucoMarkerParams(params);
   if (marker_px < 16 || marker_px > 4096 || margin_px < 0 || margin_px > 4096)
     throw std::invalid_argument("marker image: marker_px " + std::to_string(marker_px) + ", margin_px " +
@@ -108,6 +111,7 @@ void WriteArucoMarkerPng(const ArucoMarkerParams& params, int marker_px, int mar
   cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(FindDictionary(params.dictionary)->id), params.id, marker_px,
                         marker, 1);
   cv::Mat image(marker_px + 2 * margin_px, marker_px + 2 * margin_px, CV_8UC1, cv::Scalar(255));
+  if (transposed) marker = marker.t();
   marker.copyTo(image(cv::Rect(margin_px, margin_px, marker_px, marker_px)));
   if (!cv::imwrite(path.string(), image)) throw std::runtime_error(path.string() + ": cannot write the marker image");
 }

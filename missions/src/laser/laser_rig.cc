@@ -19,6 +19,7 @@
 #include "marionette/laser_sim/laser_spot_drawing.h"
 #include "marionette/perception/hsv_spot_detector.h"
 #include "marionette/perception/image_io.h"
+#include "marionette/mujoco/camera_frame.h"
 #include "marionette/render/offscreen_renderer.h"
 
 namespace marionette {
@@ -30,20 +31,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kResponseThreshold = 0.01;
 constexpr double kResponseWindow_s = 3.0;
 constexpr double kMovedDistance = 0.02;  // m the aim must move before the response clock starts
-
-Eigen::Isometry3d ToIsometry(const RigidTransform& X) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = X.rotation;
-  out.translation() = X.translation;
-  return out;
-}
-
-// MuJoCo camera/site frame (x right, y up, looking along -z) to the optical frame.
-Eigen::Isometry3d OpticalFromMujocoCamera(const Eigen::Isometry3d& X_WS) {
-  Eigen::Isometry3d X = X_WS;
-  X.linear() = X_WS.linear() * Eigen::Vector3d(1, -1, -1).asDiagonal();
-  return X;
-}
 
 std::vector<std::string> RigColumns(const std::vector<std::string>& extra) {
   std::vector<std::string> c = {"spot_valid", "spot_x", "spot_y", "spot_z", "laser_on", "hit_x", "hit_y", "hit_z",

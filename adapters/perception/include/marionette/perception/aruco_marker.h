@@ -49,9 +49,10 @@ class ArucoMarkerDetector {
 };
 
 // Writes the marker as a PNG: `marker_px` square (black border included) inside a white quiet
-// zone of `margin_px` on every side. Throws std::invalid_argument for bad sizes,
-// std::runtime_error when the file cannot be written.
+// zone of `margin_px` on every side; `transposed` writes it mirrored about its diagonal (MuJoCo
+// maps a 2D texture onto a box's -z face transposed: such a texture shows the true marker there).
+// Throws std::invalid_argument for bad sizes, std::runtime_error when the file cannot be written.
 void WriteArucoMarkerPng(const ArucoMarkerParams& params, int marker_px, int margin_px,
-                         const std::filesystem::path& path);
+                         const std::filesystem::path& path, bool transposed = false);
 
 }  // namespace marionette
