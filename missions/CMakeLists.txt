@@ -23,6 +23,8 @@ add_library(marionette_missions
   src/tpo/tpo_locomotion_box.cc
   # autonomy/: autonomy for TPO (thesis ch. 6)
   src/autonomy/vtr_three_buttons.cc
+  src/autonomy/bimanual_rig.cc
+  src/autonomy/mass_estimation.cc
   # laser/: laser-guided locomanipulation (thesis ch. 7)
   src/laser/laser_rig.cc
   src/laser/laser_waypoints.cc

@@ -55,23 +55,7 @@ class ForcePlate : public ::testing::Test {
   }
   // The plate's force on the arm whose subtree starts at `arm` (world frame), from MuJoCo.
   Eigen::Vector3d TrueForceOn(int arm) const {
-    const mjModel* m = robot_.sim().model();
-    mjData* d = const_cast<mjData*>(robot_.sim().data());
-    Eigen::Vector3d total = Eigen::Vector3d::Zero();
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& c = d->contact[i];
-      if (!IsTouching(c)) continue;
-      const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-      double sign = 0.0;  // mj_contactForce: the force geom1 exerts on geom2, in the contact frame
-      if (b1 == plate_body_ && InSubtree(m, b2, arm)) sign = 1.0;
-      if (b2 == plate_body_ && InSubtree(m, b1, arm)) sign = -1.0;
-      if (sign == 0.0) continue;
-      mjtNum f[6];
-      mj_contactForce(m, d, i, f);
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(c.frame);
-      total += sign * frame.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
-    }
-    return total;
+    return ContactForceOn(robot_.sim().model(), robot_.sim().data(), plate_body_, arm);
   }
   // Wrenches at the end-effectors from the tared residual.
   std::vector<ContactWrench> Estimate(ContactForceEstimator* estimator) {

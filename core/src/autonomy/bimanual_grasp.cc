@@ -84,8 +84,13 @@ HandVelocities CooperativeTransport::Velocities(const Eigen::Vector3d& xdot, dou
     if (n > params_.max_correction_speed) c *= params_.max_correction_speed / n;
     return c;
   };
+  // The follower's position error only across the squeeze axis (x_b, z_b): along y_b the force
+  // law alone sets the grasp width (else the two fight and the pair drifts sideways).
+  const Eigen::Vector3d y_b = out.R_b.col(1);
+  Eigen::Vector3d follower_error = p_d_right - p_right;
+  follower_error -= y_b * y_b.dot(follower_error);
   out.left = xdot + correction(out.force_error_left_b, Eigen::Vector3d::Zero());
-  out.right = xdot + correction(out.force_error_right_b, p_d_right - p_right);
+  out.right = xdot + correction(out.force_error_right_b, follower_error);
   return out;
 }
 

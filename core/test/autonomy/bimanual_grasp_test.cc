@@ -100,6 +100,16 @@ TEST_F(Transport, CarriesWithTheOperatorsVelocityAndTheFollowerKeepsItsOffset) {
   EXPECT_TRUE(v.right.isZero(1e-9)) << v.right.transpose();
 }
 
+TEST_F(Transport, AlongTheSqueezeAxisOnlyTheForceSetsTheWidth) {
+  law_.Start(left_, right_, I_);
+  // The hands 1 cm wider apart than at t0, squeezing 2 N too hard: both open, the follower is
+  // not pulled back towards its old offset (which would hold the squeeze up).
+  const HandVelocities v = law_.Velocities(Eigen::Vector3d::Zero(), 22.0, Eigen::Vector3d(0, 24, 0), Eigen::Vector3d(0, -24, 0),
+                                           left_ + Eigen::Vector3d(0, 0.01, 0), right_, I_, true);
+  EXPECT_NEAR(v.left.y(), 2.0 / 2500.0, 1e-12);
+  EXPECT_NEAR(v.right.y(), -2.0 / 2500.0, 1e-12);
+}
+
 TEST_F(Transport, CorrectionsAreClampedToTheirSpeed) {
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   const HandVelocities v = law_.Velocities(zero, 1e4, zero, zero, left_, right_, I_, false);

@@ -19,5 +19,5 @@ hands:
   right: {site: right_ee, contact_offset_m: 0.04}   # gripper's outer face
 approach:
   widen_m: 0.08              # first this far outside the object's sides, m
-  speed: 0.15                # hand speed limit, m/s
-  gain: 1.5                  # 1/s on the hand position error
+  speed: 0.10                # hand speed limit, m/s
+  gain: 2.0                  # 1/s on the hand position error

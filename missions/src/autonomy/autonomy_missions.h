@@ -8,5 +8,6 @@
 namespace marionette {
 
 std::unique_ptr<Mission> MakeVtrThreeButtonsMission();
+std::unique_ptr<Mission> MakeMassEstimationMission();
 
 }  // namespace marionette

@@ -14,6 +14,9 @@
 //                ᵇf_d,l = [ᵇf_s,l,x,  f̄, ᵇf_s,l,z],  ᵇf_d,r = [ᵇf_s,r,x, −f̄, ᵇf_s,r,z],
 //                p_d,l = p_l,  p_d,r = p_l + R_B p_r^l(t0)  (leader-follower; the offset is kept
 //                in the robot base frame B so it turns with the robot), R_b every cycle.
+// Beyond the thesis: the follower's position error counts only across the squeeze axis (x_b,
+// z_b). Along y_b the grasp width is the force law's alone; with the full error the two terms
+// balance at a squeeze above f̄ and the hands drift sideways together, carrying the object.
 // The same law closes the grasp: with ẋ = 0, K = 0 and f̄ the initial grasp force each hand
 // moves inwards at f̄/D until it feels f̄.
 //

@@ -1,0 +1,263 @@
+#include "bimanual_rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "marionette/config/tpo_config.h"
+#include "marionette/mujoco/camera_frame.h"
+#include "marionette/perception/aruco_marker.h"
+#include "marionette/render/offscreen_renderer.h"
+
+namespace marionette {
+namespace {
+
+constexpr int kCameraWidth = 1280, kCameraHeight = 720;
+
+std::vector<std::string> Columns(std::vector<std::string> extra) {
+  std::vector<std::string> c = {"left_x", "left_y", "left_z", "right_x", "right_y", "right_z",
+                                "f_left_x", "f_left_y", "f_left_z", "f_right_x", "f_right_y", "f_right_z",
+                                "cmd_left_x", "cmd_left_y", "cmd_left_z", "cmd_right_x", "cmd_right_y", "cmd_right_z",
+                                "cmd_base_x", "cmd_base_y", "w_left_x", "w_left_y", "w_left_z", "w_right_x",
+                                "w_right_y", "w_right_z", "phase"};
+  c.insert(c.end(), extra.begin(), extra.end());
+  return c;
+}
+
+// The q indices of the movable joints on the chain to `link` that are not on the chain to
+// `other` (an arm's own joints, without torso, pelvis and base).
+std::vector<int> OwnJoints(const KinematicModel& model, int link, int other) {
+  const std::vector<int>& mine = model.ChainQIndices(link);
+  const std::vector<int>& theirs = model.ChainQIndices(other);
+  std::vector<int> own;
+  for (int q : mine)
+    if (std::find(theirs.begin(), theirs.end(), q) == theirs.end()) own.push_back(q);
+  return own;
+}
+
+}  // namespace
+
+BimanualRig::BimanualRig(const MissionOptions& options, const std::filesystem::path& world,
+                         std::vector<std::string> extra_columns)
+    : options_(options),
+      config_(LoadBimanualConfig(options.data_dir / "robots/centauro_like/bimanual.yaml")),
+      extra_columns_(std::move(extra_columns)) {
+  robot_ = std::make_unique<SimulatedRobot>(options.world.empty() ? world : options.world,
+                                            options.data_dir / "robots/centauro_like/robot.yaml");
+  ArucoMarkerParams marker;
+  marker.dictionary = config_.marker_dictionary;
+  marker.id = config_.marker_id;
+  marker.size_m = config_.marker_size_m;
+  try {
+    detector_ = std::make_unique<ArucoMarkerDetector>(marker);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(config_.source.string() + ":" + std::to_string(config_.marker_line) + ": " + e.what());
+  }
+  const std::filesystem::path tpo = options.data_dir / "robots/centauro_like/tpo.yaml";
+  const TpoConfig tpo_config = LoadTpoConfig(tpo);
+  if (tpo_config.vtr.present) {
+    vtr_thresholds_.d = tpo_config.vtr.d;
+    vtr_thresholds_.delta = tpo_config.vtr.delta;
+  }
+  ValidateVtrThresholds(vtr_thresholds_);
+  left_ = robot_->SiteFrame(config_.left_site);
+  right_ = robot_->SiteFrame(config_.right_site);
+  camera_ = robot_->SiteFrame("head_camera_site");
+  const KinematicModel& model = robot_->model();
+  left_arm_ = OwnJoints(model, left_.link, right_.link);
+  right_arm_ = OwnJoints(model, right_.link, left_.link);
+  if (left_arm_.empty() || right_arm_.empty())
+    throw std::invalid_argument(config_.source.string() + ": hands: the two hands' sites are on one chain");
+  base_link_ = model.LinkIndex(robot_->config().root_body);
+  for (int k = 0; k < 3; ++k) base_q_[k] = model.QIndex(robot_->config().base_joints[k]);
+  pelvis_q_ = model.FindJoint("pelvis_z") >= 0 ? model.QIndex("pelvis_z") : -1;
+  J_.resize(3, model.num_q());
+  J_arm_.resize(3, static_cast<Eigen::Index>(std::max(left_arm_.size(), right_arm_.size())));
+}
+
+BimanualRig::~BimanualRig() = default;
+
+void BimanualRig::SetBodyMass(const std::string& body, double kg) {
+  mjModel* m = robot_->sim().model();
+  const int b = robot_->sim().BodyId(body);
+  const double scale = kg / m->body_mass[b];
+  m->body_mass[b] = kg;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= scale;
+  mj_setConst(m, robot_->sim().data());
+}
+
+void BimanualRig::Start() {
+  const KinematicModel& model = robot_->model();
+  observer_ = std::make_unique<MomentumObserver>(model, MomentumObserverParams{});
+  estimator_ = std::make_unique<ContactForceEstimator>(
+      model, std::vector<ContactPoint>{{left_.link, left_.X_LP.translation, true}, {right_.link, right_.X_LP.translation, true}},
+      robot_->sensed_joints());
+  recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, Columns(extra_columns_));
+  renderer_ = std::make_unique<OffscreenRenderer>(robot_->sim().model());
+  extra_.assign(extra_columns_.size(), 0.0);
+  Measure();
+}
+
+Eigen::Matrix3d BimanualRig::R_WB() const {
+  return robot_->controller().data().X_RL[base_link_].rotation;
+}
+
+std::optional<ObjectEstimate> BimanualRig::LookForObject(const Eigen::Vector3d& half_size) {
+  RgbdFrame frame;
+  renderer_->RenderCamera(robot_->sim().data(), "head_camera", kCameraWidth, kCameraHeight, false, &frame);
+  const auto seen = detector_->Detect(RgbImageView{frame.width(), frame.height(), frame.rgb.data()}, frame.intrinsics);
+  if (!seen) return object_.detections > 0 ? std::optional<ObjectEstimate>(object_) : std::nullopt;
+  // The camera from the robot's own kinematics (measured joints).
+  const Eigen::Isometry3d X_WC = OpticalFromMujocoCamera(ToIsometry(robot_->FramePoseNow(camera_)));
+  const Eigen::Isometry3d X_WM = X_WC * seen->X_CM;
+  const Eigen::Vector3d normal = X_WM.linear().col(2);  // out of the -x face, towards the robot
+  const Eigen::Vector3d centre = X_WM.translation() - half_size.x() * normal;
+  // The grasp axis: the marker's edge direction nearest the robot's y, pointing left.
+  Eigen::Vector3d axis = X_WM.linear().col(0);
+  const Eigen::Vector3d y_B = R_WB().col(1);
+  if (std::abs(X_WM.linear().col(1).dot(y_B)) > std::abs(axis.dot(y_B))) axis = X_WM.linear().col(1);
+  axis.z() = 0.0;
+  axis.normalize();
+  if (axis.dot(y_B) < 0) axis = -axis;
+  object_sum_ += centre;
+  axis_sum_ += axis;
+  ++object_.detections;
+  object_.centre_W = object_sum_ / object_.detections;
+  object_.grasp_axis_W = axis_sum_.normalized();
+  return object_;
+}
+
+void BimanualRig::Measure() {
+  robot_->MeasuredConfiguration(&q_);
+  robot_->MeasuredVelocity(&v_);
+  robot_->MeasuredJointTorques(&tau_);
+  if (!observer_->started()) observer_->Reset(q_, v_);
+  observer_->Update(q_, v_, tau_, robot_->dt());
+  const KinematicData& data = robot_->controller().data();
+  estimator_->Estimate(data, observer_->external_torque(), &wrenches_);
+  f_left_ = wrenches_[0].force;
+  f_right_ = wrenches_[1].force;
+  p_left_ = FramePose(data, left_.link, left_.X_LP).translation;
+  p_right_ = FramePose(data, right_.link, right_.X_LP).translation;
+  // Each arm's VTR along the base axes.
+  const Eigen::Matrix3d R = R_WB();
+  auto weights = [&](const LinkFrame& hand, const std::vector<int>& arm) {
+    PointLinearJacobian(robot_->model(), data, hand.link, hand.X_LP.translation, J_);
+    for (std::size_t k = 0; k < arm.size(); ++k) J_arm_.col(static_cast<Eigen::Index>(k)) = R.transpose() * J_.col(arm[k]);
+    return VtrWeights(VelocityTransmissionRatios(J_arm_.leftCols(static_cast<Eigen::Index>(arm.size()))), vtr_thresholds_);
+  };
+  w_left_ = weights(left_, left_arm_);
+  w_right_ = weights(right_, right_arm_);
+}
+
+BimanualCommand BimanualRig::SplitWithVtr(const Eigen::Vector3d& v_left, const Eigen::Vector3d& v_right) {
+  const Eigen::Matrix3d R = R_WB();
+  const Eigen::Vector3d l_B = R.transpose() * v_left, r_B = R.transpose() * v_right;
+  const VtrSplit sl = SplitByVtr(w_left_, l_B), sr = SplitByVtr(w_right_, r_B);
+  Eigen::Vector3d nu_B = 0.5 * (sl.base + sr.base);
+  nu_B.z() = 0.0;  // the pelvis stays: the hands take z
+  const Eigen::Vector3d nu_W = R * nu_B;
+  BimanualCommand c;
+  c.base_xy = nu_W.head<2>();
+  // The arms' shares plus the base's motion, which carries them.
+  c.left = R * sl.arm + Eigen::Vector3d(0, 0, sl.base.z()) + nu_W;
+  c.right = R * sr.arm + Eigen::Vector3d(0, 0, sr.base.z()) + nu_W;
+  return c;
+}
+
+void BimanualRig::Cycle(const BimanualCommand& command) {
+  robot_->BeginCycle();
+  Measure();
+  WholeBodyController& wb = robot_->controller();
+  for (int side = 0; side < 2; ++side) {
+    const LinkFrame& hand = side == 0 ? left_ : right_;
+    CartesianTask task;
+    task.priority = 1;
+    task.link = hand.link;
+    task.p_LP = hand.X_LP.translation;
+    // Rows in the hand-task frame: position in full; the orientation held about the axes the
+    // mission asks (e.g. all but the squeeze axis: turning about it keeps a face on a face).
+    task.R_RT = hand_task_frame_;
+    task.velocity.head<3>() = hand_task_frame_.transpose() * (side == 0 ? command.left : command.right);
+    task.velocity.tail<3>().setZero();
+    task.weights << 1, 1, 1, hand_angular_weights_.x(), hand_angular_weights_.y(), hand_angular_weights_.z();
+    wb.ik().AddTask(task);
+  }
+  wb.PrescribeJointVelocity(base_q_[0], command.base_xy.x());
+  wb.PrescribeJointVelocity(base_q_[1], command.base_xy.y());
+  wb.PrescribeJointVelocity(base_q_[2], 0.0);
+  if (pelvis_q_ >= 0) wb.PrescribeJointVelocity(pelvis_q_, 0.0);
+  robot_->EndCycle();
+  last_command_ = command;
+  if (cycle_hook_) cycle_hook_();
+  if (recorder_->RowDue()) {
+    row_.clear();
+    for (const Eigen::Vector3d* v : std::initializer_list<const Eigen::Vector3d*>{&p_left_, &p_right_, &f_left_, &f_right_, &command.left, &command.right})
+      for (int k = 0; k < 3; ++k) row_.push_back((*v)[k]);
+    row_.push_back(command.base_xy.x());
+    row_.push_back(command.base_xy.y());
+    for (const Eigen::Vector3d* v : std::initializer_list<const Eigen::Vector3d*>{&w_left_, &w_right_})
+      for (int k = 0; k < 3; ++k) row_.push_back((*v)[k]);
+    row_.push_back(static_cast<double>(phases_.size()));
+    row_.insert(row_.end(), extra_.begin(), extra_.end());
+  }
+  recorder_->AfterCycle(row_);
+}
+
+bool BimanualRig::RunPhase(const std::string& name, double timeout_s, const std::function<bool(BimanualCommand*)>& step) {
+  phases_.push_back({name, robot_->sim().time(), robot_->sim().time(), false});
+  if (failed_) return false;
+  const double start = robot_->sim().time();
+  bool done = false;
+  while (robot_->sim().time() - start < timeout_s) {
+    BimanualCommand command;
+    done = step(&command);
+    if (done) break;
+    Cycle(command);
+  }
+  phases_.back().end_s = robot_->sim().time();
+  phases_.back().completed = done;
+  failed_ = !done;
+  return done;
+}
+
+bool BimanualRig::Hold(const std::string& name, double seconds) {
+  const double until = robot_->sim().time() + seconds;
+  return RunPhase(name, seconds + 1.0, [&](BimanualCommand*) { return robot_->sim().time() >= until; });
+}
+
+void BimanualRig::AddPhaseCheck(MissionChecks* checks) const {
+  std::string missing;
+  for (const PhaseRecord& p : phases_)
+    if (!p.completed) missing += (missing.empty() ? "" : ", ") + p.name;
+  checks->Add("phases_completed", !failed_, failed_ ? "did not complete: " + missing : "every phase completed");
+}
+
+void BimanualRig::AddSummary(nlohmann::json* summary) const {
+  nlohmann::json phases = nlohmann::json::array();
+  for (const PhaseRecord& p : phases_)
+    phases.push_back({{"phase", p.name}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"completed", p.completed}});
+  (*summary)["phases"] = phases;
+  (*summary)["object_detections"] = object_.detections;
+}
+
+std::vector<std::pair<std::string, PlotSpec>> BimanualRig::StandardPlots() const {
+  std::vector<std::pair<std::string, PlotSpec>> plots;
+  PlotSpec forces = TimePlot("Estimated external forces on the hands (joint torques, momentum observer)", "[N]");
+  for (const char* hand : {"left", "right"})
+    for (const char* axis : {"x", "y", "z"})
+      forces.series.push_back({std::string("f_") + hand + "_" + axis, std::string(hand) + " " + axis});
+  plots.emplace_back("hand_forces.png", forces);
+  PlotSpec hands = TimePlot("Hand positions (robot kinematics)", "[m]");
+  for (const char* hand : {"left", "right"})
+    for (const char* axis : {"x", "y", "z"}) hands.series.push_back({std::string(hand) + "_" + axis, std::string(hand) + " " + axis});
+  plots.emplace_back("hands.png", hands);
+  PlotSpec weights = TimePlot("VTR weights of the arms (1: the arm moves alone)", "w [-]");
+  for (const char* hand : {"left", "right"})
+    for (const char* axis : {"x", "y", "z"})
+      weights.series.push_back({std::string("w_") + hand + "_" + axis, std::string(hand) + " " + axis});
+  plots.emplace_back("vtr_weights.png", weights);
+  return plots;
+}
+
+}  // namespace marionette

@@ -1,0 +1,144 @@
+#pragma once
+// BimanualRig: what the bimanual grasp missions (thesis §6.3) share.
+//
+// A SimulatedRobot with both hands under Cartesian velocity control through the whole-body IK
+// (orientation held), the base driven as a planar velocity; the object's pose from the ArUco
+// marker in the rendered head camera image (camera pose from the robot's own kinematics); the
+// hands' external forces from the joint torque sensors (momentum observer + contact-force
+// estimator on the controller's model); the VTR of each arm; the recorder with the grasp
+// columns; a phase runner that logs each named phase. Estimators and perception never read the
+// simulator's state: only the judging (and the recorded "true" columns) does.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "marionette/config/bimanual_config.h"
+#include "marionette/core/autonomy/bimanual_grasp.h"
+#include "marionette/core/autonomy/vtr.h"
+#include "marionette/core/dynamics/momentum_observer.h"
+#include "marionette/missions/mission_checks.h"
+#include "marionette/missions/mission_recorder.h"
+#include "marionette/missions/simulated_robot.h"
+
+namespace marionette {
+
+class ArucoMarkerDetector;
+class OffscreenRenderer;
+
+// The object as the robot sees it: a box of known size (a catalogue entry), pose from its marker.
+struct ObjectEstimate {
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d grasp_axis_W = Eigen::Vector3d::UnitY();  // horizontal, towards the robot's left
+  int detections = 0;
+};
+
+// Per cycle, set by a phase: the hands' world velocities and the base's planar velocity.
+struct BimanualCommand {
+  Eigen::Vector3d left = Eigen::Vector3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  Eigen::Vector2d base_xy = Eigen::Vector2d::Zero();  // world frame, m/s
+};
+
+class BimanualRig {
+ public:
+  BimanualRig(const MissionOptions& options, const std::filesystem::path& world,
+              std::vector<std::string> extra_columns = {});
+  ~BimanualRig();
+
+  SimulatedRobot& robot() { return *robot_; }
+  MissionRecorder& recorder() { return *recorder_; }
+  const BimanualConfig& config() const { return config_; }
+  const MissionOptions& options() const { return options_; }
+
+  // Scene set-up (before Start): the object's mass (to the simulator only; the inertia scales
+  // with it).
+  void SetBodyMass(const std::string& body, double kg);
+  // Builds the estimators and the recorder; call once the scene and the posture are set.
+  void Start();
+
+  // Renders the head camera and looks for the marker on an object of half sizes `half_size`
+  // (the marker on its -x face, the grasp along its y). Averages with earlier sightings.
+  std::optional<ObjectEstimate> LookForObject(const Eigen::Vector3d& half_size);
+
+  // Runs `step` every control cycle until it returns true (done) or `timeout_s` passes; each
+  // call fills the cycle's command. Logged as a phase; returns whether it completed. A failed
+  // phase stops every later one (they return false at once).
+  bool RunPhase(const std::string& name, double timeout_s, const std::function<bool(BimanualCommand*)>& step);
+  // Holds the hands still for `seconds` (part of the current phase list, logged).
+  bool Hold(const std::string& name, double seconds);
+  void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
+  // Which of the hands' rotations the IK holds, about the axes of frame R_WT (default: all,
+  // world axes). Weight 0 frees a rotation.
+  void SetHandOrientationHold(const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& angular_weights) {
+    hand_task_frame_ = R_WT;
+    hand_angular_weights_ = angular_weights;
+  }
+
+  // This cycle's measurements (robot's own kinematics and estimators).
+  const Eigen::Vector3d& left_position() const { return p_left_; }
+  const Eigen::Vector3d& right_position() const { return p_right_; }
+  const Eigen::Vector3d& left_force() const { return f_left_; }    // external force on the hand, world
+  const Eigen::Vector3d& right_force() const { return f_right_; }
+  Eigen::Matrix3d R_WB() const;
+  // Removes the estimators' standing offsets (sensor bias, model error at this posture); call
+  // with the hands free.
+  void TareForces() { observer_->Tare(); }
+  // The arms' VTR weights (base frame) and the split of hand velocities `v_left`, `v_right`
+  // (world) into arm shares and a base velocity = the mean of the two arms' ν [T 6.3].
+  BimanualCommand SplitWithVtr(const Eigen::Vector3d& v_left, const Eigen::Vector3d& v_right);
+  const Eigen::Vector3d& left_weights() const { return w_left_; }
+  const Eigen::Vector3d& right_weights() const { return w_right_; }
+
+  void AddPhaseCheck(MissionChecks* checks) const;
+  struct PhaseRecord {
+    std::string name;
+    double start_s = 0.0, end_s = 0.0;
+    bool completed = false;
+  };
+  const std::vector<PhaseRecord>& phase_log() const { return phases_; }
+  bool all_completed() const { return !failed_; }
+  void AddSummary(nlohmann::json* summary) const;
+  std::vector<std::pair<std::string, PlotSpec>> StandardPlots() const;
+  // The extra columns' values for the next logged row.
+  void SetExtra(std::vector<double> extra) { extra_ = std::move(extra); }
+
+ private:
+  void Cycle(const BimanualCommand& command);
+  void Measure();
+
+  MissionOptions options_;
+  BimanualConfig config_;
+  std::unique_ptr<SimulatedRobot> robot_;
+  std::unique_ptr<MissionRecorder> recorder_;
+  std::vector<std::string> extra_columns_;
+  std::vector<double> extra_, row_;
+  std::unique_ptr<MomentumObserver> observer_;
+  std::unique_ptr<ContactForceEstimator> estimator_;
+  std::vector<ContactWrench> wrenches_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<ArucoMarkerDetector> detector_;
+  LinkFrame left_, right_, camera_;
+  std::vector<int> left_arm_, right_arm_;  // q indices of each arm's own joints
+  int base_link_ = -1;
+  std::array<int, 3> base_q_{-1, -1, -1};
+  int pelvis_q_ = -1;
+  VtrThresholds vtr_thresholds_;
+  Eigen::VectorXd q_, v_, tau_;
+  Eigen::MatrixXd J_, J_arm_;
+  Eigen::Vector3d p_left_ = Eigen::Vector3d::Zero(), p_right_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f_left_ = Eigen::Vector3d::Zero(), f_right_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_left_ = Eigen::Vector3d::Ones(), w_right_ = Eigen::Vector3d::Ones();
+  BimanualCommand last_command_;
+  Eigen::Matrix3d hand_task_frame_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d hand_angular_weights_ = Eigen::Vector3d::Ones();
+  ObjectEstimate object_;
+  Eigen::Vector3d object_sum_ = Eigen::Vector3d::Zero(), axis_sum_ = Eigen::Vector3d::Zero();
+  std::vector<PhaseRecord> phases_;
+  bool failed_ = false;
+  std::function<void()> cycle_hook_;
+};
+
+}  // namespace marionette
