@@ -24,7 +24,11 @@ add_library(marionette_missions
   # autonomy/: autonomy for TPO (thesis ch. 6)
   src/autonomy/vtr_three_buttons.cc
   src/autonomy/bimanual_rig.cc
+  src/autonomy/bimanual_grasp_phases.cc
   src/autonomy/mass_estimation.cc
+  src/autonomy/mass_study.cc
+  src/autonomy/object_operator.cc
+  src/autonomy/bimanual_box_transport.cc
   # laser/: laser-guided locomanipulation (thesis ch. 7)
   src/laser/laser_rig.cc
   src/laser/laser_waypoints.cc

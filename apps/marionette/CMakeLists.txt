@@ -16,6 +16,7 @@ add_executable(marionette
   command_bench_laser.cc
   command_bench_dynamics.cc
   command_marker.cc
+  command_mass_study.cc
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer

@@ -18,6 +18,7 @@ int RunBenchBtCommand(const std::vector<std::string>& argv);  // bench bt (argv 
 int RunTpoCommand(const std::vector<std::string>& argv);      // tpo stream
 int RunLaserCommand(const std::vector<std::string>& argv);    // laser dataset|train|eval|detect
 int RunBenchLaserCommand(const std::vector<std::string>& argv);  // bench laser (argv after "laser")
+int RunMassStudyCommand(const std::vector<std::string>& argv);  // mass-study --out DIR
 int RunMarkerCommand(const std::vector<std::string>& argv);   // marker --out FILE.png
 int RunBenchDynamicsCommand(const std::vector<std::string>& argv);  // bench dynamics (argv after "dynamics")
 

@@ -34,6 +34,8 @@ Commands:
   tpo stream FILE.csv [--to ADDRESS:PORT] [--speed S]
                                  send an operator CSV over UDP in real time (live TPO input)
   marker --out FILE.png [--id N] write an ArUco marker image (to print, or as a texture)
+  mass-study --out DIR [--trials 15]
+                                 the thesis's mass-estimation trials: errors, mean +- std, plots
   laser dataset|train|eval|detect
                                  laser-spot datasets (COCO), SpotNet training, evaluation, detection
   bench tpo                      TPO sample-to-command latency (JSON)
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
     if (command == "tpo") return marionette::cli::RunTpoCommand(args);
     if (command == "laser") return marionette::cli::RunLaserCommand(args);
     if (command == "marker") return marionette::cli::RunMarkerCommand(args);
+    if (command == "mass-study") return marionette::cli::RunMassStudyCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

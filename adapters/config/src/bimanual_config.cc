@@ -24,7 +24,7 @@ class BimanualReader : public YamlFields {
     const YAML::Node root = LoadRoot();
     BimanualConfig c;
     c.source = path();
-    Keys(root, "bimanual.yaml", "marker, grasp, hands, approach", [&](const std::string& key, const YAML::Node& v) {
+    Keys(root, "bimanual.yaml", "marker, grasp, hands, approach, transport", [&](const std::string& key, const YAML::Node& v) {
       if (key == "marker") {
         c.marker_line = v.Mark().line + 1;
         Keys(v, "marker", "dictionary, id, size_m", [&](const std::string& k, const YAML::Node& x) {
@@ -80,6 +80,14 @@ class BimanualReader : public YamlFields {
           if (k == "widen_m") c.widen_m = Positive(x, "approach.widen_m");
           else if (k == "speed") c.approach_speed = Positive(x, "approach.speed");
           else if (k == "gain") c.approach_gain = Positive(x, "approach.gain");
+          else return false;
+          return true;
+        });
+      } else if (key == "transport") {
+        Keys(v, "transport", "gain, max_speed, base_gain", [&](const std::string& k, const YAML::Node& x) {
+          if (k == "gain") c.transport_gain = Positive(x, "transport.gain");
+          else if (k == "max_speed") c.transport_max_speed = Positive(x, "transport.max_speed");
+          else if (k == "base_gain") c.base_gain = Number(x, "transport.base_gain", Sign::kNonNegative);
           else return false;
           return true;
         });

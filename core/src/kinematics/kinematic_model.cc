@@ -242,6 +242,14 @@ Eigen::VectorXd KinematicModel::NeutralConfiguration() const {
   return Eigen::VectorXd::Zero(num_q()).cwiseMax(LowerLimits()).cwiseMin(UpperLimits());
 }
 
+void KinematicModel::ScaleLinkInertia(int link, double factor) {
+  if (link < 0 || link >= num_links()) throw std::invalid_argument("ScaleLinkInertia: link index out of range");
+  if (!std::isfinite(factor) || !(factor > 0.0))
+    throw std::invalid_argument("ScaleLinkInertia: factor for link '" + links_[link].name + "' must be finite and > 0");
+  links_[link].inertia.mass *= factor;
+  links_[link].inertia.inertia_Cm_L *= factor;
+}
+
 double KinematicModel::TotalMass() const {
   double mass = 0.0;
   for (const Link& link : links_) mass += link.inertia.mass;

@@ -21,3 +21,7 @@ approach:
   widen_m: 0.08              # first this far outside the object's sides, m
   speed: 0.10                # hand speed limit, m/s
   gain: 2.0                  # 1/s on the hand position error
+transport:                   # the operator's TPO Cartesian input while the object is held
+  gain: 0.25                 # object velocity per N of the right wrist's virtual force, m/(N s)
+  max_speed: 0.06            # m/s
+  base_gain: 0.6             # base velocity per N of the left wrist's force (drive directly), m/(N s)

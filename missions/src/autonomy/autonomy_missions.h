@@ -9,5 +9,6 @@ namespace marionette {
 
 std::unique_ptr<Mission> MakeVtrThreeButtonsMission();
 std::unique_ptr<Mission> MakeMassEstimationMission();
+std::unique_ptr<Mission> MakeBimanualBoxTransportMission();
 
 }  // namespace marionette

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "marionette/config/tpo_config.h"
@@ -86,8 +87,17 @@ void BimanualRig::SetBodyMass(const std::string& body, double kg) {
   mj_setConst(m, robot_->sim().data());
 }
 
+void BimanualRig::SetModelMassError(double fraction, std::uint64_t seed) {
+  estimator_model_ = std::make_unique<KinematicModel>(robot_->model());
+  std::mt19937_64 rng(seed * 2654435761ull + 11);
+  std::uniform_real_distribution<double> factor(1.0 - fraction, 1.0 + fraction);
+  for (int l = 0; l < estimator_model_->num_links(); ++l)
+    if (estimator_model_->link(l).inertia.mass > 0.0) estimator_model_->ScaleLinkInertia(l, factor(rng));
+}
+
 void BimanualRig::Start() {
-  const KinematicModel& model = robot_->model();
+  if (!estimator_model_) estimator_model_ = std::make_unique<KinematicModel>(robot_->model());
+  const KinematicModel& model = *estimator_model_;
   observer_ = std::make_unique<MomentumObserver>(model, MomentumObserverParams{});
   estimator_ = std::make_unique<ContactForceEstimator>(
       model, std::vector<ContactPoint>{{left_.link, left_.X_LP.translation, true}, {right_.link, right_.X_LP.translation, true}},

@@ -56,6 +56,9 @@ class BimanualRig {
   // Scene set-up (before Start): the object's mass (to the simulator only; the inertia scales
   // with it).
   void SetBodyMass(const std::string& body, double kg);
+  // The estimators' model with every link's mass (and inertia) off by a factor drawn uniformly
+  // in [1 − fraction, 1 + fraction] (seeded): how a real robot's model errs. Before Start.
+  void SetModelMassError(double fraction, std::uint64_t seed);
   // Builds the estimators and the recorder; call once the scene and the posture are set.
   void Start();
 
@@ -115,6 +118,7 @@ class BimanualRig {
   std::unique_ptr<MissionRecorder> recorder_;
   std::vector<std::string> extra_columns_;
   std::vector<double> extra_, row_;
+  std::unique_ptr<KinematicModel> estimator_model_;  // the model the estimators use
   std::unique_ptr<MomentumObserver> observer_;
   std::unique_ptr<ContactForceEstimator> estimator_;
   std::vector<ContactWrench> wrenches_;

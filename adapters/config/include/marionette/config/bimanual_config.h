@@ -29,6 +29,11 @@ struct BimanualConfig {
   double approach_speed = 0.15;        // m/s, hand speed limit while approaching
   double approach_gain = 1.5;          // 1/s
   double lift_m = 0.05;                // lift before estimating
+  // Transport: the operator's TPO Cartesian input (right wrist) as the object's velocity,
+  // ẋ = transport_gain f; the left wrist may drive the base directly, ν = base_gain f.
+  double transport_gain = 0.25;        // m/(N·s)
+  double transport_max_speed = 0.12;   // m/s
+  double base_gain = 0.8;              // m/(N·s)
 };
 
 BimanualConfig LoadBimanualConfig(const std::filesystem::path& path);

@@ -137,6 +137,10 @@ class KinematicModel {
 
   // Total mass of all links (kg).
   double TotalMass() const;
+  // Scales one link's mass and rotational inertia by `factor` (finite, > 0; the centre of mass
+  // stays): a model error for robustness studies. DynamicsData made before keep the old values.
+  // Throws std::invalid_argument for a bad link or factor.
+  void ScaleLinkInertia(int link, double factor);
   // Throws std::invalid_argument when the model cannot carry dynamics: a movable joint that
   // moves no mass and has no armature (its row of the mass matrix would be zero), naming the
   // joint and its child link.
