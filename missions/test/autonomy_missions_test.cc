@@ -1,8 +1,11 @@
 // The autonomy missions end to end (thesis ch. 6), judged from the simulator.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "marionette/missions/mission.h"
 
@@ -53,6 +56,42 @@ TEST(VtrThreeButtons, OneRopeIsFasterThanSwitchingControlPoints) {
   // VTR keeps the arm above the lower threshold it was given, up to what the arm's inertia and
   // the other force components carry it past.
   EXPECT_GT(with["min_vtr"]["x"].get<double>(), with["vtr"]["d"]["x"].get<double>() - 2 * with["vtr"]["delta"]["x"].get<double>());
+}
+
+// The thesis's mass-estimation trial [T 6.4.2] on an unseen mass and seed: the estimate from
+// joint torques within 1 % (the thesis: 3.8 %), the block lifted and put back, and the true
+// squeeze at the required force once it has settled.
+TEST(MassEstimation, EstimatesAnUnknownMassWithinOnePercent) {
+  const nlohmann::json s = RunMission("mass-estimation", 31, {{"--mass", "2.7"}, {"--initial-force", "40"}});
+  ExpectSafe(s);
+  EXPECT_TRUE(s["success"].get<bool>()) << s["failed_checks"];
+  EXPECT_DOUBLE_EQ(s["mass_true_kg"].get<double>(), 2.7);
+  EXPECT_LT(std::abs(s["mass_error_kg"].get<double>()), 0.01 * 2.7) << s["mass_estimate_kg"];
+  EXPECT_NEAR(s["grasp_force_target_n"].get<double>(), 1.4 * s["mass_estimate_kg"].get<double>() * 9.81 / 1.2, 1e-6);
+  EXPECT_LT(s["grasp_force_error_max_ratio"].get<double>(), 0.15);
+  EXPECT_GE(s["object_detections"].get<int>(), 5);
+}
+
+TEST(MassEstimation, BadFlagsAreOneClearError) {
+  for (const auto& [flag, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--mass", "4.5"}, {"--mass", "0.2"}, {"--mass", "2kg"}, {"--initial-force", "-3"}}) {
+    try {
+      RunMission("mass-estimation", 1, {{flag, value}});
+      ADD_FAILURE() << flag << " " << value << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(flag + " " + value + ": expected a number in"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// [T 6.4.3]: grasp, weigh, carry with the operator's ropes to a seeded target, place.
+TEST(BimanualBoxTransport, CarriesAnUnknownMassToTheTargetWithoutDroppingIt) {
+  const nlohmann::json s = RunMission("bimanual-box-transport", 23, {{"--mass", "3.1"}});
+  ExpectSafe(s);
+  EXPECT_TRUE(s["success"].get<bool>()) << s["failed_checks"];
+  EXPECT_FALSE(s["dropped"].get<bool>());
+  EXPECT_LE(s["grasp_force_error_max_ratio"].get<double>(), 0.15);
+  EXPECT_LT(std::abs(s["mass_error_kg"].get<double>()), 0.03);
 }
 
 }  // namespace

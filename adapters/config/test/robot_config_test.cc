@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "marionette/config/bimanual_config.h"
 #include "marionette/config/robot_config.h"
 #include "marionette/config/tpo_config.h"
 
@@ -142,6 +143,34 @@ TEST(TpoConfig, VtrSectionIsReadAndChecked) {
             std::string::npos);
   EXPECT_NE(error("marionette_vtr7.yaml", "vtr: {d: [0.2, 0.2, 0.2]}\n").find("vtr.control_points: missing"),
             std::string::npos);
+}
+
+TEST(BimanualConfig, ReadsTheShippedSetUpAndNamesBadFields) {
+  const BimanualConfig c =
+      LoadBimanualConfig(std::filesystem::path(MARIONETTE_TEST_DATA_DIR) / "robots/centauro_like/bimanual.yaml");
+  EXPECT_DOUBLE_EQ(c.marker_size_m, 0.10);
+  EXPECT_DOUBLE_EQ(c.initial_force_n, 45.0);
+  EXPECT_DOUBLE_EQ(c.grasp.safety_gain, 1.4);
+  EXPECT_DOUBLE_EQ(c.grasp.static_friction, 0.6);
+  EXPECT_DOUBLE_EQ(c.grasp.damping.x(), 2500.0);
+  EXPECT_DOUBLE_EQ(c.grasp.stiffness.z(), 200.0);
+  auto error = [](const std::string& name, const std::string& text) {
+    try {
+      LoadBimanualConfig(Write(name, text));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("marionette_bi1.yaml", "marker:\n  id: 7\n  size_m: ten cm\n")
+                .find("marionette_bi1.yaml:3: marker.size_m: 'ten cm' is not a number"),
+            std::string::npos)
+      << error("marionette_bi1.yaml", "marker:\n  id: 7\n  size_m: ten cm\n");
+  EXPECT_NE(error("marionette_bi2.yaml", "marker: {size_m: -0.1}\n").find("marker.size_m"), std::string::npos);
+  EXPECT_NE(error("marionette_bi3.yaml", "marker: {id: 2.5}\n").find("marker.id"), std::string::npos);
+  EXPECT_NE(error("marionette_bi4.yaml", "grasp: {safety_gain: 0.8}\n").find("grasp.safety_gain"), std::string::npos);
+  EXPECT_NE(error("marionette_bi5.yaml", "grasp: {damping: [1, 2]}\n").find("grasp.damping"), std::string::npos);
+  EXPECT_NE(error("marionette_bi6.yaml", "grip: {}\n").find("unknown key 'grip'"), std::string::npos);
 }
 
 }  // namespace

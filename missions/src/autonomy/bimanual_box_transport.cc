@@ -6,6 +6,7 @@
 // Success (simulator): the box rests released inside the target rectangle, flat; it never left
 // either hand while carried; each hand's true squeeze stayed within ±15 % of f̄ while carried.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -22,6 +23,7 @@ const Eigen::Vector3d kBoxHalf(0.125, 0.20, 0.125);  // the box's known size (ca
 const Eigen::Vector2d kTargetHalf(0.175, 0.25);      // the target rectangle (world doc)
 constexpr double kDefaultMass = 1.958;               // kg
 constexpr double kCarryHeight = 0.18;                // m over its resting height while carried (forearms clear the table)
+constexpr double kSwingSettle_s = 2.0;               // s held still before the put-down
 constexpr double kNearTarget = 0.12;                 // m: the base has brought the box this near
 constexpr double kArrived = 0.015;                   // m, the operator's "it is there"
 constexpr double kArrivedHold_s = 0.5;
@@ -54,7 +56,7 @@ class BimanualBoxTransport final : public Mission {
     const double mass = FlagNumber(options, "--mass", kDefaultMass, 0.5, 4.0, "kg");
     BimanualRig rig(options, options.data_dir / "worlds/bimanual_transport.xml",
                     {"box_x", "box_y", "box_z", "grip_true_left", "grip_true_right", "grip_est_left", "grip_est_right",
-                     "grip_target", "op_vx", "op_vy", "op_vz"});
+                     "grip_target", "op_vx", "op_vy", "op_vz", "box_tilt_deg"});
     const BimanualConfig& cfg = rig.config();
     ObjectOperator person(options, SuitParams(LoadTpoConfig(options.data_dir / "robots/centauro_like/tpo.yaml")), cfg);
     SimulatedRobot& robot = rig.robot();
@@ -103,8 +105,9 @@ class BimanualBoxTransport final : public Mission {
       }
       person.Observe(sim.time(), b, robot.state().base_pose);  // the person watches the box and the base
       const Eigen::Vector2d n = grasp.NormalForces();
+      const double tilt = std::acos(std::clamp(d->xmat[9 * box + 8], -1.0, 1.0)) * 180.0 / M_PI;  // box z vs up
       rig.SetExtra({b.x(), b.y(), b.z(), tl, tr, n.x(), n.y(), grasp.force_target(), op_velocity.x(), op_velocity.y(),
-                    op_velocity.z()});
+                    op_velocity.z(), tilt});
     });
 
     grasp.FindAndReach();
@@ -144,9 +147,13 @@ class BimanualBoxTransport final : public Mission {
         },
         base_velocity);
     carrying = false;
+    // Held still a moment (a box held at two points swings about the grip axis after the ride),
+    // then down onto the table, the person still nudging it over the centre of the rectangle.
+    grasp.HoldStill("let it stop swinging", kSwingSettle_s);
+    person.SetTarget(carry_to, Eigen::Vector3d(1, 1, 0));
+    grasp.PutDown(velocity);
     person.ClearTarget();
     op_velocity.setZero();
-    grasp.PutDown();
     grasp.Release();
 
     // Judged from the simulator.

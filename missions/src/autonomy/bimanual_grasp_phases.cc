@@ -17,7 +17,11 @@ constexpr double kSettled = 0.03;          // the squeeze has settled within thi
 constexpr double kSettledMin_n = 0.3;      // ... or within this (light objects)
 constexpr double kSettleHold_s = 0.5;      // ... for this long
 constexpr double kReachedHold_s = 0.3;     // the initial squeeze is held this long before lifting
-constexpr double kRestingShare = 0.3;      // put down: the hands carry less than this of m̄ g
+constexpr double kPressShare = 0.5;        // press it flat: stop when the support pushes this of m̄ g
+constexpr double kPressDepth = 0.05;       // ... or the hands went this far down
+constexpr double kPressSpeed = 0.02;       // m/s
+constexpr double kRestingShare = 0.1;      // put down: the hands carry less than this of m̄ g (an object
+                                           // landing on an edge turns flat first)
 
 Eigen::Vector3d Clamp(const Eigen::Vector3d& v, double max_norm) {
   const double n = v.norm();
@@ -170,14 +174,38 @@ bool BimanualGraspPhases::Carry(const std::string& name, double timeout_s, const
   return ok;
 }
 
-bool BimanualGraspPhases::PutDown() {
-  Debounce resting(0.15);
+bool BimanualGraspPhases::HoldStill(const std::string& name, double seconds) {
+  const double& now = rig_->robot().sim().data()->time;
+  const double until = now + seconds;
+  return rig_->RunPhase(name, seconds + 1.0, [&](BimanualCommand* c) {
+    Squeeze(c, Eigen::Vector3d::Zero(), true);
+    return now >= until;
+  });
+}
+
+bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide) {
+  Debounce resting(0.1);
   const double& now = rig_->robot().sim().data()->time;
   const double weight = estimator_.mass_kg() * rig_->config().grasp.gravity;
-  return rig_->RunPhase("put it down", 8.0, [&](BimanualCommand* c) {
-    const double load = -(rig_->left_force().z() + rig_->right_force().z());
-    if (resting.Update(load < kRestingShare * weight, now)) return true;
-    Squeeze(c, Eigen::Vector3d(0, 0, -kLowerSpeed), true);
+  auto down = [&](BimanualCommand* c, double speed) {
+    Eigen::Vector3d xdot(0, 0, -speed);
+    if (guide) xdot.head<2>() += guide().head<2>();
+    Squeeze(c, xdot, true);
+  };
+  auto load = [&] { return -(rig_->left_force().z() + rig_->right_force().z()); };
+  rig_->RunPhase("put it down", 8.0, [&](BimanualCommand* c) {
+    if (resting.Update(load() < kRestingShare * weight, now)) return true;
+    down(c, kLowerSpeed);
+    return false;
+  });
+  // Held at two points an object may hang tilted about the grip axis and land on an edge: the
+  // hands go on down (it pivots flat on the support) until they would have to slide down its
+  // faces (the support pushes back with more than kPressShare of its weight) or kPressDepth.
+  const double z0 = rig_->left_position().z() + rig_->right_position().z();
+  return rig_->RunPhase("press it flat", 4.0, [&](BimanualCommand* c) {
+    const double lowered = 0.5 * (z0 - rig_->left_position().z() - rig_->right_position().z());
+    if (-load() > kPressShare * weight || lowered >= kPressDepth) return true;
+    down(c, kPressSpeed);
     return false;
   });
 }

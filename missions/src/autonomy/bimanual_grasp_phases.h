@@ -31,7 +31,11 @@ class BimanualGraspPhases {
   // when `done` says so.
   bool Carry(const std::string& name, double timeout_s, const std::function<Eigen::Vector3d()>& velocity,
              const std::function<bool()>& done, const std::function<Eigen::Vector2d()>& base_velocity = {});
-  bool PutDown();              // lower until the support carries it
+  // Holds the object still (squeeze kept) for `seconds`.
+  bool HoldStill(const std::string& name, double seconds);
+  // Lowers until the support carries it; `guide` (optional) adds the operator's horizontal
+  // correction of the object's velocity (world; its z is ignored).
+  bool PutDown(const std::function<Eigen::Vector3d()>& guide = {});
   bool Release();              // open the hands, hold still
 
   // While the squeeze is being judged (settled at f̄ or carrying): for the caller's metrics.

@@ -249,6 +249,8 @@ void BimanualRig::AddSummary(nlohmann::json* summary) const {
     phases.push_back({{"phase", p.name}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"completed", p.completed}});
   (*summary)["phases"] = phases;
   (*summary)["object_detections"] = object_.detections;
+  (*summary)["object_centre_estimate"] = {object_.centre_W.x(), object_.centre_W.y(), object_.centre_W.z()};
+  (*summary)["object_grasp_axis_estimate"] = {object_.grasp_axis_W.x(), object_.grasp_axis_W.y(), object_.grasp_axis_W.z()};
 }
 
 std::vector<std::pair<std::string, PlotSpec>> BimanualRig::StandardPlots() const {

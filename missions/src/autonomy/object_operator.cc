@@ -49,9 +49,10 @@ void ObjectOperator::SetBaseTarget(const Eigen::Vector2d& base_W) {
   simulated_->SetGoal(InputSide::kLeft, goal);
 }
 
-void ObjectOperator::SetTarget(const Eigen::Vector3d& target_W) {
+void ObjectOperator::SetTarget(const Eigen::Vector3d& target_W, const Eigen::Vector3d& mask) {
   if (!simulated_) return;
   WristGoal goal{WristGoal::Kind::kPoint, target_W};
+  goal.mask = mask;
   goal.min_pull_m = 0.03;
   simulated_->SetGoal(InputSide::kRight, goal);
 }

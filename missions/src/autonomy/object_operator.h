@@ -27,7 +27,7 @@ class ObjectOperator {
   // The simulated person: what they see (the object, the robot's base: x, y, yaw) and where
   // they want the object and, for long carries, the base (world); no target: that wrist rests.
   void Observe(double now, const Eigen::Vector3d& object_W, const Eigen::Vector3d& base_pose);
-  void SetTarget(const Eigen::Vector3d& target_W);
+  void SetTarget(const Eigen::Vector3d& target_W, const Eigen::Vector3d& mask = Eigen::Vector3d::Ones());
   void SetBaseTarget(const Eigen::Vector2d& base_W);
   void ClearTarget();
   double PerceivedError() const;  // m, the simulated person's (+inf when not simulated)
