@@ -24,6 +24,23 @@ std::string CameraNames(const mjModel* model) {
   return names;
 }
 
+// The fields every overlay geom shares: decoration, no model object, transparency, the camera
+// distance the sorter for transparent geoms needs (mjv_updateScene set it for the model's
+// geoms), the label; then counts it in.
+void FinishOverlayGeom(mjvGeom* geom, const Eigen::Vector3d& centre_W, const std::string& label, mjvScene* scene) {
+  geom->category = mjCAT_DECOR;
+  geom->objtype = mjOBJ_UNKNOWN;
+  geom->objid = -1;
+  geom->segid = -1;
+  geom->transparent = geom->rgba[3] < 1.0f;
+  mjtNum head[3], forward[3], up[3];
+  mjv_cameraInModel(head, forward, up, scene);
+  geom->camdist = static_cast<float>((centre_W - Eigen::Vector3d(head[0], head[1], head[2])).norm());
+  std::strncpy(geom->label, label.c_str(), sizeof(geom->label) - 1);
+  geom->label[sizeof(geom->label) - 1] = '\0';
+  ++scene->ngeom;
+}
+
 }  // namespace
 
 bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene) {
@@ -36,20 +53,7 @@ bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene) {
   // mjv_makeConnector sets size[2] to the full length, but MuJoCo 2.2's renderer draws an
   // mjGEOM_ARROW only size[2] / 2 long (measured; see the overlay test), so double it.
   geom->size[2] = 2.0f * static_cast<float>((arrow.to_W - arrow.from_W).norm());
-  geom->category = mjCAT_DECOR;
-  geom->objtype = mjOBJ_UNKNOWN;
-  geom->objid = -1;
-  geom->segid = -1;
-  geom->transparent = arrow.rgba[3] < 1.0f;
-  // The sorter for transparent geoms needs the distance to the camera; mjv_updateScene has
-  // already set it for the model's geoms.
-  mjtNum head[3], forward[3], up[3];
-  mjv_cameraInModel(head, forward, up, scene);
-  const Eigen::Vector3d centre = 0.5 * (arrow.from_W + arrow.to_W);
-  geom->camdist = static_cast<float>((centre - Eigen::Vector3d(head[0], head[1], head[2])).norm());
-  std::strncpy(geom->label, arrow.label.c_str(), sizeof(geom->label) - 1);
-  geom->label[sizeof(geom->label) - 1] = '\0';
-  ++scene->ngeom;
+  FinishOverlayGeom(geom, 0.5 * (arrow.from_W + arrow.to_W), arrow.label, scene);
   return true;
 }
 
@@ -68,17 +72,7 @@ bool AppendEllipsoidGeom(const OverlayEllipsoid& e, mjvScene* scene) {
     for (int c = 0; c < 3; ++c) mat[3 * r + c] = R(r, c);
   mjvGeom* geom = scene->geoms + scene->ngeom;
   mjv_initGeom(geom, mjGEOM_ELLIPSOID, half, pos, mat, e.rgba.data());
-  geom->category = mjCAT_DECOR;
-  geom->objtype = mjOBJ_UNKNOWN;
-  geom->objid = -1;
-  geom->segid = -1;
-  geom->transparent = e.rgba[3] < 1.0f;
-  mjtNum head[3], forward[3], up[3];
-  mjv_cameraInModel(head, forward, up, scene);
-  geom->camdist = static_cast<float>((e.centre_W - Eigen::Vector3d(head[0], head[1], head[2])).norm());
-  std::strncpy(geom->label, e.label.c_str(), sizeof(geom->label) - 1);
-  geom->label[sizeof(geom->label) - 1] = '\0';
-  ++scene->ngeom;
+  FinishOverlayGeom(geom, e.centre_W, e.label, scene);
   return true;
 }
 

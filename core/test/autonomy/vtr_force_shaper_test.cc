@@ -9,41 +9,16 @@
 #include "marionette/core/autonomy/vtr_force_shaper.h"
 #include "marionette/core/control/whole_body_controller.h"
 #include "marionette/core/kinematics/forward_kinematics.h"
+#include "../test_robots.h"
 
 namespace marionette {
 namespace {
-
-// world -> base_x -> base_y -> base_yaw -> pelvis_z (slide, -0.3..0.1) -> 3-joint arm
-// (shoulder yaw, shoulder pitch, elbow pitch) -> hand.
-KinematicModel MobileArm() {
-  KinematicModelBuilder b;
-  for (const char* name : {"world", "bx", "by", "base", "pelvis", "a1", "a2", "a3", "hand"}) b.AddLink(name);
-  auto joint = [](const char* name, JointType type, Eigen::Vector3d xyz, Eigen::Vector3d axis, double lo, double hi) {
-    Joint j;
-    j.name = name;
-    j.type = type;
-    j.X_PJ.translation = xyz;
-    j.axis_J = axis;
-    j.limits = {lo, hi, 2.0, 50.0};
-    return j;
-  };
-  using V = Eigen::Vector3d;
-  b.AddJoint(joint("base_x", JointType::kPrismatic, V(0, 0, 0), V(1, 0, 0), -100, 100), "world", "bx");
-  b.AddJoint(joint("base_y", JointType::kPrismatic, V(0, 0, 0), V(0, 1, 0), -100, 100), "bx", "by");
-  b.AddJoint(joint("base_yaw", JointType::kContinuous, V(0, 0, 0), V(0, 0, 1), 0, 0), "by", "base");
-  b.AddJoint(joint("pelvis_z", JointType::kPrismatic, V(0, 0, 0.7), V(0, 0, 1), -0.3, 0.1), "base", "pelvis");
-  b.AddJoint(joint("sh_yaw", JointType::kRevolute, V(0.1, 0.2, 0.3), V(0, 0, 1), -2.5, 2.5), "pelvis", "a1");
-  b.AddJoint(joint("sh_pitch", JointType::kRevolute, V(0, 0, 0), V(0, 1, 0), -2.5, 2.5), "a1", "a2");
-  b.AddJoint(joint("elbow", JointType::kRevolute, V(0.4, 0, 0), V(0, 1, 0), -2.8, 2.8), "a2", "a3");
-  b.AddJoint(joint("tool", JointType::kFixed, V(0.4, 0, 0), V(1, 0, 0), 0, 0), "a3", "hand");
-  return std::move(b).Build();
-}
 
 constexpr int kBaseX = 0, kBaseY = 1, kPelvis = 3, kShYaw = 4, kShPitch = 5, kElbow = 6;
 
 class VtrShaperTest : public ::testing::Test {
  protected:
-  VtrShaperTest() : model_(MobileArm()) {
+  VtrShaperTest() : model_(testing::MobileArm()) {
     const int n = model_.num_q();
     TpoParams p;
     p.suit.dead_zone_m = 0.0;
@@ -229,7 +204,7 @@ TEST_F(VtrShaperTest, BadParametersAreRejectedNamingTheField) {
 }
 
 TEST(VtrMax, BoundsTheVtrOfEveryConfiguration) {
-  const KinematicModel model = MobileArm();
+  const KinematicModel model = testing::MobileArm();
   const std::vector<int> arm = {kShYaw, kShPitch, kElbow};
   const int hand = model.LinkIndex("hand"), base = model.LinkIndex("base");
   const Eigen::Vector3d beta_max = EstimateMaxVtr(model, hand, Eigen::Vector3d::Zero(), arm, base, 3000);

@@ -38,6 +38,23 @@ std::vector<int> OwnJoints(const KinematicModel& model, int link, int other) {
 
 }  // namespace
 
+int PlaceBlockOnTable(Simulation* sim, std::mt19937_64* rng, double table_x_lo, double table_x_hi) {
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); };
+  mjModel* m = sim->model();
+  const int table = sim->BodyId("block_table");
+  m->body_pos[3 * table + 0] = uniform(table_x_lo, table_x_hi);
+  m->body_pos[3 * table + 1] = uniform(-0.1, 0.1);
+  const int q = m->jnt_qposadr[sim->JointId("block_free")];
+  const double yaw = uniform(-0.15, 0.15);
+  m->qpos0[q + 0] = m->body_pos[3 * table] - uniform(0.14, 0.16);
+  m->qpos0[q + 1] = m->body_pos[3 * table + 1] + uniform(-0.05, 0.05);
+  m->qpos0[q + 2] = 0.926;  // 1 mm above the top: it settles
+  m->qpos0[q + 3] = std::cos(yaw / 2);
+  m->qpos0[q + 4] = m->qpos0[q + 5] = 0.0;
+  m->qpos0[q + 6] = std::sin(yaw / 2);
+  return q;
+}
+
 BimanualRig::BimanualRig(const MissionOptions& options, const std::filesystem::path& world,
                          std::vector<std::string> extra_columns)
     : options_(options),

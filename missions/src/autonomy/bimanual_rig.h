@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct BimanualCommand {
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
   Eigen::Vector2d base_xy = Eigen::Vector2d::Zero();  // world frame, m/s
 };
+
+// The bimanual worlds' table and block placed from `rng` within the ranges their MJCF documents:
+// the table's x in [table_x_lo, table_x_hi], y ±0.1; the block 0.14–0.16 m behind its front edge,
+// y ±0.05 from its centre, yaw ±0.15 rad. Call before mj_resetData (it sets qpos0). Returns the
+// block's free joint qpos address.
+int PlaceBlockOnTable(Simulation* sim, std::mt19937_64* rng, double table_x_lo, double table_x_hi);
 
 class BimanualRig {
  public:

@@ -50,18 +50,8 @@ class MassEstimation final : public Mission {
     mjModel* m = sim.model();
     // The scene from the seed, within the world's documented ranges.
     std::mt19937_64 rng(options.seed);
-    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    const int table = sim.BodyId("block_table"), block = sim.BodyId("block");
-    m->body_pos[3 * table + 0] = uniform(1.3, 1.6);
-    m->body_pos[3 * table + 1] = uniform(-0.1, 0.1);
-    const int block_q = m->jnt_qposadr[sim.JointId("block_free")];
-    const double yaw = uniform(-0.15, 0.15);
-    m->qpos0[block_q + 0] = m->body_pos[3 * table] - uniform(0.14, 0.16);
-    m->qpos0[block_q + 1] = m->body_pos[3 * table + 1] + uniform(-0.05, 0.05);
-    m->qpos0[block_q + 2] = 0.926;
-    m->qpos0[block_q + 3] = std::cos(yaw / 2);
-    m->qpos0[block_q + 4] = m->qpos0[block_q + 5] = 0.0;
-    m->qpos0[block_q + 6] = std::sin(yaw / 2);
+    const int block_q = PlaceBlockOnTable(&sim, &rng, 1.3, 1.6);
+    const int block = sim.BodyId("block");
     rig.SetBodyMass("block", mass);
     const double model_error = FlagNumber(options, "--model-mass-error", 0.0, 0.0, 0.2, "fraction");
     if (model_error > 0.0) rig.SetModelMassError(model_error, options.seed);
