@@ -7,7 +7,7 @@ namespace marionette {
 namespace {
 
 constexpr double kGraspAbove = 0.09;       // m above the object's centre (forearms above the support)
-constexpr double kSideGap = 0.01;          // m between each hand and its face before the squeeze
+constexpr double kSideGap = 0.02;          // m between each hand and its face before the squeeze
 constexpr double kAheadClearance = 0.15;   // m in front of the object's face while widening
 constexpr double kHeightTolerance = 0.03;  // m, the hands' height at the sides (the faces are tall)
 constexpr double kLiftSpeed = 0.04;        // m/s
@@ -90,12 +90,15 @@ bool BimanualGraspPhases::FindAndReach() {
   // Widen first, in front of the object; then forward beside it; then in to its faces.
   Approach("open the arms in front of the object", half_size_.x() + kAheadClearance, cfg.widen_m, cfg.approach_speed, 0.03);
   Approach("hands wide of the object's sides", 0.0, cfg.widen_m, cfg.approach_speed, 0.015);
+  // Zero the force estimate here, the hands surely free (sensor bias, model error at about
+  // the grasp posture): at the faces a hand whose shape does not follow a turned object may
+  // already touch it.
+  rig_->Hold("settle the hands", 0.6);
+  rig_->TareForces();
   return Approach("hands at the object's sides", 0.0, kSideGap, 0.5 * cfg.approach_speed, 0.006);
 }
 
 bool BimanualGraspPhases::Grasp() {
-  rig_->Hold("settle the hands", 0.6);
-  rig_->TareForces();  // hands free: what the estimate reads now is bias and model error
   f_target_ = initial_force_;
   Debounce reached(kReachedHold_s);
   const double& now = rig_->robot().sim().data()->time;
