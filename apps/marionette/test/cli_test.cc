@@ -123,6 +123,13 @@ TEST(CliHelp, EverySubcommandHasHelp) {
   EXPECT_NE(RunCli("run --help").out.find("vtr-three-buttons: --no-vtr"), std::string::npos);
 }
 
+TEST(CliRun, AMassOutsideTheRangeIsOneLineAndExitOne) {
+  const Output o = RunCli("run mass-estimation --out /tmp/marionette_cli_out --mass 7");
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("--mass 7: expected a number in [0.5, 4] (kg)"), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+}
+
 TEST(CliRun, AMissionsOwnOptionIsRefusedByOtherMissions) {
   const Output o = RunCli("run tpo-teaching --out /tmp/marionette_cli_out --no-vtr");
   EXPECT_EQ(o.status, 1);

@@ -1,6 +1,7 @@
 #include "marionette/missions/tpo_rig.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -155,7 +156,10 @@ void TpoRig::UpdateArrows() {
   for (int i = 0; i < 3; ++i)
     if (vtr_focus_state_.weights[i] < 1.0) on += std::string(on.empty() ? "" : " ") + axis[i];
   if (vtr_enabled_ && !on.empty()) {
-    e.label = "VTR ON " + on;
+    char weights[48];
+    std::snprintf(weights, sizeof(weights), " (w %.2f %.2f %.2f)", vtr_focus_state_.weights.x(),
+                  vtr_focus_state_.weights.y(), vtr_focus_state_.weights.z());
+    e.label = "VTR ON " + on + weights;
     e.rgba = {1.0f, 0.45f, 0.0f, 0.4f};
   }
   recorder_->SetEllipsoids({e});
