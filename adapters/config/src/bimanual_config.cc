@@ -65,11 +65,13 @@ class BimanualReader : public YamlFields {
       } else if (key == "hands") {
         Keys(v, "hands", "left, right", [&](const std::string& k, const YAML::Node& x) {
           if (k != "left" && k != "right") return false;
-          Keys(x, "hands." + k, "site, contact_offset_m", [&](const std::string& kk, const YAML::Node& y) {
+          Keys(x, "hands." + k, "site, contact_offset_m, contact_ahead_m", [&](const std::string& kk, const YAML::Node& y) {
             if (kk == "site") (k == "left" ? c.left_site : c.right_site) = String(y, "hands." + k + ".site", true);
             else if (kk == "contact_offset_m")
               (k == "left" ? c.left_contact_offset_m : c.right_contact_offset_m) =
                   Number(y, "hands." + k + ".contact_offset_m", Sign::kNonNegative);
+            else if (kk == "contact_ahead_m")
+              (k == "left" ? c.left_contact_ahead_m : c.right_contact_ahead_m) = Number(y, "hands." + k + ".contact_ahead_m");
             else return false;
             return true;
           });

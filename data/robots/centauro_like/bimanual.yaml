@@ -16,7 +16,9 @@ grasp:
   lift_m: 0.05               # lift before the mass is estimated, m
 hands:
   left: {site: left_ee, contact_offset_m: 0.071}    # ball hand: site to its surface
-  right: {site: right_ee, contact_offset_m: 0.04}   # gripper's outer face
+  right: {site: right_ee, contact_offset_m: 0.04, contact_ahead_m: 0.06}
+                             # the gripper's outer face; it touches with its lower jaw's end, 6 cm
+                             # ahead of the site: the approach aims that point at the face's centre
 approach:
   widen_m: 0.08              # first this far outside the object's sides, m
   speed: 0.10                # hand speed limit, m/s

@@ -69,8 +69,9 @@ bool BimanualGraspPhases::Approach(const std::string& name, double ahead, double
   return rig_->RunPhase(name, 25.0, [&](BimanualCommand* c) {
     const Eigen::Vector3d centre = object_->centre_W + Eigen::Vector3d(0, 0, kGraspAbove) - ahead * rig_->R_WB().col(0);
     const Eigen::Vector3d& axis = object_->grasp_axis_W;
-    const Eigen::Vector3d gl = centre + axis * (half_size_.y() + cfg.left_contact_offset_m + gap);
-    const Eigen::Vector3d gr = centre - axis * (half_size_.y() + cfg.right_contact_offset_m + gap);
+    const Eigen::Vector3d x_B = rig_->R_WB().col(0);
+    const Eigen::Vector3d gl = centre + axis * (half_size_.y() + cfg.left_contact_offset_m + gap) - x_B * cfg.left_contact_ahead_m;
+    const Eigen::Vector3d gr = centre - axis * (half_size_.y() + cfg.right_contact_offset_m + gap) - x_B * cfg.right_contact_ahead_m;
     const Eigen::Vector3d el = gl - rig_->left_position(), er = gr - rig_->right_position();
     auto there = [&](const Eigen::Vector3d& e) { return e.head<2>().norm() < tolerance && std::abs(e.z()) < kHeightTolerance; };
     if (there(el) && there(er)) return true;

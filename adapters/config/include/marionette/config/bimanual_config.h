@@ -25,6 +25,9 @@ struct BimanualConfig {
   std::string left_site = "left_ee", right_site = "right_ee";  // the hands' contact sites
   double left_contact_offset_m = 0.071;   // hand site to its contact surface, along the squeeze
   double right_contact_offset_m = 0.04;
+  // Where each hand first touches a face, ahead of its site along the robot's x (a gripper
+  // touches with its jaw's end): the approach aims that point at the face's centre.
+  double left_contact_ahead_m = 0.0, right_contact_ahead_m = 0.0;
   double widen_m = 0.08;               // approach: first this far outside the object's sides
   double approach_speed = 0.15;        // m/s, hand speed limit while approaching
   double approach_gain = 1.5;          // 1/s
