@@ -29,6 +29,7 @@ add_library(marionette_missions
   src/autonomy/mass_study.cc
   src/autonomy/object_operator.cc
   src/autonomy/bimanual_box_transport.cc
+  src/autonomy/block_into_container.cc
   # laser/: laser-guided locomanipulation (thesis ch. 7)
   src/laser/laser_rig.cc
   src/laser/laser_waypoints.cc

@@ -10,5 +10,6 @@ namespace marionette {
 std::unique_ptr<Mission> MakeVtrThreeButtonsMission();
 std::unique_ptr<Mission> MakeMassEstimationMission();
 std::unique_ptr<Mission> MakeBimanualBoxTransportMission();
+std::unique_ptr<Mission> MakeBlockIntoContainerMission();
 
 }  // namespace marionette

@@ -6,8 +6,8 @@
 namespace marionette {
 namespace {
 
-constexpr double kGraspAbove = 0.09;       // m above the object's centre (forearms above the support)
 constexpr double kSideGap = 0.02;          // m between each hand and its face before the squeeze
+constexpr double kSideTolerance = 0.01;    // m: near enough to the faces (the squeeze closes the rest)
 constexpr double kAheadClearance = 0.15;   // m in front of the object's face while widening
 constexpr double kHeightTolerance = 0.03;  // m, the hands' height at the sides (the faces are tall)
 constexpr double kLiftSpeed = 0.04;        // m/s
@@ -44,9 +44,12 @@ class Debounce {
 
 }  // namespace
 
-BimanualGraspPhases::BimanualGraspPhases(BimanualRig* rig, const Eigen::Vector3d& half_size, double initial_force_n)
+BimanualGraspPhases::BimanualGraspPhases(BimanualRig* rig, const Eigen::Vector3d& half_size, double initial_force_n,
+                                         double grasp_above, int marker_id)
     : rig_(rig),
       half_size_(half_size),
+      grasp_above_(grasp_above),
+      marker_id_(marker_id),
       initial_force_(initial_force_n),
       f_target_(initial_force_n),
       law_(rig->config().grasp),
@@ -67,7 +70,7 @@ void BimanualGraspPhases::Squeeze(BimanualCommand* c, const Eigen::Vector3d& xdo
 bool BimanualGraspPhases::Approach(const std::string& name, double ahead, double gap, double speed, double tolerance) {
   const BimanualConfig& cfg = rig_->config();
   return rig_->RunPhase(name, 25.0, [&](BimanualCommand* c) {
-    const Eigen::Vector3d centre = object_->centre_W + Eigen::Vector3d(0, 0, kGraspAbove) - ahead * rig_->R_WB().col(0);
+    const Eigen::Vector3d centre = object_->centre_W + Eigen::Vector3d(0, 0, grasp_above_) - ahead * rig_->R_WB().col(0);
     const Eigen::Vector3d& axis = object_->grasp_axis_W;
     const Eigen::Vector3d x_B = rig_->R_WB().col(0);
     const Eigen::Vector3d gl = centre + axis * (half_size_.y() + cfg.left_contact_offset_m + gap) - x_B * cfg.left_contact_ahead_m;
@@ -83,7 +86,7 @@ bool BimanualGraspPhases::Approach(const std::string& name, double ahead, double
 bool BimanualGraspPhases::FindAndReach() {
   int cycle = 0;
   rig_->RunPhase("find the marker", 3.0, [&](BimanualCommand*) {
-    if (cycle++ % 50 == 0) object_ = rig_->LookForObject(half_size_);
+    if (cycle++ % 50 == 0) object_ = rig_->LookForObject(half_size_, marker_id_);
     return object_ && object_->detections >= 5;
   });
   if (!object_) return false;
@@ -96,7 +99,7 @@ bool BimanualGraspPhases::FindAndReach() {
   // already touch it.
   rig_->Hold("settle the hands", 0.6);
   rig_->TareForces();
-  return Approach("hands at the object's sides", 0.0, kSideGap, 0.5 * cfg.approach_speed, 0.006);
+  return Approach("hands at the object's sides", 0.0, kSideGap, 0.5 * cfg.approach_speed, kSideTolerance);
 }
 
 bool BimanualGraspPhases::Grasp() {
@@ -197,7 +200,7 @@ bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide)
     Squeeze(c, xdot, true);
   };
   auto load = [&] { return -(rig_->left_force().z() + rig_->right_force().z()); };
-  rig_->RunPhase("put it down", 8.0, [&](BimanualCommand* c) {
+  rig_->RunPhase("put it down", 15.0, [&](BimanualCommand* c) {
     if (resting.Update(load() < kRestingShare * weight, now)) return true;
     down(c, kLowerSpeed);
     return false;

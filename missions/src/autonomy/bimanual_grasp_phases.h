@@ -18,8 +18,11 @@ namespace marionette {
 
 class BimanualGraspPhases {
  public:
-  // `half_size`: the object's known half dimensions (marker on its -x face, grasp along y).
-  BimanualGraspPhases(BimanualRig* rig, const Eigen::Vector3d& half_size, double initial_force_n);
+  // `half_size`: the object's known half dimensions (marker on its -x face, grasp along y);
+  // `grasp_above`: how far above its centre the hands take it (forearms above the support);
+  // `marker_id`: its marker (-1: bimanual.yaml's).
+  BimanualGraspPhases(BimanualRig* rig, const Eigen::Vector3d& half_size, double initial_force_n,
+                      double grasp_above = 0.09, int marker_id = -1);
 
   bool FindAndReach();         // find the marker, open the arms, beside, at the faces
   bool Grasp();                // tare, squeeze to the initial force, lift, settle
@@ -57,6 +60,8 @@ class BimanualGraspPhases {
 
   BimanualRig* rig_;
   Eigen::Vector3d half_size_;
+  double grasp_above_;
+  int marker_id_;
   double initial_force_, f_target_, f_required_ = 0.0;
   CooperativeTransport law_;
   MassEstimator estimator_;

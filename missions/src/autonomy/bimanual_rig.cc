@@ -129,7 +129,17 @@ Eigen::Matrix3d BimanualRig::R_WB() const {
   return robot_->controller().data().X_RL[base_link_].rotation;
 }
 
-std::optional<ObjectEstimate> BimanualRig::LookForObject(const Eigen::Vector3d& half_size) {
+std::optional<ObjectEstimate> BimanualRig::LookForObject(const Eigen::Vector3d& half_size, int marker_id) {
+  if (marker_id < 0) marker_id = config_.marker_id;
+  if (marker_id != object_marker_) {  // another object: a fresh estimate and its detector
+    ArucoMarkerParams params = detector_->params();
+    params.id = marker_id;
+    detector_ = std::make_unique<ArucoMarkerDetector>(params);
+    object_ = ObjectEstimate{};
+    object_sum_.setZero();
+    axis_sum_.setZero();
+    object_marker_ = marker_id;
+  }
   RgbdFrame frame;
   renderer_->RenderCamera(robot_->sim().data(), "head_camera", kCameraWidth, kCameraHeight, false, &frame);
   const auto seen = detector_->Detect(RgbImageView{frame.width(), frame.height(), frame.rgb.data()}, frame.intrinsics);

@@ -69,9 +69,10 @@ class BimanualRig {
   // Builds the estimators and the recorder; call once the scene and the posture are set.
   void Start();
 
-  // Renders the head camera and looks for the marker on an object of half sizes `half_size`
-  // (the marker on its -x face, the grasp along its y). Averages with earlier sightings.
-  std::optional<ObjectEstimate> LookForObject(const Eigen::Vector3d& half_size);
+  // Renders the head camera and looks for the marker `marker_id` (-1: bimanual.yaml's) on an
+  // object of half sizes `half_size` (the marker on its -x face at its centre's height, the grasp
+  // along its y). Averages with earlier sightings of the same marker.
+  std::optional<ObjectEstimate> LookForObject(const Eigen::Vector3d& half_size, int marker_id = -1);
 
   // Runs `step` every control cycle until it returns true (done) or `timeout_s` passes; each
   // call fills the cycle's command. Logged as a phase; returns whether it completed. A failed
@@ -131,6 +132,7 @@ class BimanualRig {
   std::vector<ContactWrench> wrenches_;
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::unique_ptr<ArucoMarkerDetector> detector_;
+  int object_marker_ = -1;  // the marker the current estimate belongs to
   LinkFrame left_, right_, camera_;
   std::vector<int> left_arm_, right_arm_;  // q indices of each arm's own joints
   int base_link_ = -1;

@@ -21,6 +21,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeVtrThreeButtonsMission());
     all.push_back(MakeMassEstimationMission());
     all.push_back(MakeBimanualBoxTransportMission());
+    all.push_back(MakeBlockIntoContainerMission());
     all.push_back(MakeLaserWaypointsMission());
     all.push_back(MakeLaserPathMission());
     all.push_back(MakeLaserPickPlaceMission());
