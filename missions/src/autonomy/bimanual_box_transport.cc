@@ -12,7 +12,6 @@
 
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
-#include "marionette/config/tpo_config.h"
 #include "marionette/mujoco/contacts.h"
 #include "object_operator.h"
 
@@ -30,15 +29,6 @@ constexpr double kArrivedHold_s = 0.5;
 constexpr double kMaxGripError = 0.15;               // of f̄, while carried
 constexpr double kDropped_n = 1.0;                   // a hand squeezing less than this has lost the box
 
-VirtualForceParams SuitParams(const TpoConfig& c) {
-  VirtualForceParams p;
-  p.k_cam = c.k_cam;
-  p.dead_zone_m = c.dead_zone_m;
-  p.filter_time_constant_s = c.filter_time_constant_s;
-  p.stale_timeout_s = c.stale_timeout_s;
-  p.R_BR = RotationFromRpy(c.operator_to_robot_rpy.x(), c.operator_to_robot_rpy.y(), c.operator_to_robot_rpy.z());
-  return p;
-}
 
 class BimanualBoxTransport final : public Mission {
  public:
@@ -58,7 +48,7 @@ class BimanualBoxTransport final : public Mission {
                     {"box_x", "box_y", "box_z", "grip_true_left", "grip_true_right", "grip_est_left", "grip_est_right",
                      "grip_target", "op_vx", "op_vy", "op_vz", "box_tilt_deg"});
     const BimanualConfig& cfg = rig.config();
-    ObjectOperator person(options, SuitParams(LoadTpoConfig(options.data_dir / "robots/centauro_like/tpo.yaml")), cfg);
+    ObjectOperator person(options, SuitParams(options.data_dir / "robots/centauro_like/tpo.yaml"), cfg);
     SimulatedRobot& robot = rig.robot();
     Simulation& sim = robot.sim();
     mjModel* m = sim.model();

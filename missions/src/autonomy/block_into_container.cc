@@ -13,7 +13,6 @@
 
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
-#include "marionette/config/tpo_config.h"
 #include "marionette/mujoco/contacts.h"
 #include "object_operator.h"
 
@@ -38,15 +37,6 @@ constexpr double kFinalTolerance = 0.05;
 constexpr double kBackOff = 0.4;
 constexpr double kCarefulBaseSpeed = 0.12;                 // m/s                           // m the base backs off between the stages                   // m, container centre to the final place
 
-VirtualForceParams SuitParams(const TpoConfig& c) {
-  VirtualForceParams p;
-  p.k_cam = c.k_cam;
-  p.dead_zone_m = c.dead_zone_m;
-  p.filter_time_constant_s = c.filter_time_constant_s;
-  p.stale_timeout_s = c.stale_timeout_s;
-  p.R_BR = RotationFromRpy(c.operator_to_robot_rpy.x(), c.operator_to_robot_rpy.y(), c.operator_to_robot_rpy.z());
-  return p;
-}
 
 class BlockIntoContainer final : public Mission {
  public:
@@ -62,7 +52,7 @@ class BlockIntoContainer final : public Mission {
                     {"block_x", "block_y", "block_z", "container_x", "container_y", "container_z", "grip_true_left",
                      "grip_true_right", "grip_target", "stage"});
     const BimanualConfig& cfg = rig.config();
-    ObjectOperator person(options, SuitParams(LoadTpoConfig(options.data_dir / "robots/centauro_like/tpo.yaml")), cfg);
+    ObjectOperator person(options, SuitParams(options.data_dir / "robots/centauro_like/tpo.yaml"), cfg);
     SimulatedRobot& robot = rig.robot();
     Simulation& sim = robot.sim();
     mjModel* m = sim.model();

@@ -3,10 +3,22 @@
 #include <cmath>
 #include <limits>
 
+#include "marionette/config/tpo_config.h"
 #include "marionette/operator_input/csv_pose_source.h"
 #include "marionette/operator_input/udp_pose_source.h"
 
 namespace marionette {
+
+VirtualForceParams SuitParams(const std::filesystem::path& tpo_yaml) {
+  const TpoConfig c = LoadTpoConfig(tpo_yaml);
+  VirtualForceParams p;
+  p.k_cam = c.k_cam;
+  p.dead_zone_m = c.dead_zone_m;
+  p.filter_time_constant_s = c.filter_time_constant_s;
+  p.stale_timeout_s = c.stale_timeout_s;
+  p.R_BR = RotationFromRpy(c.operator_to_robot_rpy.x(), c.operator_to_robot_rpy.y(), c.operator_to_robot_rpy.z());
+  return p;
+}
 
 ObjectOperator::ObjectOperator(const MissionOptions& options, const VirtualForceParams& suit, const BimanualConfig& config)
     : suit_(suit), config_(config) {

@@ -5,6 +5,7 @@
 // it should go), an operator CSV recording, or a live UDP stream (as for the TPO missions).
 
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@
 #include "marionette/missions/simulated_operator.h"
 
 namespace marionette {
+
+// The TPO Suit's force parameters as tpo.yaml gives them.
+VirtualForceParams SuitParams(const std::filesystem::path& tpo_yaml);
 
 class ObjectOperator {
  public:
