@@ -28,6 +28,7 @@ add_library(marionette_missions
   src/autonomy/mass_estimation.cc
   src/autonomy/mass_study.cc
   src/autonomy/object_operator.cc
+  src/autonomy/operator_carry.cc
   src/autonomy/bimanual_box_transport.cc
   src/autonomy/block_into_container.cc
   # laser/: laser-guided locomanipulation (thesis ch. 7)

@@ -13,7 +13,7 @@
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
 #include "marionette/mujoco/contacts.h"
-#include "object_operator.h"
+#include "operator_carry.h"
 
 namespace marionette {
 namespace {
@@ -22,10 +22,6 @@ const Eigen::Vector3d kBoxHalf(0.125, 0.20, 0.125);  // the box's known size (ca
 const Eigen::Vector2d kTargetHalf(0.175, 0.25);      // the target rectangle (world doc)
 constexpr double kDefaultMass = 1.958;               // kg
 constexpr double kCarryHeight = 0.18;                // m over its resting height while carried (forearms clear the table)
-constexpr double kSwingSettle_s = 2.0;               // s held still before the put-down
-constexpr double kNearTarget = 0.12;                 // m: the base has brought the box this near
-constexpr double kArrived = 0.015;                   // m, the operator's "it is there"
-constexpr double kArrivedHold_s = 0.5;
 constexpr double kMaxGripError = 0.15;               // of f̄, while carried
 constexpr double kDropped_n = 1.0;                   // a hand squeezing less than this has lost the box
 
@@ -95,47 +91,14 @@ class BimanualBoxTransport final : public Mission {
     grasp.Grasp();
     grasp.Weigh();
     grasp.SqueezeAsRequired();
-    // The operator carries it, the thesis's way for a long carry: first the base (left rope,
-    // driven directly) until the box is near the target, then the box itself (right rope, TPO
-    // Cartesian: the arms take what their VTR allows, the base the rest) until its centre is
-    // over the target, kCarryHeight above its resting height; then the robot sets it down.
-    const Eigen::Vector3d carry_to = target + Eigen::Vector3d(0, 0, kBoxHalf.z() + kCarryHeight);
-    const Eigen::Vector2d box_from_base = box_pos().head<2>() - robot.state().base_pose.head<2>();
-    auto velocity = [&] {
-      person.Poll(sim.time());
-      op_velocity = person.ObjectVelocity(rig.R_WB());
-      return op_velocity;
-    };
-    auto base_velocity = [&] { return person.BaseVelocity(rig.R_WB()); };
-    carrying = true;
-    if ((carry_to - box_pos()).head<2>().norm() > kNearTarget) {
-      person.SetBaseTarget(carry_to.head<2>() - box_from_base);
-      grasp.Carry("drive the base towards the target", 60.0, velocity,
-                  [&] { return person.simulated() && (carry_to - box_pos()).head<2>().norm() < kNearTarget; },
-                  base_velocity);
-      person.ClearTarget();
-    }
-    person.SetTarget(carry_to);
-    double arrived_since = -1.0;
-    grasp.Carry(
-        "carry the box over the target", 60.0, velocity,
-        [&] {
-          if (!person.simulated()) return false;  // a recording ends the carry when it ends (timeout)
-          const bool there = person.PerceivedError() < kArrived;
-          if (!there) arrived_since = -1.0;
-          else if (arrived_since < 0) arrived_since = sim.time();
-          return there && sim.time() - arrived_since >= kArrivedHold_s;
-        },
-        base_velocity);
-    carrying = false;
-    // Held still a moment (a box held at two points swings about the grip axis after the ride),
-    // then down onto the table, the person still nudging it over the centre of the rectangle.
-    grasp.HoldStill("let it stop swinging", kSwingSettle_s);
-    person.SetTarget(carry_to, Eigen::Vector3d(1, 1, 0));
-    grasp.PutDown(velocity);
-    person.ClearTarget();
-    op_velocity.setZero();
-    grasp.Release();
+    // The operator carries it (base rope, then box rope) until its centre is over the target,
+    // kCarryHeight above its resting height; then the robot sets it down.
+    OperatorCarryPlan plan;
+    plan.carry_to = target + Eigen::Vector3d(0, 0, kBoxHalf.z() + kCarryHeight);
+    plan.object = box_pos;
+    plan.carrying = &carrying;
+    plan.object_velocity = &op_velocity;
+    OperatorCarry(&grasp, &person, &rig, plan);
 
     // Judged from the simulator.
     const Eigen::Vector3d b = box_pos();

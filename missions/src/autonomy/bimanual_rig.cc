@@ -212,12 +212,9 @@ void BimanualRig::Cycle(const BimanualCommand& command) {
     task.priority = 1;
     task.link = hand.link;
     task.p_LP = hand.X_LP.translation;
-    // Rows in the hand-task frame: position in full; the orientation held about the axes the
-    // mission asks (e.g. all but the squeeze axis: turning about it keeps a face on a face).
-    task.R_RT = hand_task_frame_;
-    task.velocity.head<3>() = hand_task_frame_.transpose() * (side == 0 ? command.left : command.right);
+    // Position as commanded, the orientation held (a hand's face stays as it reached the object).
+    task.velocity.head<3>() = side == 0 ? command.left : command.right;
     task.velocity.tail<3>().setZero();
-    task.weights << 1, 1, 1, hand_angular_weights_.x(), hand_angular_weights_.y(), hand_angular_weights_.z();
     wb.ik().AddTask(task);
   }
   wb.PrescribeJointVelocity(base_q_[0], command.base_xy.x());

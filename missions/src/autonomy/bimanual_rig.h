@@ -81,12 +81,6 @@ class BimanualRig {
   // Holds the hands still for `seconds` (part of the current phase list, logged).
   bool Hold(const std::string& name, double seconds);
   void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
-  // Which of the hands' rotations the IK holds, about the axes of frame R_WT (default: all,
-  // world axes). Weight 0 frees a rotation.
-  void SetHandOrientationHold(const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& angular_weights) {
-    hand_task_frame_ = R_WT;
-    hand_angular_weights_ = angular_weights;
-  }
 
   // This cycle's measurements (robot's own kinematics and estimators).
   const Eigen::Vector3d& left_position() const { return p_left_; }
@@ -145,8 +139,6 @@ class BimanualRig {
   Eigen::Vector3d f_left_ = Eigen::Vector3d::Zero(), f_right_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_left_ = Eigen::Vector3d::Ones(), w_right_ = Eigen::Vector3d::Ones();
   BimanualCommand last_command_;
-  Eigen::Matrix3d hand_task_frame_ = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d hand_angular_weights_ = Eigen::Vector3d::Ones();
   ObjectEstimate object_;
   Eigen::Vector3d object_sum_ = Eigen::Vector3d::Zero(), axis_sum_ = Eigen::Vector3d::Zero();
   std::vector<PhaseRecord> phases_;

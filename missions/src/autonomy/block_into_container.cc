@@ -14,7 +14,7 @@
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
 #include "marionette/mujoco/contacts.h"
-#include "object_operator.h"
+#include "operator_carry.h"
 
 namespace marionette {
 namespace {
@@ -27,15 +27,11 @@ constexpr double kContainerWall = 0.14;                    // m, wall height
 constexpr int kContainerMarker = 8;
 constexpr double kContainerGraspAbove = 0.03;              // m above its centre: on the walls
 constexpr double kClearance = 0.05;                        // m over the walls / the support while carried
-constexpr double kNearTarget = 0.12;
-constexpr double kArrived = 0.015;
-constexpr double kArrivedHold_s = 0.5;
-constexpr double kSwingSettle_s = 2.0;
-constexpr double kMaxGripError = 0.15;
-constexpr double kDropped_n = 1.0;
-constexpr double kFinalTolerance = 0.05;
-constexpr double kBackOff = 0.4;
-constexpr double kCarefulBaseSpeed = 0.12;                 // m/s                           // m the base backs off between the stages                   // m, container centre to the final place
+constexpr double kMaxGripError = 0.15;                     // of f̄, while carried
+constexpr double kDropped_n = 1.0;                         // a hand squeezing less has lost its object
+constexpr double kFinalTolerance = 0.05;                   // m, container centre to the final place
+constexpr double kBackOff = 0.4;                           // m the base backs off between the stages
+constexpr double kCarefulBaseSpeed = 0.12;                 // m/s, the base while carrying a loaded container
 
 
 class BlockIntoContainer final : public Mission {
@@ -115,51 +111,18 @@ class BlockIntoContainer final : public Mission {
                      robot.state().base_pose);
       rig.SetExtra({b.x(), b.y(), b.z(), c.x(), c.y(), c.z(), tl, tr, held->force_target(), static_cast<double>(stage)});
     });
-    auto velocity = [&] {
-      person.Poll(sim.time());
-      return person.ObjectVelocity(rig.R_WB());
-    };
-    // A careful person drives a loaded robot slowly: the base's share of the ropes at most
-    // kCarefulBaseSpeed.
-    auto base_velocity = [&] {
-      Eigen::Vector2d v = person.BaseVelocity(rig.R_WB());
-      if (v.norm() > kCarefulBaseSpeed) v *= kCarefulBaseSpeed / v.norm();
-      return v;
-    };
-    // The operator's carry: the base first, then the object, to `carry_to` (the object's centre).
-    auto carry = [&](BimanualGraspPhases* grasp, const Eigen::Vector3d& carry_to, const Eigen::Vector3d& object_now) {
-      const Eigen::Vector2d from_base = object_now.head<2>() - robot.state().base_pose.head<2>();
-      auto object = [&] { return held_body == block ? pos(block_q) : Eigen::Vector3d(pos(container_q) + Eigen::Vector3d(0, 0, kContainerHalf.z())); };
-      carrying = true;
-      // Up to the carrying height first (over the container's walls), then across.
-      person.SetTarget(carry_to, Eigen::Vector3d(0, 0, 1));
-      grasp->Carry("raise it", 30.0, velocity,
-                   [&] { return person.simulated() && std::abs(carry_to.z() - object().z()) < 0.02; });
-      person.ClearTarget();
-      if ((carry_to - object()).head<2>().norm() > kNearTarget) {
-        person.SetBaseTarget(carry_to.head<2>() - from_base);
-        grasp->Carry("drive the base towards the target", 60.0, velocity,
-                     [&] { return person.simulated() && (carry_to - object()).head<2>().norm() < kNearTarget; }, base_velocity);
-        person.ClearTarget();
-      }
-      person.SetTarget(carry_to);
-      double since = -1.0;
-      grasp->Carry(
-          "carry over the target", 60.0, velocity,
-          [&] {
-            if (!person.simulated()) return false;
-            const bool there = person.PerceivedError() < kArrived;
-            if (!there) since = -1.0;
-            else if (since < 0) since = sim.time();
-            return there && sim.time() - since >= kArrivedHold_s;
-          },
-          base_velocity);
-      carrying = false;
-      grasp->HoldStill("let it stop swinging", kSwingSettle_s);
-      person.SetTarget(carry_to, Eigen::Vector3d(1, 1, 0));
-      grasp->PutDown(velocity);
-      person.ClearTarget();
-      grasp->Release();
+    // The operator's carry (up over the walls first; a careful person drives a loaded robot
+    // slowly); `object` is where the person sees the held object's centre.
+    auto carry = [&](BimanualGraspPhases* grasp, const Eigen::Vector3d& carry_to) {
+      OperatorCarryPlan plan;
+      plan.carry_to = carry_to;
+      plan.object = [&] {
+        return held_body == block ? pos(block_q) : Eigen::Vector3d(pos(container_q) + Eigen::Vector3d(0, 0, kContainerHalf.z()));
+      };
+      plan.raise_first = true;
+      plan.max_base_speed = kCarefulBaseSpeed;
+      plan.carrying = &carrying;
+      OperatorCarry(grasp, &person, &rig, plan);
     };
 
     // Stage 1: the block into the container (its bottom over the walls while carried).
@@ -168,7 +131,7 @@ class BlockIntoContainer final : public Mission {
     block_grasp.Grasp();
     block_grasp.Weigh();
     block_grasp.SqueezeAsRequired();
-    carry(&block_grasp, container0 + Eigen::Vector3d(0, 0, kContainerWall + kBlockHalf.z() + kClearance), pos(block_q));
+    carry(&block_grasp, container0 + Eigen::Vector3d(0, 0, kContainerWall + kBlockHalf.z() + kClearance));
     rig.RunPhase("hands up out of the container", 3.0, [&](BimanualCommand* c) {
       const bool up = std::min(rig.left_position().z(), rig.right_position().z()) >
                       container0.z() + kContainerWall + 2 * kBlockHalf.z() + kClearance;
@@ -208,8 +171,7 @@ class BlockIntoContainer final : public Mission {
     // Carried over whichever is higher, the stand it leaves or the table it goes to.
     const double support = std::max(final_place.z(), container0.z());
     carry(&container_grasp,
-          Eigen::Vector3d(final_place.x(), final_place.y(), support + kContainerHalf.z() + 2 * kClearance),
-          pos(container_q) + Eigen::Vector3d(0, 0, kContainerHalf.z()));
+          Eigen::Vector3d(final_place.x(), final_place.y(), support + kContainerHalf.z() + 2 * kClearance));
 
     // Judged from the simulator.
     const Eigen::Vector3d b = pos(block_q), c = pos(container_q);

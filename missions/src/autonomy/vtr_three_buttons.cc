@@ -137,10 +137,11 @@ class VtrThreeButtons final : public Mission {
         min_clearance = std::min(
             min_clearance, FootprintGap(base, Eigen::Vector2d(m->body_pos[3 * stand[k]], m->body_pos[3 * stand[k] + 1])));
       base_travel += (base.head<2>() - last_base).norm();
-      max_pelvis_rise = std::max(max_pelvis_rise, rig.PointOf("squat").z() - pelvis_start);
+      const double pelvis_rise = rig.PointOf("squat").z() - pelvis_start;
+      max_pelvis_rise = std::max(max_pelvis_rise, pelvis_rise);
       last_base = base.head<2>();
       extra = {-d->qpos[press_qpos[0]], -d->qpos[press_qpos[1]], -d->qpos[press_qpos[2]],
-               rig.PointOf("squat").z() - pelvis_start, base_travel, min_clearance};
+               pelvis_rise, base_travel, min_clearance};
     });
 
     bool completed = true;

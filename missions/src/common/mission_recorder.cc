@@ -92,7 +92,7 @@ void MissionRecorder::SetArrows(const std::vector<SceneArrow>& arrows) {
 }
 
 void MissionRecorder::SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids) {
-  if (!video_ && !viewer_) return;
+  if (!drawing()) return;
   std::vector<OverlayEllipsoid> overlay;
   overlay.reserve(ellipsoids.size());
   for (const SceneEllipsoid& e : ellipsoids) {

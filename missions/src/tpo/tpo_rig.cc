@@ -142,7 +142,7 @@ void TpoRig::UpdateArrows() {
     if (!input.active && !input.stale) add(input.control_point, input.force.f_B, false);
   }
   recorder_->SetArrows(arrows);
-  if (!vtr_) return;
+  if (!vtr_ || !recorder_->drawing()) return;  // the ellipsoid is for videos and the viewer
   // The focus end-effector's manipulability ellipsoid (thesis Fig. 6.6), labelled with the axes
   // where the base shares the motion ("VTR ON").
   VtrShapingState measured;

@@ -61,6 +61,8 @@ class MissionRecorder {
   TimeSeriesLog& log() { return log_; }
   // Arrows shown in the next video frames and the viewer (replaces the previous set).
   void SetArrows(const std::vector<SceneArrow>& arrows);
+  // Whether anything draws the scene (video or viewer): arrows and ellipsoids are only seen then.
+  bool drawing() const { return video_ != nullptr || viewer_ != nullptr; }
   // Ellipsoids likewise (replaces the previous set).
   void SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids);
   // Counts this cycle as one in which the robot touched something the mission forbids (a wall,
