@@ -20,13 +20,17 @@ namespace marionette {
 namespace {
 
 const Eigen::Vector3d kBlockHalf(0.125, 0.20, 0.125);      // the catalogue's sizes, m
-const Eigen::Vector3d kContainerHalf(0.165, 0.24, 0.07);
-const Eigen::Vector2d kContainerInnerHalf(0.155, 0.23);
+const Eigen::Vector3d kContainerHalf(0.20, 0.26, 0.07);
+const Eigen::Vector2d kContainerInnerHalf(0.19, 0.25);
 constexpr double kContainerFloor = 0.01;                   // m, floor thickness
 constexpr double kContainerWall = 0.14;                    // m, wall height
 constexpr int kContainerMarker = 8;
 constexpr double kContainerGraspAbove = 0.03;              // m above its centre: on the walls
-constexpr double kClearance = 0.05;                        // m over the walls / the support while carried
+// m, the held object's bottom over the walls / the support while carried: the forearms hang below
+// the grip (an arm pushed the container; an arm kept off a table edge squeezed the pair)
+constexpr double kClearance = 0.15;
+constexpr double kSupportClearance = 0.20;
+constexpr double kHandsOverBlock = 0.05;                   // m, the hands over the block's top when done
 constexpr double kMaxGripError = 0.15;                     // of f̄, while carried
 constexpr double kDropped_n = 1.0;                         // a hand squeezing less has lost its object
 constexpr double kFinalTolerance = 0.05;                   // m, container centre to the final place
@@ -134,9 +138,23 @@ class BlockIntoContainer final : public Mission {
     carry(&block_grasp, container0 + Eigen::Vector3d(0, 0, kContainerWall + kBlockHalf.z() + kClearance));
     rig.RunPhase("hands up out of the container", 3.0, [&](BimanualCommand* c) {
       const bool up = std::min(rig.left_position().z(), rig.right_position().z()) >
-                      container0.z() + kContainerWall + 2 * kBlockHalf.z() + kClearance;
+                      container0.z() + kContainerFloor + 2 * kBlockHalf.z() + kHandsOverBlock;
       if (up) return true;
       c->left = c->right = Eigen::Vector3d(0, 0, 0.08);
+      return false;
+    });
+    // Back towards the robot at this height until in front of the block's near face (the block
+    // lies between the hands where they let go), then home: a straight line from over the block
+    // would cut its top edge.
+    const Eigen::Vector3d released_at = 0.5 * (rig.left_position() + rig.right_position());
+    const double face_x_B = (rig.R_WB().transpose() * released_at).x() - kBlockHalf.x();
+    constexpr double kFaceMargin = 0.06;  // m: about the hand's radius
+    rig.RunPhase("hands back in front of the block", 10.0, [&](BimanualCommand* c) {
+      const Eigen::Matrix3d R = rig.R_WB();
+      auto in_front = [&](const Eigen::Vector3d& at) { return (R.transpose() * at).x() < face_x_B - kFaceMargin; };
+      if (in_front(rig.left_position()) && in_front(rig.right_position())) return true;
+      c->left = in_front(rig.left_position()) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-0.1 * R.col(0));
+      c->right = in_front(rig.right_position()) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-0.1 * R.col(0));
       return false;
     });
     rig.RunPhase("hands back to their start places", 10.0, [&](BimanualCommand* c) {
@@ -171,7 +189,7 @@ class BlockIntoContainer final : public Mission {
     // Carried over whichever is higher, the stand it leaves or the table it goes to.
     const double support = std::max(final_place.z(), container0.z());
     carry(&container_grasp,
-          Eigen::Vector3d(final_place.x(), final_place.y(), support + kContainerHalf.z() + 2 * kClearance));
+          Eigen::Vector3d(final_place.x(), final_place.y(), support + kContainerHalf.z() + kSupportClearance));
 
     // Judged from the simulator.
     const Eigen::Vector3d b = pos(block_q), c = pos(container_q);

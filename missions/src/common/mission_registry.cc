@@ -21,8 +21,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeVtrThreeButtonsMission());
     all.push_back(MakeMassEstimationMission());
     all.push_back(MakeBimanualBoxTransportMission());
-    // block-into-container (autonomy/block_into_container.cc) is not listed yet: it fails on most
-    // seeds (squeeze while the base drives 2 m, wrist limits on the container's wide grip).
+    all.push_back(MakeBlockIntoContainerMission());
     all.push_back(MakeLaserWaypointsMission());
     all.push_back(MakeLaserPathMission());
     all.push_back(MakeLaserPickPlaceMission());
