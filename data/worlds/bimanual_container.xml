@@ -1,21 +1,22 @@
 <!-- Marionette world: the block into a container, then the container to the final place
-     [T 6.4.4].  bimanual_lab.xml's block on block_table; on the place table (place_area, as in
-     bimanual_transport.xml) a 0.10 m stand carrying an open container.
+     [T 6.4.4].  bimanual_lab.xml's block on block_table; an open container on a side table
+     (place_area) on the robot's left, the final place a second side table on its right.
        container  FREE body (joint container_free), frame at the centre of its floor's bottom
-                  face; outer 0.40 (x) x 0.52 (y) x 0.14 (z) m, walls and floor 1 cm, inner
-                  0.38 x 0.50 m (the block fits at any yaw the scene draws); 0.672 kg (with the 1.958 kg block: 2.630 kg, the thesis's).
-                  ArUco marker DICT_4X4_50 id 8 on its -x wall (plate container_marker, 0.125 m
-                  square, the 0.10 m marker in a white margin).  Placed on the stand (z =
-                  place_area.z + 0.10) at the stand's centre, yaw +-0.1 rad.
-       place_area the place table as in bimanual_transport.xml; the stand (container_stand,
-                  0.26 x 0.36 x 0.10 m, narrower than the container: the hands keep off it) at its
-                  rectangle's centre.
-       final_table the final place, on the robot's right: frame at the centre of the place ON its
-                  top (z 0.90, as high as the container's stand: the hands hold the container low
-                  on its walls); a side table whose top, 0.26 x 0.36 m, is narrower than the container
-                  like the stand's: the forearms, below the grip, pass beside it.
-                  Default (1.20, -1.05, 0.90).  Range: x = block_table.x - 0.15 +- 0.05, y
-                  -1.25..-0.95.
+                  face; outer 0.40 (x) x 0.52 (y) x 0.22 (z) m, walls and floor 1 cm, inner
+                  0.38 x 0.50 m (the block fits at any yaw the scene draws); 0.672 kg (with the
+                  1.958 kg block: 2.630 kg, the thesis's).  Deep enough that the hands hold it
+                  (0.19 m up) well above the loaded container's centre of mass (0.12 m up): held
+                  lower, it creeps round the grip axis.  ArUco marker DICT_4X4_50 id 8 on its -x
+                  wall at half its height (plate container_marker, 0.125 m square, the 0.10 m
+                  marker in a white margin).  Placed on place_area's top, yaw +-0.1 rad.
+       place_area the container's side table: frame at the centre of its top (z 0.70: the walls
+                  end below the elbows of arms carrying the block over them); top 0.26 x 0.36 m,
+                  narrower than the container, so the forearms (below the grip) pass beside it.
+                  Default (1.20, 1.05, 0.70).  Range: x = block_table.x - 0.15 +- 0.05, y
+                  0.95..1.25.
+       final_table the final place, on the robot's right: frame at the centre of its top (z 0.90);
+                  top 0.26 x 0.36 m like place_area's.  Default (1.20, -1.05, 0.90).  Range: x =
+                  block_table.x - 0.15 +- 0.05, y -1.25..-0.95.
      Cameras: the robot's head_camera; scene_camera from the side. -->
 <mujoco model="bimanual_container">
   <compiler autolimits="true" angle="radian"/>
@@ -67,25 +68,21 @@
       <geom name="block_marker" type="box" size="0.0625 0.0625 0.0005" pos="-0.1255 0 0" euler="0 1.5707963 0" material="aruco" contype="0" conaffinity="0" group="1" mass="0"/>
       <site name="block_site" pos="0 0 0" size="0.01" rgba="1 1 1 0.6" group="3"/>
     </body>
-    <body name="place_area" pos="1.20 1.05 0.80">
-      <geom name="place_table_top" type="box" size="0.3 0.4 0.02" pos="0.15 0 -0.02" material="wood" friction="0.8 0.005 0.0001"/>
-      <geom name="place_area_marker" type="box" size="0.21 0.27 0.0005" pos="0 0 0.0005" material="place_marker" contype="0" conaffinity="0" group="1" mass="0"/>
-      <geom name="place_table_leg_0" type="box" size="0.025 0.025 0.38" pos="0.40 0.35 -0.42" material="table_leg"/>
-      <geom name="place_table_leg_1" type="box" size="0.025 0.025 0.38" pos="0.40 -0.35 -0.42" material="table_leg"/>
-      <geom name="place_table_leg_2" type="box" size="0.025 0.025 0.38" pos="-0.10 0.35 -0.42" material="table_leg"/>
-      <geom name="place_table_leg_3" type="box" size="0.025 0.025 0.38" pos="-0.10 -0.35 -0.42" material="table_leg"/>
+    <body name="place_area" pos="1.20 1.05 0.70">
+      <geom name="place_table_top" type="box" size="0.13 0.18 0.02" pos="0 0 -0.02" material="wood" friction="0.8 0.005 0.0001"/>
+      <geom name="place_table_leg_0" type="box" size="0.025 0.025 0.33" pos="0.10 0.15 -0.37" material="table_leg"/>
+      <geom name="place_table_leg_1" type="box" size="0.025 0.025 0.33" pos="0.10 -0.15 -0.37" material="table_leg"/>
+      <geom name="place_table_leg_2" type="box" size="0.025 0.025 0.33" pos="-0.10 0.15 -0.37" material="table_leg"/>
+      <geom name="place_table_leg_3" type="box" size="0.025 0.025 0.33" pos="-0.10 -0.15 -0.37" material="table_leg"/>
     </body>
-    <body name="container_stand" pos="1.20 1.05 0.90">
-      <geom name="container_stand_geom" type="box" size="0.13 0.18 0.05" pos="0 0 -0.05" material="table_leg"/>
-    </body>
-    <body name="container" pos="1.20 1.05 0.901">
+    <body name="container" pos="1.20 1.05 0.701">
       <freejoint name="container_free"/>
       <geom name="container_floor" type="box" size="0.20 0.26 0.005" pos="0 0 0.005" mass="0.2" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
-      <geom name="container_wall_xn" type="box" size="0.005 0.26 0.065" pos="-0.195 0 0.075" mass="0.09" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
-      <geom name="container_wall_xp" type="box" size="0.005 0.26 0.065" pos="0.195 0 0.075" mass="0.09" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
-      <geom name="container_wall_yn" type="box" size="0.19 0.005 0.065" pos="0 -0.255 0.075" mass="0.146" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
-      <geom name="container_wall_yp" type="box" size="0.19 0.005 0.065" pos="0 0.255 0.075" mass="0.146" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
-      <geom name="container_marker" type="box" size="0.0625 0.0625 0.0005" pos="-0.2005 0 0.07" euler="0 1.5707963 0" material="aruco8" contype="0" conaffinity="0" group="1" mass="0"/>
+      <geom name="container_wall_xn" type="box" size="0.005 0.26 0.105" pos="-0.195 0 0.115" mass="0.09" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
+      <geom name="container_wall_xp" type="box" size="0.005 0.26 0.105" pos="0.195 0 0.115" mass="0.09" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
+      <geom name="container_wall_yn" type="box" size="0.19 0.005 0.105" pos="0 -0.255 0.115" mass="0.146" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
+      <geom name="container_wall_yp" type="box" size="0.19 0.005 0.105" pos="0 0.255 0.115" mass="0.146" material="container_mat" friction="0.8 0.02 0.0001" condim="4"/>
+      <geom name="container_marker" type="box" size="0.0625 0.0625 0.0005" pos="-0.2005 0 0.11" euler="0 1.5707963 0" material="aruco8" contype="0" conaffinity="0" group="1" mass="0"/>
     </body>
     <body name="final_table" pos="1.20 -1.05 0.90">
       <geom name="final_table_top" type="box" size="0.13 0.18 0.02" pos="0 0 -0.02" material="wood" friction="0.8 0.005 0.0001"/>

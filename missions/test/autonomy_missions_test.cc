@@ -94,5 +94,16 @@ TEST(BimanualBoxTransport, CarriesAnUnknownMassToTheTargetWithoutDroppingIt) {
   EXPECT_LT(std::abs(s["mass_error_kg"].get<double>()), 0.03);
 }
 
+// [T 6.4.4]: the block into the container, then the container (block inside, a mass the robot
+// has not seen) to the final place; both weighed from joint torques.
+TEST(BlockIntoContainer, BlockGoesInAndTheLoadedContainerToTheFinalPlace) {
+  const nlohmann::json s = RunMission("block-into-container", 41);
+  ExpectSafe(s);
+  EXPECT_TRUE(s["success"].get<bool>()) << s["failed_checks"];
+  EXPECT_LE(s["grasp_force_error_max_ratio"].get<double>(), 0.15);
+  EXPECT_NEAR(s["block_mass_estimate_kg"].get<double>(), s["block_mass_true_kg"].get<double>(), 0.02);
+  EXPECT_NEAR(s["container_mass_estimate_kg"].get<double>(), s["container_mass_true_kg"].get<double>(), 0.026);
+}
+
 }  // namespace
 }  // namespace marionette

@@ -190,7 +190,7 @@ bool BimanualGraspPhases::HoldStill(const std::string& name, double seconds) {
   });
 }
 
-bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide) {
+bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide, double lowest_hand_z) {
   Debounce resting(0.1);
   const double& now = rig_->robot().sim().data()->time;
   const double weight = estimator_.mass_kg() * rig_->config().grasp.gravity;
@@ -200,11 +200,15 @@ bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide)
     Squeeze(c, xdot, true);
   };
   auto load = [&] { return -(rig_->left_force().z() + rig_->right_force().z()); };
+  bool low_enough = false;
   rig_->RunPhase("put it down", 15.0, [&](BimanualCommand* c) {
     if (resting.Update(load() < kRestingShare * weight, now)) return true;
+    low_enough = std::min(rig_->left_position().z(), rig_->right_position().z()) <= lowest_hand_z;
+    if (low_enough) return true;
     down(c, kLowerSpeed);
     return false;
   });
+  if (low_enough) return true;  // let go from here
   // Held at two points an object may hang tilted about the grip axis and land on an edge: the
   // hands go on down (it pivots flat on the support) until they would have to slide down its
   // faces (the support pushes back with more than kPressShare of its weight) or kPressDepth.

@@ -10,6 +10,7 @@
 // false. Nothing here reads the simulator's state.
 
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include "bimanual_rig.h"
@@ -37,8 +38,11 @@ class BimanualGraspPhases {
   // Holds the object still (squeeze kept) for `seconds`.
   bool HoldStill(const std::string& name, double seconds);
   // Lowers until the support carries it; `guide` (optional) adds the operator's horizontal
-  // correction of the object's velocity (world; its z is ignored).
-  bool PutDown(const std::function<Eigen::Vector3d()>& guide = {});
+  // correction of the object's velocity (world; its z is ignored). With `lowest_hand_z`, the
+  // lowering also ends once a hand is that low (an object let go into a deep container, the
+  // hands above its walls).
+  bool PutDown(const std::function<Eigen::Vector3d()>& guide = {},
+               double lowest_hand_z = -std::numeric_limits<double>::infinity());
   bool Release();              // open the hands, hold still
 
   // While the squeeze is being judged (settled at f̄ or carrying): for the caller's metrics.

@@ -89,6 +89,12 @@ BimanualRig::BimanualRig(const MissionOptions& options, const std::filesystem::p
   base_link_ = model.LinkIndex(robot_->config().root_body);
   for (int k = 0; k < 3; ++k) base_q_[k] = model.QIndex(robot_->config().base_joints[k]);
   pelvis_q_ = model.FindJoint("pelvis_z") >= 0 ? model.QIndex("pelvis_z") : -1;
+  for (int link : {left_.link, right_.link})
+    for (int q : model.ChainQIndices(link)) {
+      const bool excluded = q == pelvis_q_ || std::find(base_q_.begin(), base_q_.end(), q) != base_q_.end() ||
+                            std::find(upper_body_.begin(), upper_body_.end(), q) != upper_body_.end();
+      if (!excluded) upper_body_.push_back(q);
+    }
   J_.resize(3, model.num_q());
   J_arm_.resize(3, static_cast<Eigen::Index>(std::max(left_arm_.size(), right_arm_.size())));
 }
@@ -123,6 +129,7 @@ void BimanualRig::Start() {
   renderer_ = std::make_unique<OffscreenRenderer>(robot_->sim().model());
   extra_.assign(extra_columns_.size(), 0.0);
   Measure();
+  q_start_ = q_;
 }
 
 Eigen::Matrix3d BimanualRig::R_WB() const {
@@ -206,7 +213,11 @@ void BimanualRig::Cycle(const BimanualCommand& command) {
   robot_->BeginCycle();
   Measure();
   WholeBodyController& wb = robot_->controller();
-  for (int side = 0; side < 2; ++side) {
+  if (command.arms_to_start) {
+    constexpr double kGain = 1.5, kMaxSpeed = 0.4;  // 1/s, rad/s
+    for (int i : upper_body_) wb.PrescribeJointVelocity(i, std::clamp(kGain * (q_start_[i] - q_[i]), -kMaxSpeed, kMaxSpeed));
+  }
+  for (int side = 0; side < 2 && !command.arms_to_start; ++side) {
     const LinkFrame& hand = side == 0 ? left_ : right_;
     CartesianTask task;
     task.priority = 1;
@@ -258,6 +269,15 @@ bool BimanualRig::RunPhase(const std::string& name, double timeout_s, const std:
 bool BimanualRig::Hold(const std::string& name, double seconds) {
   const double until = robot_->sim().time() + seconds;
   return RunPhase(name, seconds + 1.0, [&](BimanualCommand*) { return robot_->sim().time() >= until; });
+}
+
+bool BimanualRig::ArmsToStart(const std::string& name, double timeout_s) {
+  return RunPhase(name, timeout_s, [&](BimanualCommand* c) {
+    double worst = 0.0;
+    for (int i : upper_body_) worst = std::max(worst, std::abs(q_start_[i] - q_[i]));
+    c->arms_to_start = true;
+    return worst < 0.01;
+  });
 }
 
 void BimanualRig::AddPhaseCheck(MissionChecks* checks) const {

@@ -41,6 +41,10 @@ struct BimanualCommand {
   Eigen::Vector3d left = Eigen::Vector3d::Zero();
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
   Eigen::Vector2d base_xy = Eigen::Vector2d::Zero();  // world frame, m/s
+  // Instead of the hands' velocities: the arms and the torso (every joint on the chains to the
+  // hands but the base and the pelvis) towards their posture at Start, in joint space (a way
+  // home that no straight hand line through a wrist limit blocks; the head camera looks ahead).
+  bool arms_to_start = false;
 };
 
 // The bimanual worlds' table and block placed from `rng` within the ranges their MJCF documents:
@@ -80,6 +84,9 @@ class BimanualRig {
   bool RunPhase(const std::string& name, double timeout_s, const std::function<bool(BimanualCommand*)>& step);
   // Holds the hands still for `seconds` (part of the current phase list, logged).
   bool Hold(const std::string& name, double seconds);
+  // Brings the arms and the torso back to their posture at Start in joint space (base still);
+  // done within 0.01 rad on every one of those joints.
+  bool ArmsToStart(const std::string& name, double timeout_s);
   void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
 
   // This cycle's measurements (robot's own kinematics and estimators).
@@ -129,11 +136,13 @@ class BimanualRig {
   int object_marker_ = -1;  // the marker the current estimate belongs to
   LinkFrame left_, right_, camera_;
   std::vector<int> left_arm_, right_arm_;  // q indices of each arm's own joints
+  std::vector<int> upper_body_;             // the chains to the hands, base and pelvis excluded
   int base_link_ = -1;
   std::array<int, 3> base_q_{-1, -1, -1};
   int pelvis_q_ = -1;
   VtrThresholds vtr_thresholds_;
   Eigen::VectorXd q_, v_, tau_;
+  Eigen::VectorXd q_start_;  // the measured configuration at Start
   Eigen::MatrixXd J_, J_arm_;
   Eigen::Vector3d p_left_ = Eigen::Vector3d::Zero(), p_right_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d f_left_ = Eigen::Vector3d::Zero(), f_right_ = Eigen::Vector3d::Zero();

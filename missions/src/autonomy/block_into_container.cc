@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "autonomy_missions.h"
@@ -20,17 +21,21 @@ namespace marionette {
 namespace {
 
 const Eigen::Vector3d kBlockHalf(0.125, 0.20, 0.125);      // the catalogue's sizes, m
-const Eigen::Vector3d kContainerHalf(0.20, 0.26, 0.07);
+const Eigen::Vector3d kContainerHalf(0.20, 0.26, 0.11);
 const Eigen::Vector2d kContainerInnerHalf(0.19, 0.25);
 constexpr double kContainerFloor = 0.01;                   // m, floor thickness
-constexpr double kContainerWall = 0.14;                    // m, wall height
+constexpr double kContainerWall = 0.22;                    // m, wall height
 constexpr int kContainerMarker = 8;
-constexpr double kContainerGraspAbove = 0.03;              // m above its centre: on the walls
+// m above its centre: high on the walls, 7 cm above the loaded container's centre of mass
+constexpr double kContainerGraspAbove = 0.08;
+// m, the lower hand over the walls when the block is let go into the container (the left ball's
+// radius, 0.071 m, and some): a hand beside the block does not fit between it and the wall
+constexpr double kLetGoOverWalls = 0.09;
 // m, the held object's bottom over the walls / the support while carried: the forearms hang below
 // the grip (an arm pushed the container; an arm kept off a table edge squeezed the pair)
-constexpr double kClearance = 0.15;
+constexpr double kClearance = 0.25;
 constexpr double kSupportClearance = 0.20;
-constexpr double kHandsOverBlock = 0.05;                   // m, the hands over the block's top when done
+constexpr double kHandsUp = 0.04;                          // m the hands rise after letting the block go
 constexpr double kMaxGripError = 0.15;                     // of f̄, while carried
 constexpr double kDropped_n = 1.0;                         // a hand squeezing less has lost its object
 constexpr double kFinalTolerance = 0.05;                   // m, container centre to the final place
@@ -60,10 +65,9 @@ class BlockIntoContainer final : public Mission {
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     const int block_q = PlaceBlockOnTable(&sim, &rng, 1.3, 1.5);
     const int table = sim.BodyId("block_table"), block = sim.BodyId("block"), place = sim.BodyId("place_area");
-    const int stand = sim.BodyId("container_stand"), container = sim.BodyId("container");
+    const int container = sim.BodyId("container");
     m->body_pos[3 * place + 0] = m->body_pos[3 * table] - 0.15 + uniform(-0.05, 0.05);
     m->body_pos[3 * place + 1] = uniform(0.95, 1.25);
-    for (int k = 0; k < 2; ++k) m->body_pos[3 * stand + k] = m->body_pos[3 * place + k];
     const int final_body = sim.BodyId("final_table");
     m->body_pos[3 * final_body + 0] = m->body_pos[3 * table] - 0.15 + uniform(-0.05, 0.05);
     m->body_pos[3 * final_body + 1] = uniform(-1.25, -0.95);
@@ -71,7 +75,7 @@ class BlockIntoContainer final : public Mission {
     const double yaw = uniform(-0.1, 0.1);
     m->qpos0[container_q + 0] = m->body_pos[3 * place];
     m->qpos0[container_q + 1] = m->body_pos[3 * place + 1];
-    m->qpos0[container_q + 2] = m->body_pos[3 * stand + 2] + 0.001;
+    m->qpos0[container_q + 2] = m->body_pos[3 * place + 2] + 0.001;
     m->qpos0[container_q + 3] = std::cos(yaw / 2);
     m->qpos0[container_q + 4] = m->qpos0[container_q + 5] = 0.0;
     m->qpos0[container_q + 6] = std::sin(yaw / 2);
@@ -86,12 +90,6 @@ class BlockIntoContainer final : public Mission {
     robot.SetStaticObstacleAvoidance(true);
     rig.Start();
 
-    // The hands' places at the start, in the base frame (they go back there so the head camera
-    // sees the next object).
-    const Eigen::Vector3d base0 = robot.state().base_pose;
-    const Eigen::Matrix3d R0 = rig.R_WB();
-    const Eigen::Vector3d left_home_B = R0.transpose() * (rig.left_position() - Eigen::Vector3d(base0.x(), base0.y(), 0));
-    const Eigen::Vector3d right_home_B = R0.transpose() * (rig.right_position() - Eigen::Vector3d(base0.x(), base0.y(), 0));
     const int left_hand = robot.BodyOfLink(robot.SiteFrame(cfg.left_site).link);
     const int right_hand = robot.BodyOfLink(robot.SiteFrame(cfg.right_site).link);
     auto pos = [&](int q) { return Eigen::Vector3d(d->qpos[q], d->qpos[q + 1], d->qpos[q + 2]); };
@@ -117,9 +115,10 @@ class BlockIntoContainer final : public Mission {
     });
     // The operator's carry (up over the walls first; a careful person drives a loaded robot
     // slowly); `object` is where the person sees the held object's centre.
-    auto carry = [&](BimanualGraspPhases* grasp, const Eigen::Vector3d& carry_to) {
+    auto carry = [&](BimanualGraspPhases* grasp, const Eigen::Vector3d& carry_to, double release_hand_z) {
       OperatorCarryPlan plan;
       plan.carry_to = carry_to;
+      plan.release_hand_z = release_hand_z;
       plan.object = [&] {
         return held_body == block ? pos(block_q) : Eigen::Vector3d(pos(container_q) + Eigen::Vector3d(0, 0, kContainerHalf.z()));
       };
@@ -135,42 +134,24 @@ class BlockIntoContainer final : public Mission {
     block_grasp.Grasp();
     block_grasp.Weigh();
     block_grasp.SqueezeAsRequired();
-    carry(&block_grasp, container0 + Eigen::Vector3d(0, 0, kContainerWall + kBlockHalf.z() + kClearance));
+    // The person lets go with the hands just over the walls: the block drops the last few cm.
+    carry(&block_grasp, container0 + Eigen::Vector3d(0, 0, kContainerWall + kBlockHalf.z() + kClearance),
+          container0.z() + kContainerWall + kLetGoOverWalls);
+    // A little up (the balls over the walls), the base back (and across) until the head camera
+    // sees the container's marker (too close, it is below the image; the hands ride along, clear
+    // of the block), then the arms home in joint space: straight hand lines back met a wrist limit.
+    const double let_go_z = std::min(rig.left_position().z(), rig.right_position().z());
     rig.RunPhase("hands up out of the container", 3.0, [&](BimanualCommand* c) {
-      const bool up = std::min(rig.left_position().z(), rig.right_position().z()) >
-                      container0.z() + kContainerFloor + 2 * kBlockHalf.z() + kHandsOverBlock;
-      if (up) return true;
+      if (std::min(rig.left_position().z(), rig.right_position().z()) > let_go_z + kHandsUp) return true;
       c->left = c->right = Eigen::Vector3d(0, 0, 0.08);
       return false;
     });
-    // Back towards the robot at this height until in front of the block's near face (the block
-    // lies between the hands where they let go), then home: a straight line from over the block
-    // would cut its top edge.
-    const Eigen::Vector3d released_at = 0.5 * (rig.left_position() + rig.right_position());
-    const double face_x_B = (rig.R_WB().transpose() * released_at).x() - kBlockHalf.x();
-    constexpr double kFaceMargin = 0.06;  // m: about the hand's radius
-    rig.RunPhase("hands back in front of the block", 10.0, [&](BimanualCommand* c) {
-      const Eigen::Matrix3d R = rig.R_WB();
-      auto in_front = [&](const Eigen::Vector3d& at) { return (R.transpose() * at).x() < face_x_B - kFaceMargin; };
-      if (in_front(rig.left_position()) && in_front(rig.right_position())) return true;
-      c->left = in_front(rig.left_position()) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-0.1 * R.col(0));
-      c->right = in_front(rig.right_position()) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-0.1 * R.col(0));
-      return false;
-    });
-    rig.RunPhase("hands back to their start places", 10.0, [&](BimanualCommand* c) {
-      const Eigen::Vector3d base = robot.state().base_pose;
-      const Eigen::Vector3d origin(base.x(), base.y(), 0);
-      const Eigen::Vector3d el = origin + rig.R_WB() * left_home_B - rig.left_position();
-      const Eigen::Vector3d er = origin + rig.R_WB() * right_home_B - rig.right_position();
-      if (el.norm() < 0.03 && er.norm() < 0.03) return true;
-      auto limit = [](Eigen::Vector3d v) { return v.norm() > 0.1 ? Eigen::Vector3d(v * (0.1 / v.norm())) : v; };
-      c->left = limit(2.0 * el);
-      c->right = limit(2.0 * er);
-      return false;
-    });
-    // Back off so that the head camera sees the container's marker (too close, it is below the
-    // image).
-    const Eigen::Vector2d backed = robot.state().base_pose.head<2>() - kBackOff * rig.R_WB().col(0).head<2>();
+    // Straight in front of where the block was let go (the container's centre, as the robot's own
+    // kinematics put the hands), kBackOff further away than now.
+    const Eigen::Vector2d let_go_at = 0.5 * (rig.left_position() + rig.right_position()).head<2>();
+    const Eigen::Vector2d x_B = rig.R_WB().col(0).head<2>();
+    const double ahead = (let_go_at - robot.state().base_pose.head<2>()).dot(x_B);
+    const Eigen::Vector2d backed = let_go_at - (ahead + kBackOff) * x_B;
     rig.RunPhase("back off to see the container", 10.0, [&](BimanualCommand* c) {
       const Eigen::Vector2d e = backed - robot.state().base_pose.head<2>();
       if (e.norm() < 0.02) return true;
@@ -178,6 +159,7 @@ class BlockIntoContainer final : public Mission {
       c->left = c->right = Eigen::Vector3d(c->base_xy.x(), c->base_xy.y(), 0.0);  // the hands ride along
       return false;
     });
+    rig.ArmsToStart("arms back to their start posture", 10.0);
     // Stage 2: the container, the block inside, to the final place.
     stage = 2;
     held = &container_grasp;
@@ -186,10 +168,11 @@ class BlockIntoContainer final : public Mission {
     container_grasp.Grasp();
     container_grasp.Weigh();
     container_grasp.SqueezeAsRequired();
-    // Carried over whichever is higher, the stand it leaves or the table it goes to.
+    // Carried over whichever is higher, the table it leaves or the one it goes to.
     const double support = std::max(final_place.z(), container0.z());
     carry(&container_grasp,
-          Eigen::Vector3d(final_place.x(), final_place.y(), support + kContainerHalf.z() + kSupportClearance));
+          Eigen::Vector3d(final_place.x(), final_place.y(), support + kContainerHalf.z() + kSupportClearance),
+          -std::numeric_limits<double>::infinity());
 
     // Judged from the simulator.
     const Eigen::Vector3d b = pos(block_q), c = pos(container_q);

@@ -59,7 +59,7 @@ bool OperatorCarry(BimanualGraspPhases* grasp, ObjectOperator* person, BimanualR
   if (plan.carrying) *plan.carrying = false;
   grasp->HoldStill("let it stop swinging", kSwingSettle_s);
   person->SetTarget(to, Eigen::Vector3d(1, 1, 0));
-  grasp->PutDown(velocity);
+  grasp->PutDown(velocity, plan.release_hand_z);
   person->ClearTarget();
   if (plan.object_velocity) plan.object_velocity->setZero();
   return grasp->Release();

@@ -18,6 +18,8 @@ struct OperatorCarryPlan {
   std::function<Eigen::Vector3d()> object;              // where the person sees the object's centre
   bool raise_first = false;                             // up to carry_to's height before going across
   double max_base_speed = std::numeric_limits<double>::infinity();  // the left rope's base command, m/s
+  // The put-down ends (and the hands let go) once a hand is this low: into a deep container.
+  double release_hand_z = -std::numeric_limits<double>::infinity();
   bool* carrying = nullptr;                 // set while the object is carried (for the caller's judging)
   Eigen::Vector3d* object_velocity = nullptr;  // the right rope's last command (for logs)
 };
