@@ -25,6 +25,7 @@ endif()
 set(MARIONETTE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(MARIONETTE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 
+add_subdirectory(firmware)
 add_subdirectory(core)
 add_subdirectory(adapters)
 add_subdirectory(missions)

@@ -6,6 +6,7 @@ add_subdirectory(render)   # MuJoCo + EGL: headless RGB-D rendering
 add_subdirectory(viewer)   # MuJoCo + GLFW: interactive window when a display exists
 add_subdirectory(report)   # CSV, gnuplot plots, HTML report, ffmpeg video
 add_subdirectory(operator_input)  # TPO operator input: CSV playback, UDP stream
+add_subdirectory(haptics)  # POSIX UDP: the wearable haptics boards (protocol in firmware/)
 add_subdirectory(laser_sim)  # MuJoCo: simulated laser pointer spot, D435-like depth noise
 add_subdirectory(perception)  # OpenCV: laser-spot detectors (HSV baseline), image I/O
 add_subdirectory(laser_nn)  # libtorch: SpotNet laser-spot detector and its training

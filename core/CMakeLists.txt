@@ -35,6 +35,8 @@ add_library(marionette_core
   src/locomanip/capability_controller.cc
   src/locomanip/action_nodes.cc
   src/locomanip/whole_body_mapping.cc
+  src/study/questionnaire.cc
+  src/haptics/haptic_feedback.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -51,6 +53,10 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME vtr_test SOURCES test/autonomy/vtr_test.cc test/autonomy/vtr_force_shaper_test.cc
                               test/autonomy/bimanual_grasp_test.cc
                       LIBS marionette::core)
+  # Wearable haptics: belt squeeze mapping, ring buttons and their acknowledgements.
+  marionette_add_test(NAME haptics_test SOURCES test/haptics/haptic_feedback_test.cc LIBS marionette::core)
+  # User-study questionnaires: NASA-TLX (weighted), SUS, one-vs-one comparison scores.
+  marionette_add_test(NAME study_test SOURCES test/study/questionnaire_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)
   # Laser spot 3D tracking: filter, gating, depth lookup, robot-body filter.

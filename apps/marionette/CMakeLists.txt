@@ -17,10 +17,12 @@ add_executable(marionette
   command_bench_dynamics.cc
   command_marker.cc
   command_mass_study.cc
+  command_study.cc
+  command_haptics.cc
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions marionette::laser_tools marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2
+                      marionette::missions marionette::laser_tools marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2 marionette::haptics
                       nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)
@@ -34,6 +36,9 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME cli_test SOURCES test/cli_test.cc LIBS nlohmann_json::nlohmann_json marionette::perception)
   target_compile_definitions(cli_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
   add_dependencies(cli_test marionette)
+  marionette_add_test(NAME haptics_device_test SOURCES test/haptics_device_test.cc LIBS nlohmann_json::nlohmann_json marionette::haptics)
+  target_compile_definitions(haptics_device_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
+  add_dependencies(haptics_device_test marionette)
   marionette_add_test(NAME bt_cli_test SOURCES test/bt_cli_test.cc LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(bt_cli_test PRIVATE MARIONETTE_BINARY="$<TARGET_FILE:marionette>")
   add_dependencies(bt_cli_test marionette)

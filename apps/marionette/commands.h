@@ -19,6 +19,8 @@ int RunTpoCommand(const std::vector<std::string>& argv);      // tpo stream
 int RunLaserCommand(const std::vector<std::string>& argv);    // laser dataset|train|eval|detect
 int RunBenchLaserCommand(const std::vector<std::string>& argv);  // bench laser (argv after "laser")
 int RunMassStudyCommand(const std::vector<std::string>& argv);  // mass-study --out DIR
+int RunStudyCommand(const std::vector<std::string>& argv);       // study score --answers F --out DIR
+int RunHapticsCommand(const std::vector<std::string>& argv);     // haptics device --listen PORT --log F
 int RunMarkerCommand(const std::vector<std::string>& argv);   // marker --out FILE.png
 int RunBenchDynamicsCommand(const std::vector<std::string>& argv);  // bench dynamics (argv after "dynamics")
 

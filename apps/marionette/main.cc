@@ -36,6 +36,11 @@ Commands:
   marker --out FILE.png [--id N] write an ArUco marker image (to print, or as a texture)
   mass-study --out DIR [--trials 15]
                                  the thesis's mass-estimation trials: errors, mean +- std, plots
+  haptics device --listen PORT --log FILE.csv [--script FILE]
+                                 a stand-in wearable haptics board on UDP (logs, plots, buttons)
+  study score --answers FILE.csv --out DIR
+                                 user-study questionnaires (NASA-TLX, SUS, one-vs-one): scores.json,
+                                 spider plot
   laser dataset|train|eval|detect
                                  laser-spot datasets (COCO), SpotNet training, evaluation, detection
   bench tpo                      TPO sample-to-command latency (JSON)
@@ -73,6 +78,8 @@ int main(int argc, char** argv) {
     if (command == "laser") return marionette::cli::RunLaserCommand(args);
     if (command == "marker") return marionette::cli::RunMarkerCommand(args);
     if (command == "mass-study") return marionette::cli::RunMassStudyCommand(args);
+    if (command == "study") return marionette::cli::RunStudyCommand(args);
+    if (command == "haptics") return marionette::cli::RunHapticsCommand(args);
     std::cerr << "marionette: unknown command '" << command << "' (see marionette --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "marionette/config/bimanual_config.h"
+#include "marionette/config/haptics_config.h"
 #include "marionette/config/robot_config.h"
 #include "marionette/config/tpo_config.h"
 
@@ -142,6 +143,45 @@ TEST(TpoConfig, VtrSectionIsReadAndChecked) {
                 .find("within [0, 1]"),
             std::string::npos);
   EXPECT_NE(error("marionette_vtr7.yaml", "vtr: {d: [0.2, 0.2, 0.2]}\n").find("vtr.control_points: missing"),
+            std::string::npos);
+}
+
+TEST(HapticsConfig, ShippedMappingIsTheThesisAndBadFieldsAreNamed) {
+  const HapticMappingParams p = LoadHapticsConfig(std::filesystem::path(MARIONETTE_TEST_DATA_DIR) / "robots/centauro_like/tpo.yaml");
+  EXPECT_EQ(p.belts[1][1].source, SqueezeSource::kGripperForce);
+  EXPECT_EQ(p.belts[0][1].source, SqueezeSource::kExternalForce);
+  EXPECT_EQ(p.buttons[0][1], ButtonAction::kToggleControlPoint);
+  EXPECT_EQ(p.buttons[1][1], ButtonAction::kToggleGripper);
+  const HapticMappingParams custom = LoadHapticsConfig(Write("marionette_haptics0.yaml",
+      "haptics:\n  belts: {left: {finger: {source: none}}, right: {forearm: {full_scale_n: 25}}}\n"
+      "  buttons: {left: [none, force]}\n  moving_speed: 0.05\n"));
+  EXPECT_EQ(custom.belts[0][1].source, SqueezeSource::kNone);
+  EXPECT_DOUBLE_EQ(custom.belts[1][0].full_scale_n, 25.0);
+  EXPECT_EQ(custom.belts[1][0].source, SqueezeSource::kVirtualForce);  // the rest stays the thesis's
+  EXPECT_EQ(custom.buttons[0][1], ButtonAction::kToggleForce);
+  EXPECT_DOUBLE_EQ(custom.moving_speed, 0.05);
+  auto error = [&](const std::string& name, const std::string& text) {
+    try {
+      LoadHapticsConfig(Write(name, text));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("marionette_haptics1.yaml", "haptics:\n  belts: {right: {forearm: {source: temperature}}}\n")
+                .find("marionette_haptics1.yaml:2: haptics.belts.right.forearm.source: 'temperature'"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_haptics2.yaml", "haptics:\n  belts: {right: {forearm: {full_scale_n: 0}}}\n")
+                .find("haptics.belts.right.forearm.full_scale_n: is 0, expected a number > 0"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_haptics3.yaml", "haptics:\n  buttons: {right: [force]}\n").find("haptics.buttons.right: expected two actions"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_haptics4.yaml", "haptics:\n  buttons: {middle: [force, force]}\n").find("unknown arm 'middle'"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_haptics5.yaml", "haptics:\n  belts: {left: {knee: {}}}\n").find("unknown place 'knee'"),
+            std::string::npos);
+  EXPECT_NE(error("marionette_haptics6.yaml", "haptics:\n  belts: {left: {finger: {full_scale_n: 5, deadband_n: 6}}}\n")
+                .find("deadband_n must be below full_scale_n"),
             std::string::npos);
 }
 

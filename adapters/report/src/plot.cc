@@ -273,4 +273,47 @@ void WriteMultiPlotPng(const std::filesystem::path& csv, const std::vector<PlotS
   RunGnuplot(script, png);
 }
 
+void WriteSpiderPlotPng(const std::string& title, const std::vector<std::string>& axes,
+                        const std::vector<SpiderSeries>& series, double max_value,
+                        const std::filesystem::path& png, int width, int height) {
+  CheckSize(width, height);
+  if (axes.size() < 3) throw std::invalid_argument("spider plot " + png.string() + ": needs at least 3 axes");
+  if (series.empty()) throw std::invalid_argument("spider plot " + png.string() + ": no series");
+  if (!(max_value > 0.0)) throw std::invalid_argument("spider plot " + png.string() + ": the range must be positive");
+  std::string data;
+  for (const SpiderSeries& s : series) {
+    if (s.values.size() != axes.size())
+      throw std::invalid_argument("spider plot " + png.string() + ": series '" + s.label + "' has " +
+                                  std::to_string(s.values.size()) + " values for " + std::to_string(axes.size()) + " axes");
+    std::string label = s.label;
+    std::replace(label.begin(), label.end(), '"', '\'');
+    data += "\"" + label + "\"";
+    for (double v : s.values) {
+      if (!(v >= 0.0 && v <= max_value))
+        throw std::invalid_argument("spider plot " + png.string() + ": series '" + s.label + "' value " + FormatNumber(v) +
+                                    " outside [0, " + FormatNumber(max_value) + "]");
+      data += " " + FormatNumber(v);
+    }
+    data += "\n";
+  }
+  const std::string n = std::to_string(axes.size());
+  std::string script = "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+                       " noenhanced font 'Sans,11' linewidth 1\n";
+  script += "set output " + GnuplotString(png.string()) + "\n";
+  script += "$DATA << EOD\n" + data + "EOD\n";
+  script += "set spiderplot\n";
+  script += "set style spiderplot fs transparent solid 0.15 border lw 2\n";
+  script += "set for [p=1:" + n + "] paxis p range [0:" + FormatNumber(max_value) + "]\n";
+  script += "set for [p=2:" + n + "] paxis p tics format ''\n";
+  script += "set paxis 1 tics\n";
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    script += "set paxis " + std::to_string(a + 1) + " label " + GnuplotString(axes[a]) + "\n";
+  script += "set grid spiderplot lt -1 lc rgb '#c0c0c0' lw 1\n";
+  script += "set key outside right top\n";
+  script += "unset border\nunset tics\nset tmargin 5\n";
+  script += "set title " + GnuplotString(title) + " offset 0,2\n";
+  script += "plot for [i=2:" + std::to_string(axes.size() + 1) + "] $DATA using i:key(1)\n";
+  RunGnuplot(script, png);
+}
+
 }  // namespace marionette

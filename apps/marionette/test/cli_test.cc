@@ -123,6 +123,38 @@ TEST(CliHelp, EverySubcommandHasHelp) {
   EXPECT_NE(RunCli("run --help").out.find("vtr-three-buttons: --no-vtr"), std::string::npos);
 }
 
+TEST(CliStudy, ScoresAnswersIntoJsonAndASpiderPlotAndRefusesABadRow) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "marionette_cli_study";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string csv = "participant,condition,instrument,item,value\n";
+  const char* dims[] = {"mental", "physical", "temporal", "performance", "effort", "frustration"};
+  for (const char* p : {"p1", "p2"})
+    for (const char* c : {"A", "B", "C"}) {
+      for (int d = 0; d < 6; ++d) csv += std::string(p) + "," + c + ",tlx," + dims[d] + "," + std::to_string(10 * d + (c[0] - 'A')) + "\n";
+      for (int i = 1; i <= 10; ++i) csv += std::string(p) + "," + c + ",sus," + std::to_string(i) + "," + (i % 2 ? "4" : "2") + "\n";
+    }
+  for (int q = 1; q <= 12; ++q) csv += "p1,A-B,pair," + std::to_string(q) + ",-2\np2,B-C,pair," + std::to_string(q) + ",1\n";
+  WriteFile(dir / "answers.csv", csv);
+  const Output o = RunCli("study score --answers " + (dir / "answers.csv").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  std::ifstream in(dir / "out" / "scores.json");
+  const json s = json::parse(in);
+  EXPECT_DOUBLE_EQ(s["conditions"]["B"]["tlx"]["mean"].get<double>(), 26.0);  // raw: (0+10+...+50)/6 + 1
+  EXPECT_DOUBLE_EQ(s["conditions"]["A"]["sus"]["mean"].get<double>(), 75.0);
+  EXPECT_DOUBLE_EQ(s["conditions"]["A"]["sus"]["std"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["conditions"]["A"]["pair_score"]["1"].get<double>(), 1.0);  // p1 gives A 2, over 2 participants
+  // Negative question: p1's A-B -2 gives B 2, p2's B-C +1 gives B 1.
+  EXPECT_DOUBLE_EQ(s["conditions"]["B"]["pair_score"]["2"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(s["conditions"]["C"]["pair_score"]["1"].get<double>(), 0.5);
+  EXPECT_TRUE(std::filesystem::file_size(dir / "out" / "pair_scores.png") > 1000);
+  WriteFile(dir / "bad.csv", "participant,condition,instrument,item,value\np1,A,sus,3,9\n");
+  const Output bad = RunCli("study score --answers " + (dir / "bad.csv").string() + " --out " + (dir / "out2").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("bad.csv:2: value 9: expected a SUS answer 1..5"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+}
+
 TEST(CliRun, AMassOutsideTheRangeIsOneLineAndExitOne) {
   const Output o = RunCli("run mass-estimation --out /tmp/marionette_cli_out --mass 7");
   EXPECT_EQ(o.status, 1);

@@ -65,6 +65,7 @@ void BimanualGraspPhases::Squeeze(BimanualCommand* c, const Eigen::Vector3d& xdo
                                            rig_->left_position(), rig_->right_position(), rig_->R_WB(), stiff);
   c->left = v.left;
   c->right = v.right;
+  c->hold_orientation = true;  // held with feedback while the object is in the hands
 }
 
 bool BimanualGraspPhases::Approach(const std::string& name, double ahead, double gap, double speed, double tolerance) {
@@ -208,7 +209,9 @@ bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide,
     down(c, kLowerSpeed);
     return false;
   });
-  if (low_enough) return true;  // let go from here
+  // Into a deep container the hands let go from here: pressing a block that hangs tilted flat
+  // would push the hands into the walls; let go, it tips flat by itself.
+  if (low_enough || std::isfinite(lowest_hand_z)) return true;
   // Held at two points an object may hang tilted about the grip axis and land on an edge: the
   // hands go on down (it pivots flat on the support) until they would have to slide down its
   // faces (the support pushes back with more than kPressShare of its weight) or kPressDepth.

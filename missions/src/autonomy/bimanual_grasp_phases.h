@@ -40,7 +40,7 @@ class BimanualGraspPhases {
   // Lowers until the support carries it; `guide` (optional) adds the operator's horizontal
   // correction of the object's velocity (world; its z is ignored). With `lowest_hand_z`, the
   // lowering also ends once a hand is that low (an object let go into a deep container, the
-  // hands above its walls).
+  // hands above its walls), and the object is not pressed flat.
   bool PutDown(const std::function<Eigen::Vector3d()>& guide = {},
                double lowest_hand_z = -std::numeric_limits<double>::infinity());
   bool Release();              // open the hands, hold still

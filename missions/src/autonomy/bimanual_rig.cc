@@ -14,6 +14,8 @@ namespace marionette {
 namespace {
 
 constexpr int kCameraWidth = 1280, kCameraHeight = 720;
+constexpr double kOrientationGain = 2.0;      // 1/s, the hands' orientation hold
+constexpr double kMaxOrientationSpeed = 0.5;  // rad/s
 
 std::vector<std::string> Columns(std::vector<std::string> extra) {
   std::vector<std::string> c = {"left_x", "left_y", "left_z", "right_x", "right_y", "right_z",
@@ -223,9 +225,17 @@ void BimanualRig::Cycle(const BimanualCommand& command) {
     task.priority = 1;
     task.link = hand.link;
     task.p_LP = hand.X_LP.translation;
-    // Position as commanded, the orientation held (a hand's face stays as it reached the object).
+    // Position as commanded, the orientation held (a hand's face stays as it reached the
+    // object); see BimanualCommand::hold_orientation.
     task.velocity.head<3>() = side == 0 ? command.left : command.right;
-    task.velocity.tail<3>().setZero();
+    Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+    if (command.hold_orientation) {
+      const Eigen::AngleAxisd error((side == 0 ? R_left_start_ : R_right_start_) *
+                                    FramePose(robot_->controller().data(), hand.link, hand.X_LP).rotation.transpose());
+      omega = kOrientationGain * error.angle() * error.axis();
+      if (omega.norm() > kMaxOrientationSpeed) omega *= kMaxOrientationSpeed / omega.norm();
+    }
+    task.velocity.tail<3>() = omega;
     wb.ik().AddTask(task);
   }
   wb.PrescribeJointVelocity(base_q_[0], command.base_xy.x());
@@ -253,6 +263,8 @@ bool BimanualRig::RunPhase(const std::string& name, double timeout_s, const std:
   phases_.push_back({name, robot_->sim().time(), robot_->sim().time(), false});
   if (failed_) return false;
   const double start = robot_->sim().time();
+  R_left_start_ = FramePose(robot_->controller().data(), left_.link, left_.X_LP).rotation;
+  R_right_start_ = FramePose(robot_->controller().data(), right_.link, right_.X_LP).rotation;
   bool done = false;
   while (robot_->sim().time() - start < timeout_s) {
     BimanualCommand command;

@@ -45,6 +45,11 @@ struct BimanualCommand {
   // hands but the base and the pelvis) towards their posture at Start, in joint space (a way
   // home that no straight hand line through a wrist limit blocks; the head camera looks ahead).
   bool arms_to_start = false;
+  // The hands' orientations held with feedback (to where they were when the phase began), not
+  // only with zero angular velocity: for an object in the hands, as a pure velocity hold drifts
+  // near the arms' limits (the gripper's jaw lifted off and the block swung round the grip
+  // axis). Off for the approach, where the arms must be free to turn the hands.
+  bool hold_orientation = false;
 };
 
 // The bimanual worlds' table and block placed from `rng` within the ranges their MJCF documents:
@@ -143,6 +148,8 @@ class BimanualRig {
   VtrThresholds vtr_thresholds_;
   Eigen::VectorXd q_, v_, tau_;
   Eigen::VectorXd q_start_;  // the measured configuration at Start
+  // The hands' orientations when the running phase began (held through it).
+  Eigen::Matrix3d R_left_start_ = Eigen::Matrix3d::Identity(), R_right_start_ = Eigen::Matrix3d::Identity();
   Eigen::MatrixXd J_, J_arm_;
   Eigen::Vector3d p_left_ = Eigen::Vector3d::Zero(), p_right_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d f_left_ = Eigen::Vector3d::Zero(), f_right_ = Eigen::Vector3d::Zero();

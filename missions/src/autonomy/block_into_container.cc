@@ -33,7 +33,7 @@ constexpr double kContainerGraspAbove = 0.08;
 constexpr double kLetGoOverWalls = 0.09;
 // m, the held object's bottom over the walls / the support while carried: the forearms hang below
 // the grip (an arm pushed the container; an arm kept off a table edge squeezed the pair)
-constexpr double kClearance = 0.25;
+constexpr double kClearance = 0.20;
 constexpr double kSupportClearance = 0.20;
 constexpr double kHandsUp = 0.04;                          // m the hands rise after letting the block go
 constexpr double kMaxGripError = 0.15;                     // of f̄, while carried

@@ -69,4 +69,15 @@ void WriteMultiPlotPng(const std::filesystem::path& csv, const std::vector<PlotS
                        const std::filesystem::path& png, int width = 900, int panel_height = 300,
                        const std::string& figure_title = "");
 
+// A spider (radar) chart: one axis per `axes` label, all on [0, max_value], one translucent
+// polygon per series (its `values` has one entry per axis). Throws std::invalid_argument for
+// fewer than 3 axes, a series of the wrong length or a value outside the range.
+struct SpiderSeries {
+  std::string label;
+  std::vector<double> values;
+};
+void WriteSpiderPlotPng(const std::string& title, const std::vector<std::string>& axes,
+                        const std::vector<SpiderSeries>& series, double max_value,
+                        const std::filesystem::path& png, int width = 760, int height = 700);
+
 }  // namespace marionette

@@ -1,0 +1,173 @@
+// `marionette haptics device`: a stand-in wearable board on UDP (wiring only: the firmware's
+// HapticBoard behind a socket, a button script, a CSV log and its plot).
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "marionette/haptics/board_script.h"
+#include "marionette/haptics/udp_socket.h"
+#include "marionette/report/plot.h"
+#include "marionette_fw/haptic_board.h"
+
+namespace marionette::cli {
+namespace {
+
+constexpr const char* kUsage = R"(usage: marionette haptics device --listen PORT --log FILE.csv [--arm left|right|both]
+                                 [--script FILE.csv] [--duration S] [--address A]
+
+A stand-in for the wearable haptics boards (docs/haptics-protocol.md): listens on A:PORT
+(default 127.0.0.1) for the controller's commands for --arm (both boards on one port by
+default), runs the firmware's board logic (patterns, belt calibration, 20 ms debouncing, loose
+belts after 0.5 s of silence) and answers the commands' sender with the button states on every
+change and at 10 Hz. --script presses the buttons: CSV t,arm,button,pressed, t in seconds after
+the first command arrived. Logs every 10 ms to FILE.csv (t; per arm: link, squeeze, servo angles,
+motors, buttons, datagrams accepted / dropped) and plots it to FILE.png when it stops: after
+--duration seconds (default: until Ctrl-C). Prints the counters as JSON.
+)";
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+}  // namespace
+
+int RunHapticsCommand(const std::vector<std::string>& argv) {
+  if (argv.empty() || argv[0] != "device") {
+    std::cout << kUsage;
+    return !argv.empty() && (argv[0] == "--help" || argv[0] == "-h") ? 0 : 2;
+  }
+  const Args args = Parse({argv.begin() + 1, argv.end()}, {"--listen", "--log", "--arm", "--script", "--duration", "--address"}, {});
+  if (args.help || !args.Has("--listen") || !args.Has("--log")) {
+    std::cout << kUsage;
+    return args.help ? 0 : 2;
+  }
+  const long port = args.GetInt("--listen", 0);
+  if (port < 1 || port > 65535) throw std::invalid_argument("--listen " + args.Get("--listen") + ": expected a port 1..65535");
+  const std::string arm_text = args.Get("--arm", "both");
+  bool serves[2] = {arm_text == "left" || arm_text == "both", arm_text == "right" || arm_text == "both"};
+  if (!serves[0] && !serves[1]) throw std::invalid_argument("--arm " + arm_text + ": expected left, right or both");
+  const double duration = args.GetDouble("--duration", 0.0);
+  if (!(duration >= 0.0)) throw std::invalid_argument("--duration: expected seconds >= 0 (0: until Ctrl-C)");
+  std::vector<BoardScriptRow> script;
+  if (args.Has("--script")) {
+    std::ifstream in(args.Get("--script"));
+    if (!in) throw std::runtime_error(args.Get("--script") + ": cannot read the script");
+    std::stringstream text;
+    text << in.rdbuf();
+    script = ParseBoardScript(text.str(), args.Get("--script"));
+  }
+  const std::filesystem::path log_path = args.Get("--log");
+  if (log_path.has_parent_path()) std::filesystem::create_directories(log_path.parent_path());
+  std::ofstream log(log_path);
+  if (!log) throw std::runtime_error(log_path.string() + ": cannot write the log");
+
+  UdpSocket socket(args.Get("--address", "127.0.0.1"), static_cast<int>(port));
+  std::unique_ptr<marionette_fw::HapticBoard> boards[2];
+  for (int a = 0; a < 2; ++a) {
+    marionette_fw::HapticBoardConfig c;
+    c.arm = a == 0 ? marionette_fw::Arm::kLeft : marionette_fw::Arm::kRight;
+    if (serves[a]) boards[a] = std::make_unique<marionette_fw::HapticBoard>(c);
+  }
+  const char* names[2] = {"left", "right"};
+  log << "t";
+  for (int a = 0; a < 2; ++a)
+    if (serves[a])
+      for (const char* col : {"link", "squeeze_forearm", "squeeze_finger", "forearm_deg", "finger_deg", "forearm_motor",
+                              "finger_motor", "b1", "b2", "accepted", "dropped"})
+        log << "," << names[a] << "_" << col;
+  log << "\n";
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  double first_command = -1.0, next_log = 0.0;
+  std::size_t next_row = 0;
+  bool pressed[2][2] = {};
+  UdpEndpoint controller{};
+  std::uint32_t unrouted = 0;
+  while (!g_stop) {
+    const double now = std::chrono::duration<double>(Clock::now() - start).count();
+    if (duration > 0 && now >= duration) break;
+    const std::uint32_t ms = static_cast<std::uint32_t>(now * 1000.0);
+    char buffer[marionette_fw::kMaxDatagram + 1];
+    std::size_t n = 0;
+    UdpEndpoint from;
+    for (int k = 0; k < 256 && socket.Receive(buffer, sizeof buffer, &n, &from); ++k) {
+      // Route by the datagram's own arm; the board itself re-validates everything.
+      const std::string text(buffer, std::min(n, sizeof buffer));
+      const int arm = text.find("\"arm\":\"left\"") != std::string::npos ? 0 : 1;
+      if (!boards[arm]) {
+        ++unrouted;
+        continue;
+      }
+      const bool fits = n <= marionette_fw::kMaxDatagram;
+      if (boards[arm]->OnDatagram(fits ? buffer : nullptr, fits ? n : 0, ms) == marionette_fw::ParseStatus::kOk) {
+        controller = from;
+        if (first_command < 0) first_command = now;
+      }
+    }
+    while (first_command >= 0 && next_row < script.size() && now - first_command >= script[next_row].t) {
+      pressed[script[next_row].arm][script[next_row].button] = script[next_row].pressed;
+      ++next_row;
+    }
+    marionette_fw::BoardOutputs out[2];
+    for (int a = 0; a < 2; ++a) {
+      if (!boards[a]) continue;
+      char tx[128];
+      const std::size_t m = boards[a]->Step(ms, pressed[a][0], pressed[a][1], 0.9f, &out[a], tx, sizeof tx);
+      if (m > 0 && controller.port != 0) socket.SendTo(controller, tx, m);
+    }
+    if (now >= next_log) {
+      next_log += 0.01;
+      log << now;
+      for (int a = 0; a < 2; ++a) {
+        if (!boards[a]) continue;
+        const marionette_fw::LinkCounters& c = boards[a]->counters();
+        log << "," << out[a].link_up << "," << boards[a]->squeeze_forearm() << "," << boards[a]->squeeze_finger() << ","
+            << out[a].forearm_deg << "," << out[a].finger_deg << "," << out[a].forearm_motor << "," << out[a].finger_motor
+            << "," << pressed[a][0] << "," << pressed[a][1] << "," << c.accepted << "," << c.dropped();
+      }
+      log << "\n";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  log.close();
+  std::cout << "{\"log\":\"" << log_path.string() << "\"";
+  for (int a = 0; a < 2; ++a) {
+    if (!boards[a]) continue;
+    const marionette_fw::LinkCounters& c = boards[a]->counters();
+    std::cout << ",\"" << names[a] << "\":{\"accepted\":" << c.accepted << ",\"bad_json\":" << c.bad_json
+              << ",\"bad_version\":" << c.bad_version << ",\"bad_field\":" << c.bad_field << ",\"out_of_range\":"
+              << c.out_of_range << ",\"replayed\":" << c.replayed << ",\"wrong_arm\":" << c.wrong_arm << "}";
+  }
+  std::cout << ",\"unrouted\":" << unrouted << "}\n";
+  std::vector<PlotSpec> panels;
+  for (int a = 0; a < 2; ++a) {
+    if (!boards[a]) continue;
+    PlotSpec p = TimePlot(std::string(names[a]) + " board: squeeze (0..1), vibration motors and buttons", "");
+    const std::string n = names[a];
+    p.series = {{n + "_squeeze_forearm", "forearm squeeze"}, {n + "_squeeze_finger", "finger squeeze"},
+                {n + "_forearm_motor", "forearm motor", true}, {n + "_finger_motor", "finger motor", true},
+                {n + "_b1", "B1", false, "black", 1.0}, {n + "_b2", "B2", false, "#808080", 1.0}};
+    p.y_range = std::array<double, 2>{-0.05, 1.05};
+    panels.push_back(p);
+  }
+  std::filesystem::path png = log_path;
+  png.replace_extension(".png");
+  try {
+    WriteMultiPlotPng(log_path, panels, png, 900, 300, "marionette haptics device");
+  } catch (const std::exception& e) {
+    std::cerr << "marionette haptics device: no plot (" << e.what() << ")\n";
+  }
+  return 0;
+}
+
+}  // namespace marionette::cli

@@ -1,0 +1,95 @@
+// `marionette haptics device` on loopback, driven by the controller's HapticLink: the belts
+// follow the commanded squeeze, the script's presses reach the controller, junk is counted.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+#include "marionette/haptics/haptic_link.h"
+
+namespace marionette {
+namespace {
+
+TEST(HapticsDevice, SqueezeFollowsTheCommandsAndScriptedPressesReachTheController) {
+  const int port = 21000 + static_cast<int>(::getpid() % 20000);
+  const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_device_" + std::to_string(port));
+  std::filesystem::create_directories(dir);
+  testing::WriteFile((dir / "script.csv").string(), "t,arm,button,pressed\n0.6,right,1,1\n0.9,right,1,0\n1.2,left,2,1\n");
+  testing::CliOutput device;
+  std::thread run([&] {
+    device = testing::RunCli("haptics device --listen " + std::to_string(port) + " --log " + (dir / "log.csv").string() +
+                             " --script " + (dir / "script.csv").string() + " --duration 4");
+  });
+  HapticLinkParams params;
+  params.board[0] = params.board[1] = ParseHapticsTarget("udp:127.0.0.1:" + std::to_string(port), "--haptics");
+  HapticLink link(params);
+  UdpSocket junk("127.0.0.1", 0);
+  const UdpEndpoint device_at = *params.board[1];
+  bool right_b1_seen = false, left_b2_seen = false, connected = false;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < 150; ++k) {  // 3 s at 50 Hz
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    HapticOutputs out;
+    out.squeeze[1][0] = std::min(1.0, t / 2.0);  // a ramp on the right forearm
+    out.squeeze[0][1] = 0.3;
+    link.Send(t, out);
+    junk.SendTo(device_at, "{\"v\":1,\"arm\":\"right\",\"seq\":1e9", 30);  // truncated JSON
+    link.Poll(t);
+    connected |= link.status(HapticArm::kRight).connected;
+    right_b1_seen |= link.status(HapticArm::kRight).buttons[0];
+    left_b2_seen |= link.status(HapticArm::kLeft).buttons[1];
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  run.join();
+  ASSERT_EQ(device.status, 0) << device.err;
+  EXPECT_TRUE(connected);
+  EXPECT_TRUE(right_b1_seen);
+  EXPECT_TRUE(left_b2_seen);
+  const nlohmann::json counters = nlohmann::json::parse(device.out);
+  EXPECT_GT(counters["right"]["accepted"].get<int>(), 50);
+  EXPECT_GT(counters["right"]["bad_json"].get<int>(), 50);
+  EXPECT_GT(counters["left"]["accepted"].get<int>(), 50);
+  // The log: the right forearm's squeeze rose with the ramp while connected, and the belts went
+  // loose once the commands stopped.
+  std::ifstream log(dir / "log.csv");
+  std::string header, line;
+  std::getline(log, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  const auto col = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  const auto squeeze = col("right_squeeze_forearm"), link_up = col("right_link"), left_finger = col("left_squeeze_finger");
+  ASSERT_LT(squeeze, static_cast<long>(names.size()));
+  double max_squeeze = 0.0, last_squeeze = -1.0, left_finger_max = 0.0;
+  int decreases = 0, rows = 0;
+  std::vector<double> v;
+  for (; std::getline(log, line); ++rows) {
+    v.clear();
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    if (v[link_up] < 0.5) continue;
+    decreases += v[squeeze] < last_squeeze - 1e-6;
+    last_squeeze = v[squeeze];
+    max_squeeze = std::max(max_squeeze, v[squeeze]);
+    left_finger_max = std::max(left_finger_max, v[left_finger]);
+  }
+  EXPECT_GT(rows, 300);  // 4 s at 100 Hz
+  EXPECT_GT(max_squeeze, 0.9);
+  EXPECT_EQ(decreases, 0);
+  EXPECT_NEAR(left_finger_max, 0.3, 1e-3);
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v[link_up], 0.0);  // the last row: commands stopped a second ago
+  EXPECT_EQ(v[squeeze], 0.0);  // and the belt went loose
+  EXPECT_GT(std::filesystem::file_size(dir / "log.png"), 1000u);
+}
+
+}  // namespace
+}  // namespace marionette
