@@ -17,6 +17,7 @@ add_library(marionette_missions
   # tpo/: TelePhysicalOperation (thesis ch. 4)
   src/tpo/tpo_setup.cc
   src/tpo/tpo_rig.cc
+  src/tpo/tpo_haptics.cc
   src/tpo/tpo_arms_workspace.cc
   src/tpo/tpo_teaching.cc
   src/tpo/tpo_button.cc
@@ -43,7 +44,7 @@ target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
-         marionette::operator_input marionette::perception
+         marionette::operator_input marionette::perception marionette::haptics
   PRIVATE marionette::render marionette::viewer marionette::laser_sim marionette::laser_nn marionette::bt_xml)
 
 if(MARIONETTE_BUILD_TESTS)

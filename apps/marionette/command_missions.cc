@@ -42,7 +42,7 @@ void MissionFlagSets(std::set<std::string>* with_value, std::set<std::string>* s
 }  // namespace
 
 int RunRunCommand(const std::vector<std::string>& argv) {
-  std::set<std::string> with_value = {"--out", "--seed", "--data", "--world", "--operator", "--tree", "--detector"};
+  std::set<std::string> with_value = {"--out", "--seed", "--data", "--world", "--operator", "--haptics", "--tree", "--detector"};
   std::set<std::string> switches = {"--video", "--viewer"};
   std::string mission_help;
   MissionFlagSets(&with_value, &switches, &mission_help);
@@ -72,6 +72,11 @@ Options:
               app, tracker bridge, or `marionette tpo stream FILE.csv`); the mission runs in
               real time, listening on ADDRESS (default 127.0.0.1; 0.0.0.0 for the network),
               and ends 10 s after the stream goes silent
+  --haptics udp:HOST:PORT | left=udp:HOST:PORT,right=udp:HOST:PORT
+              TPO missions: wearable haptics boards (docs/haptics-protocol.md, or
+              `marionette haptics device`): belts squeeze with the forces, ring buttons toggle
+              the forces, the gripper and the left rope's control point; summary adds
+              haptic_messages_sent; the run goes on when no board answers
   --world F   use MJCF world F instead of the mission's own (it must hold the same named
               bodies, sites and cameras)
   --tree F.xml
@@ -97,6 +102,7 @@ Mission options (only the named mission takes them):
   options.viewer = args.Has("--viewer");
   options.world = args.Get("--world");
   options.operator_input = args.Get("--operator");
+  options.haptics = args.Get("--haptics");
   options.tree = args.Get("--tree");
   options.detector = args.Get("--detector", "nn");
   if (options.detector != "nn" && options.detector != "hsv")

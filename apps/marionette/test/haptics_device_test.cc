@@ -91,5 +91,49 @@ TEST(HapticsDevice, SqueezeFollowsTheCommandsAndScriptedPressesReachTheControlle
   EXPECT_GT(std::filesystem::file_size(dir / "log.png"), 1000u);
 }
 
+// A TPO run with --haptics: the belts squeeze with the operator's forces, a ring press (R1)
+// becomes the operator's deactivation, acknowledged by two short pulses on the right forearm.
+TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
+  const int port = 41000 + static_cast<int>(::getpid() % 20000);
+  const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_tpo_" + std::to_string(port));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  testing::WriteFile((dir / "script.csv").string(), "t,arm,button,pressed\n1.5,right,1,1\n1.8,right,1,0\n");
+  testing::CliOutput device;
+  std::thread board([&] {
+    device = testing::RunCli("haptics device --listen " + std::to_string(port) + " --log " + (dir / "device.csv").string() +
+                             " --script " + (dir / "script.csv").string() + " --duration 12");
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // the board is up
+  const testing::CliOutput run = testing::RunCli("run tpo-arms-workspace --out " + (dir / "run").string() +
+                                                 " --haptics udp:127.0.0.1:" + std::to_string(port));
+  board.join();
+  ASSERT_EQ(device.status, 0) << device.err;
+  std::ifstream in(dir / "run" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_GT(s["haptic_messages_sent"].get<int>(), 1000);
+  EXPECT_GT(s["haptics"]["right"]["received"].get<int>(), 5);
+  EXPECT_EQ(s["haptic_button_actions"].get<int>(), 1) << run.out << run.err;  // one press, one action
+  EXPECT_EQ(s["nan_commands"].get<int>(), 0);
+  std::ifstream log(dir / "device.csv");
+  std::string header, line;
+  std::getline(log, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  const auto col = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  double squeeze = 0.0;
+  int motor_rows = 0;
+  while (std::getline(log, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    squeeze = std::max(squeeze, v[col("right_squeeze_forearm")]);
+    motor_rows += v[col("right_forearm_motor")] > 0.5;
+  }
+  EXPECT_GT(squeeze, 0.3);   // the operator's pulls reached the belt
+  EXPECT_GE(motor_rows, 2);  // the acknowledgement pulses (10 ms rows)
+}
+
 }  // namespace
 }  // namespace marionette

@@ -37,7 +37,7 @@ const char* ToString(SqueezeSource source) {
 
 HapticMappingParams ThesisHapticMapping() {
   HapticMappingParams p;
-  for (int arm = 0; arm < 2; ++arm) p.belts[arm][0] = {SqueezeSource::kVirtualForce, 40.0, 0.0};
+  for (int arm = 0; arm < 2; ++arm) p.belts[arm][0] = {SqueezeSource::kVirtualForce, 0.4, 0.0};
   p.belts[1][1] = {SqueezeSource::kGripperForce, 30.0, 0.0};
   p.belts[0][1] = {SqueezeSource::kExternalForce, 40.0, 2.0};
   p.buttons[1] = {ButtonAction::kToggleForce, ButtonAction::kToggleGripper};

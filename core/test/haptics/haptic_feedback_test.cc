@@ -13,18 +13,18 @@ constexpr int L = 0, R = 1, kForearm = 0, kFinger = 1;
 TEST(HapticFeedback, Table51SqueezesFollowTheirForces) {
   const HapticFeedback feedback(ThesisHapticMapping());
   HapticInputs in;
-  in.virtual_force_n = {20.0, 60.0};
+  in.virtual_force_n = {0.2, 0.6};
   in.controlled_speed = {0.0, 0.2};  // the left rope's part is not moving
   in.external_force_n = {12.0, 99.0};
   in.gripper_force_n = 15.0;
   HapticOutputs out;
   feedback.Update(in, &out);
   EXPECT_DOUBLE_EQ(out.squeeze[L][kForearm], 0.0);  // force without motion: no squeeze
-  EXPECT_DOUBLE_EQ(out.squeeze[R][kForearm], 1.0);  // 60 N over the 40 N full scale: clamped
+  EXPECT_DOUBLE_EQ(out.squeeze[R][kForearm], 1.0);  // 0.6 over the 0.4 full scale: clamped
   EXPECT_DOUBLE_EQ(out.squeeze[R][kFinger], 0.5);   // gripper 15 of 30 N
   EXPECT_DOUBLE_EQ(out.squeeze[L][kFinger], (12.0 - 2.0) / 38.0);  // deadband 2 N
   in.controlled_speed[L] = 0.05;
-  in.virtual_force_n[L] = 10.0;
+  in.virtual_force_n[L] = 0.1;
   feedback.Update(in, &out);
   EXPECT_DOUBLE_EQ(out.squeeze[L][kForearm], 0.25);
   in.gripper_force_n = std::nan("");

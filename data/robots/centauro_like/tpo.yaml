@@ -71,10 +71,11 @@ vtr:
 
 # Wearable haptics (thesis Tables 5.1, 5.2; adapters/config/haptics_config.h): what each belt
 # squeezes, at which force it is fully closed (squeeze 1 = the user's calibrated maximum, set on
-# the board), and what the ring buttons B1, B2 do.
+# the board; virtual forces in the suit's units, k_cam x displacement: 0.4 = a hand 0.22 m from
+# its reference), and what the ring buttons B1, B2 do.
 haptics:
   belts:
-    right: {forearm: {source: virtual_force, full_scale_n: 40}, finger: {source: gripper_force, full_scale_n: 30}}
-    left: {forearm: {source: virtual_force, full_scale_n: 40}, finger: {source: external_force, full_scale_n: 40, deadband_n: 2}}
+    right: {forearm: {source: virtual_force, full_scale_n: 0.4}, finger: {source: gripper_force, full_scale_n: 30}}
+    left: {forearm: {source: virtual_force, full_scale_n: 0.4}, finger: {source: external_force, full_scale_n: 40, deadband_n: 2}}
   buttons: {right: [force, gripper], left: [force, control_point]}
   moving_speed: 0.01   # m/s: a forearm squeezes only while the part its rope moves is moving

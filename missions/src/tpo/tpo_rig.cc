@@ -5,8 +5,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "marionette/config/haptics_config.h"
 #include "marionette/config/tpo_config.h"
 #include "marionette/missions/tpo_setup.h"
+#include "tpo_haptics.h"
 #include "marionette/operator_input/csv_pose_source.h"
 #include "marionette/operator_input/udp_pose_source.h"
 #include "marionette/viewer/real_time_pacer.h"
@@ -95,6 +97,10 @@ void TpoRig::Start() {
     vtr_focus_ = vtr_focus_name_.empty() ? vtr_params.control_points.front() : tpo_->FindControlPoint(vtr_focus_name_);
     if (!vtr_->shapes(vtr_focus_))
       throw std::invalid_argument(config.source.string() + ": vtr.control_points does not list '" + vtr_focus_name_ + "'");
+  }
+  if (!options_.haptics.empty()) {
+    const std::string locomotion = config.vtr.planar_control_point.empty() ? "locomotion" : config.vtr.planar_control_point;
+    haptics_ = std::make_unique<TpoHaptics>(options_.haptics, LoadHapticsConfig(config.source), locomotion);
   }
   recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, TpoColumns(*robot_, extra_columns_, vtr_ != nullptr));
   last_left_ee_ = Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * left_ee_site_);
@@ -225,6 +231,7 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   events_.clear();
   if (!source_->Poll(now, &samples_, &events_)) source_exhausted_ = true;
   if (!samples_.empty() || !events_.empty()) last_input_time_ = now;
+  if (haptics_) haptics_->Poll(now, *tpo_, &events_);  // ring buttons: the operator's events too
   robot_->BeginCycle();
   WholeBodyController& wb = robot_->controller();
   for (const OperatorEvent& e : events_) tpo_->HandleEvent(e, wb.data());
@@ -234,6 +241,13 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   UpdateVtr();
   robot_->EndCycle();
   tpo_->AfterSolve(wb);
+  if (haptics_) {
+    // The gripper's grasp force from its jaw effort (N·m over the jaws' 6 cm lever); the left
+    // end-effector's external force is not estimated in TPO missions yet (0).
+    constexpr double kJawLever_m = 0.06;
+    haptics_->Send(now, *tpo_, wb.data(), std::abs(robot_->state().gripper_effort) / kJawLever_m, {0.0, 0.0});
+    if (haptics_->gripper_commanded()) robot_->command().gripper_opening = haptics_->gripper_closed() ? 0.0 : 1.0;
+  }
   ++cycles_;
   // Metrics: how long stale inputs take to bring their joints to rest (simulator velocities):
   // from going stale to the last moment, within kStopWindow_s, that a joint of the control point
@@ -377,6 +391,7 @@ void TpoRig::AddOperatorCheck(bool finished, MissionChecks* checks) const {
 }
 
 void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
+  if (haptics_) haptics_->AddSummary(summary);
   (*summary)["operator"] = operator_ ? "simulated" : options_.operator_input;
   (*summary)["rejected_input_samples"] = source_->rejected_samples();
   (*summary)["stale_input_events"] = tpo_->stale_events();

@@ -27,6 +27,9 @@ struct MissionOptions {
   // silent for live_idle_timeout_s, or after 60 s when nothing arrives at all).
   std::string operator_input;
   double live_idle_timeout_s = 10.0;
+  // TPO missions: wearable haptics boards (docs/haptics-protocol.md), "udp:HOST:PORT" for both
+  // arms or "left=udp:HOST:PORT,right=udp:HOST:PORT"; empty = none.
+  std::string haptics;
   // Laser missions: behavior tree XML replacing the mission's own (empty: the mission's), and
   // the spot detector in the loop ("nn" SpotNet, or "hsv" the classical baseline).
   std::filesystem::path tree;

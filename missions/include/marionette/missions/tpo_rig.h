@@ -119,6 +119,7 @@ class TpoRig {
   std::unique_ptr<SimulatedRobot> robot_;
   std::unique_ptr<TpoController> tpo_;
   std::unique_ptr<VtrForceShaper> vtr_;
+  std::unique_ptr<class TpoHaptics> haptics_;  // --haptics
   bool vtr_enabled_ = false;
   int vtr_enabled_override_ = -1;  // -1: as tpo.yaml says
   std::string vtr_focus_name_;

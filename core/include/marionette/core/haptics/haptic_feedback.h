@@ -54,7 +54,8 @@ struct HapticMappingParams {
   double moving_speed = 0.01;
 };
 
-// The thesis's Table 5.1 / 5.2 mapping: forearms = virtual force (full scale 40 N), right
+// The thesis's Table 5.1 / 5.2 mapping: forearms = virtual force (full scale 0.4: the TPO Suit's
+// f = k_cam · displacement, an operator's hand 0.22 m from its reference at k_cam 1.8), right
 // finger = gripper force (30 N), left finger = left end-effector external force (40 N); R1 / L1
 // force toggles, R2 gripper, L2 control point.
 HapticMappingParams ThesisHapticMapping();
