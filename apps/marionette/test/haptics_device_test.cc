@@ -18,6 +18,33 @@
 namespace marionette {
 namespace {
 
+// The device log as named columns of numbers.
+struct DeviceLog {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  std::size_t Column(const std::string& name) const {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  }
+};
+
+DeviceLog ReadDeviceLog(const std::filesystem::path& path) {
+  DeviceLog log;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) log.names.push_back(c);
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+    if (v.size() == log.names.size()) log.rows.push_back(v);
+  }
+  return log;
+}
+
 TEST(HapticsDevice, SqueezeFollowsTheCommandsAndScriptedPressesReachTheController) {
   const int port = 21000 + static_cast<int>(::getpid() % 20000);
   const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_device_" + std::to_string(port));
@@ -59,22 +86,13 @@ TEST(HapticsDevice, SqueezeFollowsTheCommandsAndScriptedPressesReachTheControlle
   EXPECT_GT(counters["left"]["accepted"].get<int>(), 50);
   // The log: the right forearm's squeeze rose with the ramp while connected, and the belts went
   // loose once the commands stopped.
-  std::ifstream log(dir / "log.csv");
-  std::string header, line;
-  std::getline(log, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-  const auto col = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
-  const auto squeeze = col("right_squeeze_forearm"), link_up = col("right_link"), left_finger = col("left_squeeze_finger");
-  ASSERT_LT(squeeze, static_cast<long>(names.size()));
+  const DeviceLog log = ReadDeviceLog(dir / "log.csv");
+  const std::size_t squeeze = log.Column("right_squeeze_forearm"), link_up = log.Column("right_link"),
+                    left_finger = log.Column("left_squeeze_finger");
   double max_squeeze = 0.0, last_squeeze = -1.0, left_finger_max = 0.0;
-  int decreases = 0, rows = 0;
-  std::vector<double> v;
-  for (; std::getline(log, line); ++rows) {
-    v.clear();
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+  int decreases = 0;
+  const int rows = static_cast<int>(log.rows.size());
+  for (const std::vector<double>& v : log.rows) {
     if (v[link_up] < 0.5) continue;
     decreases += v[squeeze] < last_squeeze - 1e-6;
     last_squeeze = v[squeeze];
@@ -85,9 +103,9 @@ TEST(HapticsDevice, SqueezeFollowsTheCommandsAndScriptedPressesReachTheControlle
   EXPECT_GT(max_squeeze, 0.9);
   EXPECT_EQ(decreases, 0);
   EXPECT_NEAR(left_finger_max, 0.3, 1e-3);
-  ASSERT_FALSE(v.empty());
-  EXPECT_EQ(v[link_up], 0.0);  // the last row: commands stopped a second ago
-  EXPECT_EQ(v[squeeze], 0.0);  // and the belt went loose
+  ASSERT_FALSE(log.rows.empty());
+  EXPECT_EQ(log.rows.back()[link_up], 0.0);  // the last row: commands stopped a second ago
+  EXPECT_EQ(log.rows.back()[squeeze], 0.0);  // and the belt went loose
   EXPECT_GT(std::filesystem::file_size(dir / "log.png"), 1000u);
 }
 
@@ -115,21 +133,12 @@ TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
   EXPECT_GT(s["haptics"]["right"]["received"].get<int>(), 5);
   EXPECT_EQ(s["haptic_button_actions"].get<int>(), 1) << run.out << run.err;  // one press, one action
   EXPECT_EQ(s["nan_commands"].get<int>(), 0);
-  std::ifstream log(dir / "device.csv");
-  std::string header, line;
-  std::getline(log, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-  const auto col = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  const DeviceLog log = ReadDeviceLog(dir / "device.csv");
   double squeeze = 0.0;
   int motor_rows = 0;
-  while (std::getline(log, line)) {
-    std::vector<double> v;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
-    squeeze = std::max(squeeze, v[col("right_squeeze_forearm")]);
-    motor_rows += v[col("right_forearm_motor")] > 0.5;
+  for (const std::vector<double>& v : log.rows) {
+    squeeze = std::max(squeeze, v[log.Column("right_squeeze_forearm")]);
+    motor_rows += v[log.Column("right_forearm_motor")] > 0.5;
   }
   EXPECT_GT(squeeze, 0.3);   // the operator's pulls reached the belt
   EXPECT_GE(motor_rows, 2);  // the acknowledgement pulses (10 ms rows)
