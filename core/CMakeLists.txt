@@ -20,6 +20,9 @@ add_library(marionette_core
   src/bt/script.cc
   src/bt/tree_node.cc
   src/bt/builtin_nodes.cc
+  src/bt/controls.cc
+  src/bt/decorators.cc
+  src/bt/actions.cc
   src/bt/factory.cc
   src/bt/tree.cc
   src/bt/tree_builder.cc
