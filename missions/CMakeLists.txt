@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(marionette_missions
   # common/: the rig every mission shares — robot, recorder, checks, registry, sweeps
   src/common/mission_registry.cc
+  src/common/end_effector_forces.cc
   src/common/simulated_robot.cc
   src/common/mission_recorder.cc
   src/common/mission_checks.cc

@@ -82,6 +82,7 @@ BimanualRig::BimanualRig(const MissionOptions& options, const std::filesystem::p
   ValidateVtrThresholds(vtr_thresholds_);
   left_ = robot_->SiteFrame(config_.left_site);
   right_ = robot_->SiteFrame(config_.right_site);
+  forces_ = std::make_unique<EndEffectorForces>(robot_.get(), std::vector<LinkFrame>{left_, right_});
   camera_ = robot_->SiteFrame("head_camera_site");
   const KinematicModel& model = robot_->model();
   left_arm_ = OwnJoints(model, left_.link, right_.link);
@@ -112,26 +113,14 @@ void BimanualRig::SetBodyMass(const std::string& body, double kg) {
   mj_setConst(m, robot_->sim().data());
 }
 
-void BimanualRig::SetModelMassError(double fraction, std::uint64_t seed) {
-  estimator_model_ = std::make_unique<KinematicModel>(robot_->model());
-  std::mt19937_64 rng(seed * 2654435761ull + 11);
-  std::uniform_real_distribution<double> factor(1.0 - fraction, 1.0 + fraction);
-  for (int l = 0; l < estimator_model_->num_links(); ++l)
-    if (estimator_model_->link(l).inertia.mass > 0.0) estimator_model_->ScaleLinkInertia(l, factor(rng));
-}
+void BimanualRig::SetModelMassError(double fraction, std::uint64_t seed) { forces_->SetModelMassError(fraction, seed); }
 
 void BimanualRig::Start() {
-  if (!estimator_model_) estimator_model_ = std::make_unique<KinematicModel>(robot_->model());
-  const KinematicModel& model = *estimator_model_;
-  observer_ = std::make_unique<MomentumObserver>(model, MomentumObserverParams{});
-  estimator_ = std::make_unique<ContactForceEstimator>(
-      model, std::vector<ContactPoint>{{left_.link, left_.X_LP.translation, true}, {right_.link, right_.X_LP.translation, true}},
-      robot_->sensed_joints());
   recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, Columns(extra_columns_));
   renderer_ = std::make_unique<OffscreenRenderer>(robot_->sim().model());
   extra_.assign(extra_columns_.size(), 0.0);
   Measure();
-  q_start_ = q_;
+  q_start_ = forces_->q();
 }
 
 Eigen::Matrix3d BimanualRig::R_WB() const {
@@ -174,15 +163,10 @@ std::optional<ObjectEstimate> BimanualRig::LookForObject(const Eigen::Vector3d& 
 }
 
 void BimanualRig::Measure() {
-  robot_->MeasuredConfiguration(&q_);
-  robot_->MeasuredVelocity(&v_);
-  robot_->MeasuredJointTorques(&tau_);
-  if (!observer_->started()) observer_->Reset(q_, v_);
-  observer_->Update(q_, v_, tau_, robot_->dt());
+  forces_->Update();
   const KinematicData& data = robot_->controller().data();
-  estimator_->Estimate(data, observer_->external_torque(), &wrenches_);
-  f_left_ = wrenches_[0].force;
-  f_right_ = wrenches_[1].force;
+  f_left_ = forces_->force(0);
+  f_right_ = forces_->force(1);
   p_left_ = FramePose(data, left_.link, left_.X_LP).translation;
   p_right_ = FramePose(data, right_.link, right_.X_LP).translation;
   // Each arm's VTR along the base axes.
@@ -217,7 +201,8 @@ void BimanualRig::Cycle(const BimanualCommand& command) {
   WholeBodyController& wb = robot_->controller();
   if (command.arms_to_start) {
     constexpr double kGain = 1.5, kMaxSpeed = 0.4;  // 1/s, rad/s
-    for (int i : upper_body_) wb.PrescribeJointVelocity(i, std::clamp(kGain * (q_start_[i] - q_[i]), -kMaxSpeed, kMaxSpeed));
+    for (int i : upper_body_)
+      wb.PrescribeJointVelocity(i, std::clamp(kGain * (q_start_[i] - forces_->q()[i]), -kMaxSpeed, kMaxSpeed));
   }
   for (int side = 0; side < 2 && !command.arms_to_start; ++side) {
     const LinkFrame& hand = side == 0 ? left_ : right_;
@@ -286,7 +271,7 @@ bool BimanualRig::Hold(const std::string& name, double seconds) {
 bool BimanualRig::ArmsToStart(const std::string& name, double timeout_s) {
   return RunPhase(name, timeout_s, [&](BimanualCommand* c) {
     double worst = 0.0;
-    for (int i : upper_body_) worst = std::max(worst, std::abs(q_start_[i] - q_[i]));
+    for (int i : upper_body_) worst = std::max(worst, std::abs(q_start_[i] - forces_->q()[i]));
     c->arms_to_start = true;
     return worst < 0.01;
   });

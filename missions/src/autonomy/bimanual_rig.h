@@ -22,6 +22,7 @@
 #include "marionette/core/dynamics/momentum_observer.h"
 #include "marionette/missions/mission_checks.h"
 #include "marionette/missions/mission_recorder.h"
+#include "marionette/missions/end_effector_forces.h"
 #include "marionette/missions/simulated_robot.h"
 
 namespace marionette {
@@ -102,7 +103,7 @@ class BimanualRig {
   Eigen::Matrix3d R_WB() const;
   // Removes the estimators' standing offsets (sensor bias, model error at this posture); call
   // with the hands free.
-  void TareForces() { observer_->Tare(); }
+  void TareForces() { forces_->Tare(); }
   // The arms' VTR weights (base frame) and the split of hand velocities `v_left`, `v_right`
   // (world) into arm shares and a base velocity = the mean of the two arms' ν [T 6.3].
   BimanualCommand SplitWithVtr(const Eigen::Vector3d& v_left, const Eigen::Vector3d& v_right);
@@ -132,10 +133,7 @@ class BimanualRig {
   std::unique_ptr<MissionRecorder> recorder_;
   std::vector<std::string> extra_columns_;
   std::vector<double> extra_, row_;
-  std::unique_ptr<KinematicModel> estimator_model_;  // the model the estimators use
-  std::unique_ptr<MomentumObserver> observer_;
-  std::unique_ptr<ContactForceEstimator> estimator_;
-  std::vector<ContactWrench> wrenches_;
+  std::unique_ptr<EndEffectorForces> forces_;  // the hands' forces from the joint torques
   std::unique_ptr<OffscreenRenderer> renderer_;
   std::unique_ptr<ArucoMarkerDetector> detector_;
   int object_marker_ = -1;  // the marker the current estimate belongs to
@@ -146,7 +144,6 @@ class BimanualRig {
   std::array<int, 3> base_q_{-1, -1, -1};
   int pelvis_q_ = -1;
   VtrThresholds vtr_thresholds_;
-  Eigen::VectorXd q_, v_, tau_;
   Eigen::VectorXd q_start_;  // the measured configuration at Start
   // The hands' orientations when the running phase began (held through it).
   Eigen::Matrix3d R_left_start_ = Eigen::Matrix3d::Identity(), R_right_start_ = Eigen::Matrix3d::Identity();

@@ -7,6 +7,7 @@
 
 #include "marionette/config/haptics_config.h"
 #include "marionette/config/tpo_config.h"
+#include "marionette/missions/end_effector_forces.h"
 #include "marionette/missions/tpo_setup.h"
 #include "tpo_haptics.h"
 #include "marionette/operator_input/csv_pose_source.h"
@@ -15,6 +16,8 @@
 
 namespace marionette {
 namespace {
+
+constexpr double kForceTare_s = 0.5;  // s: the end-effector force estimate is tared then (hands free)
 
 constexpr double kArrowMetresPerNewton = 0.8;
 constexpr double kLiveFirstRowWait_s = 60.0;  // a live run with no stream at all ends after this
@@ -101,6 +104,9 @@ void TpoRig::Start() {
   if (!options_.haptics.empty()) {
     const std::string locomotion = config.vtr.planar_control_point.empty() ? "locomotion" : config.vtr.planar_control_point;
     haptics_ = std::make_unique<TpoHaptics>(options_.haptics, LoadHapticsConfig(config.source), locomotion);
+    ee_forces_ = std::make_unique<EndEffectorForces>(robot_.get(),
+                                                     std::vector<LinkFrame>{robot_->SiteFrame(robot_->config().end_effectors.at("left").site),
+                                                                            robot_->SiteFrame(robot_->config().end_effectors.at("right").site)});
   }
   recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, TpoColumns(*robot_, extra_columns_, vtr_ != nullptr));
   last_left_ee_ = Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * left_ee_site_);
@@ -233,6 +239,13 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   if (!samples_.empty() || !events_.empty()) last_input_time_ = now;
   if (haptics_) haptics_->Poll(now, *tpo_, &events_);  // ring buttons: the operator's events too
   robot_->BeginCycle();
+  if (ee_forces_) {
+    ee_forces_->Update();
+    if (!ee_forces_tared_ && now >= kForceTare_s) {  // the hands are free at the start
+      ee_forces_->Tare();
+      ee_forces_tared_ = true;
+    }
+  }
   WholeBodyController& wb = robot_->controller();
   for (const OperatorEvent& e : events_) tpo_->HandleEvent(e, wb.data());
   for (const WristPoseSample& s : samples_) tpo_->HandleSample(s);
@@ -242,10 +255,12 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   robot_->EndCycle();
   tpo_->AfterSolve(wb);
   if (haptics_) {
-    // The gripper's grasp force from its jaw effort (N·m over the jaws' 6 cm lever); the left
-    // end-effector's external force is not estimated in TPO missions yet (0).
+    // The gripper's grasp force from its jaw effort (N·m over the jaws' 6 cm lever); the
+    // end-effectors' external forces from the joint torques (zero until the tare).
     constexpr double kJawLever_m = 0.06;
-    haptics_->Send(now, *tpo_, wb.data(), std::abs(robot_->state().gripper_effort) / kJawLever_m, {0.0, 0.0});
+    const std::array<double, 2> external = {ee_forces_tared_ ? ee_forces_->force(0).norm() : 0.0,
+                                            ee_forces_tared_ ? ee_forces_->force(1).norm() : 0.0};
+    haptics_->Send(now, *tpo_, wb.data(), std::abs(robot_->state().gripper_effort) / kJawLever_m, external);
     if (haptics_->gripper_commanded()) robot_->command().gripper_opening = haptics_->gripper_closed() ? 0.0 : 1.0;
   }
   ++cycles_;

@@ -120,6 +120,8 @@ class TpoRig {
   std::unique_ptr<TpoController> tpo_;
   std::unique_ptr<VtrForceShaper> vtr_;
   std::unique_ptr<class TpoHaptics> haptics_;  // --haptics
+  std::unique_ptr<class EndEffectorForces> ee_forces_;  // for the haptic feedback
+  bool ee_forces_tared_ = false;
   bool vtr_enabled_ = false;
   int vtr_enabled_override_ = -1;  // -1: as tpo.yaml says
   std::string vtr_focus_name_;
