@@ -1,6 +1,7 @@
 #include "marionette/core/study/questionnaire.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -32,7 +33,8 @@ bool ValidLabel(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
-int TlxIndex(const std::string& name) {
+int TlxIndex(std::string name) {  // case-insensitive ("Mental" = "mental")
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const auto& d = TlxDimensions();
   const auto it = std::find(d.begin(), d.end(), name);
   return it == d.end() ? -1 : static_cast<int>(it - d.begin());
@@ -101,7 +103,7 @@ std::vector<AnswerRow> ParseAnswersCsv(const std::string& text, const std::strin
         Fail(source, number, "condition '" + r.condition + "': expected empty (all conditions) or a condition");
       const auto gt = r.item.find('>');
       if (gt == std::string::npos || TlxIndex(r.item.substr(0, gt)) < 0 || TlxIndex(r.item.substr(gt + 1)) < 0 ||
-          r.item.substr(0, gt) == r.item.substr(gt + 1))
+          TlxIndex(r.item.substr(0, gt)) == TlxIndex(r.item.substr(gt + 1)))
         Fail(source, number, "item '" + r.item + "': expected two different TLX dimensions as 'a>b' (e.g. mental>effort)");
       if (v != 0 && v != 1) Fail(source, number, "value " + f[4] + ": expected 1 (the first chosen) or 0");
     } else if (r.instrument == "sus") {
@@ -143,7 +145,8 @@ std::map<std::string, ConditionScores> ScoreAnswers(const std::vector<AnswerRow>
   for (const AnswerRow& r : rows) {
     if (r.instrument == "tlx" || r.instrument == "sus") {
       auto& m = (r.instrument == "tlx" ? tlx : sus)[{r.participant, r.condition}];
-      const std::string item = r.instrument == "sus" ? std::to_string(static_cast<int>(std::stod(r.item))) : r.item;
+      const std::string item = r.instrument == "sus" ? std::to_string(static_cast<int>(std::stod(r.item)))
+                                                     : TlxDimensions()[TlxIndex(r.item)];
       if (m.count(item)) duplicate(r, m[item]);
       m[item] = &r;
       conditions.insert(r.condition);

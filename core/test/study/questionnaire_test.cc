@@ -77,6 +77,14 @@ TEST(Questionnaire, ScoresTlxSusAndPairsAsTheThesis) {
   EXPECT_EQ(a.pair_score.size(), 12u);
 }
 
+TEST(Questionnaire, DimensionNamesAreCaseInsensitive) {
+  std::string csv = kHeader;
+  csv += "p1,A,tlx,Mental,60\np1,A,tlx,PHYSICAL,0\np1,A,tlx,temporal,0\np1,A,tlx,performance,0\n"
+         "p1,A,tlx,effort,0\np1,A,tlx,Frustration,0\n";
+  const auto scores = ScoreAnswers(ParseAnswersCsv(csv, "a.csv"), ScoringOptions{}, "a.csv");
+  EXPECT_DOUBLE_EQ(scores.at("A").tlx->mean, 10.0);  // raw TLX: 60 / 6
+}
+
 TEST(Questionnaire, SusScoreIsTheStandardOne) {
   EXPECT_DOUBLE_EQ(SusScore({5, 1, 5, 1, 5, 1, 5, 1, 5, 1}), 100.0);
   EXPECT_DOUBLE_EQ(SusScore({1, 5, 1, 5, 1, 5, 1, 5, 1, 5}), 0.0);
