@@ -144,5 +144,28 @@ TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
   EXPECT_GE(motor_rows, 2);  // the acknowledgement pulses (10 ms rows)
 }
 
+TEST(HapticsDevice, BadArgumentsAndScriptsAreOneLineErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_bad_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  testing::WriteFile((dir / "bad.csv").string(), "t,arm,button,pressed\n0.5,right,3,1\n");
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      {"--listen 0 --log " + (dir / "l.csv").string(), "--listen 0: expected a port 1..65535"},
+      {"--listen 7000 --arm middle --log " + (dir / "l.csv").string(), "--arm middle: expected left, right or both"},
+      {"--listen 7000 --log " + (dir / "l.csv").string() + " --script " + (dir / "bad.csv").string(),
+       "bad.csv:2: button '3': expected 1 or 2"},
+  };
+  for (const Case& c : cases) {
+    const testing::CliOutput o = testing::RunCli("haptics device " + c.args);
+    EXPECT_EQ(o.status, 1) << c.args;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  }
+  const testing::CliOutput run = testing::RunCli("run tpo-arms-workspace --out " + (dir / "r").string() + " --haptics 127.0.0.1:7000");
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("--haptics '127.0.0.1:7000': expected udp:HOST:PORT"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace marionette
