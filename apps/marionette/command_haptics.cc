@@ -101,14 +101,16 @@ int RunHapticsCommand(const std::vector<std::string>& argv) {
     std::size_t n = 0;
     UdpEndpoint from;
     for (int k = 0; k < 256 && socket.Receive(buffer, sizeof buffer, &n, &from); ++k) {
-      // Route by the datagram's own arm; the board itself re-validates everything.
-      const std::string text(buffer, std::min(n, sizeof buffer));
-      const int arm = text.find("\"arm\":\"left\"") != std::string::npos ? 0 : 1;
+      // Route by the datagram's own arm (a datagram that does not parse goes to the right
+      // board's counters, or the left one's); each board re-validates everything.
+      const bool fits = n <= marionette_fw::kMaxDatagram;
+      marionette_fw::CommandMessage parsed;
+      const bool valid = fits && marionette_fw::ParseCommand(buffer, n, &parsed) == marionette_fw::ParseStatus::kOk;
+      const int arm = valid ? (parsed.arm == marionette_fw::Arm::kLeft ? 0 : 1) : (boards[1] ? 1 : 0);
       if (!boards[arm]) {
         ++unrouted;
         continue;
       }
-      const bool fits = n <= marionette_fw::kMaxDatagram;
       if (boards[arm]->OnDatagram(fits ? buffer : nullptr, fits ? n : 0, ms) == marionette_fw::ParseStatus::kOk) {
         controller = from;
         if (first_command < 0) first_command = now;

@@ -1,5 +1,6 @@
 // `marionette study score`: questionnaire scoring of a user study (wiring only).
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -55,7 +56,7 @@ int RunStudyCommand(const std::vector<std::string>& argv) {
   if (args.Has("--positive")) {
     options.positive_questions.clear();
     for (double q : ParseNumberList("--positive", args.Get("--positive"))) {
-      if (q != static_cast<int>(q) || q < 1 || q > questions)
+      if (!(q >= 1 && q <= questions) || q != std::floor(q))
         throw std::invalid_argument("--positive: question " + std::to_string(q) + " is not in 1.." + std::to_string(questions));
       options.positive_questions.insert(static_cast<int>(q));
     }

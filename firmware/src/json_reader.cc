@@ -1,5 +1,7 @@
 #include "marionette_fw/json_reader.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 namespace marionette_fw {
@@ -71,7 +73,7 @@ struct Tokeniser {
   }
   bool Value(int depth, int* index) {
     SkipSpace();
-    if (i >= n || depth > kMaxDepth) return false;
+    if (i >= n) return false;
     const char c = s[i];
     if (c == '"') return String(index);
     if (c == '-' || (c >= '0' && c <= '9')) return Number(index);
@@ -85,6 +87,7 @@ struct Tokeniser {
       return true;
     }
     if (c != '{' && c != '[') return false;
+    if (depth >= kMaxDepth) return false;  // containers nested deeper than 8
     const bool object = c == '{';
     *index = New(object ? JsonType::kObject : JsonType::kArray, i);
     if (*index < 0) return false;
@@ -150,26 +153,17 @@ bool JsonStringEquals(const char* text, const JsonToken& token, const char* lite
 
 bool JsonNumber(const char* text, const JsonToken& token, double* value) {
   if (token.type != JsonType::kNumber) return false;
-  std::size_t i = token.start;
-  const std::size_t end = token.end;
-  double sign = 1.0, v = 0.0;
-  if (text[i] == '-') { sign = -1.0; ++i; }
-  while (i < end && text[i] >= '0' && text[i] <= '9') v = 10.0 * v + (text[i++] - '0');
-  if (i < end && text[i] == '.') {
-    ++i;
-    double scale = 0.1;
-    while (i < end && text[i] >= '0' && text[i] <= '9') { v += scale * (text[i++] - '0'); scale *= 0.1; }
+  // strtod on a NUL-terminated copy (the text need not be terminated): correctly rounded, and
+  // 0e400 is 0, 1e400 is infinity (then out of range for every field).
+  char copy[64];
+  const std::size_t n = static_cast<std::size_t>(token.end - token.start);
+  if (n >= sizeof copy) {  // a number this long: only its magnitude's order matters to the fields
+    *value = text[token.start] == '-' ? -HUGE_VAL : HUGE_VAL;
+    return true;
   }
-  if (i < end && (text[i] == 'e' || text[i] == 'E')) {
-    ++i;
-    int esign = 1, e = 0;
-    if (text[i] == '+' || text[i] == '-') esign = text[i++] == '-' ? -1 : 1;
-    while (i < end && text[i] >= '0' && text[i] <= '9') e = e < 1000 ? 10 * e + (text[i++] - '0') : (++i, e);
-    double p = 1.0;
-    for (int k = 0; k < e && p < 1e308; ++k) p *= 10.0;
-    v = esign > 0 ? v * p : v / p;
-  }
-  *value = sign * v;
+  std::memcpy(copy, text + token.start, n);
+  copy[n] = '\0';
+  *value = std::strtod(copy, nullptr);
   return true;
 }
 

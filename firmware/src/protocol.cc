@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "marionette_fw/json_reader.h"
 
 namespace marionette_fw {
 namespace {
 
-constexpr int kMaxTokens = 64;
+constexpr int kMaxTokens = 260;  // the most a 512-byte datagram can hold ([0,0,...])
 
 struct Doc {
   const char* text;
@@ -24,6 +25,7 @@ ParseStatus ParseHeader(const char* data, std::size_t length, Doc* doc, Arm* arm
   if (doc->count <= 0 || doc->tokens[0].type != JsonType::kObject) return ParseStatus::kBadJson;
   double v = 0.0;
   const int iv = JsonFind(data, doc->tokens, 0, "v");
+  if (iv == -2) return ParseStatus::kBadField;  // given twice
   if (iv < 0 || !JsonNumber(data, doc->tokens[iv], &v) || v != kProtocolVersion) return ParseStatus::kBadVersion;
   const int ia = JsonFind(data, doc->tokens, 0, "arm");
   if (ia < 0) return ParseStatus::kBadField;
@@ -72,11 +74,11 @@ const char* ParseStatusName(ParseStatus status) {
 }
 
 ParseStatus ParseCommand(const char* data, std::size_t length, CommandMessage* out) {
-  Doc doc;  // ~0.6 kB of stack
+  Doc doc;  // ~2 kB of stack
   CommandMessage m;
   ParseStatus status = ParseHeader(data, length, &doc, &m.arm, &m.seq);
   if (status != ParseStatus::kOk) return status;
-  if ((status = NumberIn(doc, 0, "t", 0.0, 1e9, &m.t)) != ParseStatus::kOk) return status;
+  if ((status = NumberIn(doc, 0, "t", 0.0, std::numeric_limits<double>::max(), &m.t)) != ParseStatus::kOk) return status;
   const int sq = JsonFind(data, doc.tokens, 0, "squeeze");
   if (sq < 0 || doc.tokens[sq].type != JsonType::kObject) return ParseStatus::kBadField;
   if ((status = NumberIn(doc, sq, "forearm", 0.0, 1.0, &m.squeeze_forearm)) != ParseStatus::kOk) return status;

@@ -1,6 +1,9 @@
 #include "marionette_fw/json_reader.h"
 
+#include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -41,6 +44,24 @@ TEST(JsonReader, RejectsMalformedText) {
     EXPECT_LT(Tokenise(bad, t), 0) << bad;
   }
   EXPECT_LT(Tokenise("[1,2,3,4,5]", t, 3), 0);  // over capacity
+}
+
+TEST(JsonReader, NumbersAreCorrectlyRoundedAndNestingCountsContainers) {
+  JsonToken t[32];
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, double>>{
+           {"0.29e2", 29.0}, {"0e400", 0.0}, {"-0", 0.0}, {"1E+2", 100.0}, {"12.5", 12.5}}) {
+    ASSERT_EQ(Tokenise(text, t), 1) << text;
+    double v = -1.0;
+    ASSERT_TRUE(JsonNumber(text.data(), t[0], &v));
+    EXPECT_EQ(v, expected) << text;
+  }
+  const std::string huge = "1e999";
+  ASSERT_EQ(Tokenise(huge, t), 1);
+  double v = 0.0;
+  JsonNumber(huge.data(), t[0], &v);
+  EXPECT_TRUE(std::isinf(v));
+  EXPECT_GT(Tokenise("[[[[[[[[1]]]]]]]]", t), 0);   // 8 containers deep
+  EXPECT_LT(Tokenise("[[[[[[[[[]]]]]]]]]", t), 0);  // 9
 }
 
 TEST(JsonReader, DuplicateKeysAreReported) {

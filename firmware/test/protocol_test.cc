@@ -78,6 +78,20 @@ TEST(Protocol, DropsEveryMalformedCommandWithItsReason) {
   EXPECT_EQ(Command(huge, &m), ParseStatus::kBadJson);  // over kMaxDatagram
 }
 
+TEST(Protocol, UnixTimesUnknownArraysAndDuplicateVersions) {
+  CommandMessage m;
+  EXPECT_EQ(Command(R"({"v":1,"arm":"left","seq":0.29e2,"t":1767000000.25,"squeeze":{"forearm":0e400,"finger":0}})", &m),
+            ParseStatus::kOk);
+  EXPECT_EQ(m.seq, 29u);
+  std::string ext = R"({"v":1,"arm":"left","seq":1,"t":1,"squeeze":{"forearm":0,"finger":0},"ext":[)";
+  for (int k = 0; k < 150; ++k) ext += k ? ",0" : "0";
+  ext += "]}";
+  ASSERT_LT(ext.size(), kMaxDatagram);
+  EXPECT_EQ(Command(ext, &m), ParseStatus::kOk);  // unknown keys of any size within 512 bytes
+  EXPECT_EQ(Command(R"({"v":1,"v":1,"arm":"left","seq":1,"t":1,"squeeze":{"forearm":0,"finger":0}})", &m),
+            ParseStatus::kBadField);
+}
+
 TEST(Protocol, BuildThenParseRoundTrips) {
   CommandMessage c;
   c.arm = Arm::kLeft;

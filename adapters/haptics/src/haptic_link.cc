@@ -29,7 +29,8 @@ UdpEndpoint ParseHapticsTarget(const std::string& text, const std::string& what)
 }
 
 HapticLink::HapticLink(const HapticLinkParams& params) : params_(params), socket_("0.0.0.0", 0) {
-  if (!(params.lost_after_s > 0)) throw std::invalid_argument("haptic link: lost_after_s must be > 0");
+  if (!(params.lost_after_s > 0 && params.lost_after_s <= 60))
+    throw std::invalid_argument("haptic link: lost_after_s must be in (0, 60] s");
   for (int arm = 0; arm < 2; ++arm) gates_[arm] = fw::SeqGate(static_cast<std::uint32_t>(params.lost_after_s * 1000));
 }
 

@@ -118,7 +118,7 @@ std::vector<AnswerRow> ParseAnswersCsv(const std::string& text, const std::strin
           r.condition.substr(0, dash) == r.condition.substr(dash + 1))
         Fail(source, number, "condition '" + r.condition + "': expected a comparison such as A-B");
       double item = 0;
-      if (!ParseNumber(r.item, &item) || !IsInteger(item) || item < 1)
+      if (!ParseNumber(r.item, &item) || !IsInteger(item) || item < 1 || item > 1000)
         Fail(source, number, "item '" + r.item + "': expected a question number 1, 2, ...");
       if (!IsInteger(v) || v < -3 || v > 3) Fail(source, number, "value " + f[4] + ": expected -3..3 on the 7-point scale");
     } else {
@@ -135,7 +135,8 @@ std::map<std::string, ConditionScores> ScoreAnswers(const std::vector<AnswerRow>
   using Key = std::pair<std::string, std::string>;  // participant, condition
   std::map<Key, std::map<std::string, const AnswerRow*>> tlx, sus;
   std::map<Key, std::map<std::pair<int, int>, const AnswerRow*>> weights;  // unordered pair -> row
-  std::map<std::string, std::map<std::string, std::map<int, const AnswerRow*>>> pairs;  // participant -> comparison -> q
+  // participant -> comparison "X-Y" (X < Y) -> question -> (row, value on the X-Y scale)
+  std::map<std::string, std::map<std::string, std::map<int, std::pair<const AnswerRow*, double>>>> pairs;
   std::set<std::string> conditions;
   auto duplicate = [&](const AnswerRow& r, const AnswerRow* first) {
     Fail(source, r.line, r.instrument + " " + r.item + " for participant " + r.participant +
@@ -161,12 +162,15 @@ std::map<std::string, ConditionScores> ScoreAnswers(const std::vector<AnswerRow>
       const int q = static_cast<int>(std::stod(r.item));
       if (q > options.num_pair_questions)
         Fail(source, r.line, "item " + r.item + ": expected a question 1.." + std::to_string(options.num_pair_questions));
-      auto& m = pairs[r.participant][r.condition];
-      if (m.count(q)) duplicate(r, m[q]);
-      m[q] = &r;
+      // One comparison whichever way it is written: B-A is A-B with the scale flipped.
       const auto dash = r.condition.find('-');
-      conditions.insert(r.condition.substr(0, dash));
-      conditions.insert(r.condition.substr(dash + 1));
+      const std::string x = r.condition.substr(0, dash), y = r.condition.substr(dash + 1);
+      const bool flipped = y < x;
+      auto& m = pairs[r.participant][flipped ? y + "-" + x : r.condition];
+      if (m.count(q)) duplicate(r, m[q].first);
+      m[q] = {&r, flipped ? -r.value : r.value};
+      conditions.insert(x);
+      conditions.insert(y);
     }
   }
   // TLX weights per participant and scope: all 15 comparisons, each dimension counted when chosen.
@@ -222,12 +226,13 @@ std::map<std::string, ConditionScores> ScoreAnswers(const std::vector<AnswerRow>
       for (const auto& [comparison, answers] : comparisons) {
         const auto dash = comparison.find('-');
         const std::string first = comparison.substr(0, dash), second = comparison.substr(dash + 1);
-        for (const auto& [q, row] : answers) {
-          if (row->value == 0) continue;
-          const bool towards_first = row->value < 0;
+        for (const auto& [q, answer] : answers) {
+          const double value = answer.second;
+          if (value == 0) continue;
+          const bool towards_first = value < 0;
           const bool positive = options.positive_questions.count(q) > 0;
           const std::string& gets = (towards_first == positive) ? first : second;
-          out[gets].pair_score[q] += std::abs(row->value);
+          out[gets].pair_score[q] += std::abs(value);
         }
       }
       (void)participant;

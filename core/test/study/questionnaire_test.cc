@@ -120,5 +120,13 @@ TEST(Questionnaire, MalformedRowsNameTheLineAndWhatWasExpected) {
               "participant p1: tlx_pair has 1 of the 15 comparisons");
 }
 
+TEST(Questionnaire, AComparisonWrittenBothWaysIsOneComparison) {
+  const std::string csv = std::string(kHeader) + "p1,B-A,pair,1,3\np2,A-B,pair,1,-2\n";
+  const auto scores = ScoreAnswers(ParseAnswersCsv(csv, "a.csv"), ScoringOptions{}, "a.csv");
+  EXPECT_DOUBLE_EQ(scores.at("A").pair_score.at(1), (3.0 + 2.0) / 2);  // B-A +3 is towards A
+  EXPECT_DOUBLE_EQ(scores.at("B").pair_score.at(1), 0.0);
+  ExpectError(std::string(kHeader) + "p1,A-B,pair,1,-3\np1,B-A,pair,1,3\n", "f.csv:3: pair 1 for participant p1, condition B-A was already given on line 2");
+}
+
 }  // namespace
 }  // namespace marionette::study

@@ -20,7 +20,7 @@ struct JsonToken {
 };
 
 // Tokenises `text[0, length)`; returns the number of tokens (the root first) or -1 when the text
-// is not one well-formed JSON value (trailing bytes, nesting deeper than 8, more than
+// is not one well-formed JSON value (trailing bytes, containers nested deeper than 8, more than
 // `capacity` tokens or texts over 65535 bytes count as malformed).
 int TokeniseJson(const char* text, std::size_t length, JsonToken* tokens, int capacity);
 

@@ -50,6 +50,9 @@ void TpoHaptics::Poll(double now, const TpoController& tpo, std::vector<Operator
   toggles_.left_on_base = inputs[0].control_point >= 0 && cps[inputs[0].control_point].name == locomotion_;
   for (int side = 0; side < 2; ++side) {
     const HapticArmStatus& s = link_.status(side == 0 ? HapticArm::kLeft : HapticArm::kRight);
+    // A lost board's buttons are not read at all: a button held through a dropout must not
+    // fire again when the board comes back.
+    if (!s.connected) continue;
     std::array<ButtonActionEvent, 2> actions;
     const int n = feedback_.OnButtons(side == 0 ? HapticArm::kLeft : HapticArm::kRight, s.buttons, &toggles_, &outputs_, &actions);
     for (int k = 0; k < n; ++k) {
@@ -90,12 +93,17 @@ void TpoHaptics::Send(double now, const TpoController& tpo, const KinematicData&
     if (input.control_point >= 0) {
       const ControlPointParams& cp = cps[input.control_point];
       const Eigen::Vector3d p = FramePose(data, cp.link, RigidTransform{Eigen::Matrix3d::Identity(), cp.p_LP}).translation;
-      if (last_t_ >= 0 && now > last_t_) {
+      // A rope moved to another control point starts its speed afresh (the jump between two
+      // points is no motion).
+      if (last_t_ >= 0 && now > last_t_ && last_control_point_[side] == input.control_point) {
         const double v = (p - last_point_[side]).norm() / (now - last_t_);
         speed_[side] += 0.1 * (v - speed_[side]);  // ~10 cycles of smoothing
+      } else if (last_control_point_[side] != input.control_point) {
+        speed_[side] = 0.0;
       }
       last_point_[side] = p;
     }
+    last_control_point_[side] = input.control_point;
     in.controlled_speed[side] = speed_[side];
     in.external_force_n[side] = external_force_n[side];
   }

@@ -49,7 +49,8 @@ class TpoHaptics {
   HapticOutputs outputs_;
   bool gripper_commanded_ = false;
   double next_send_ = 0.0;
-  std::array<Eigen::Vector3d, 2> last_point_{};
+  std::array<Eigen::Vector3d, 2> last_point_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<int, 2> last_control_point_{-1, -1};
   std::array<double, 2> speed_{};
   double last_t_ = -1.0;
   int actions_ = 0;
