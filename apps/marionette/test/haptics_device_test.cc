@@ -116,7 +116,7 @@ TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
   const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_tpo_" + std::to_string(port));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  testing::WriteFile((dir / "script.csv").string(), "t,arm,button,pressed\n1.5,right,1,1\n1.8,right,1,0\n");
+  testing::WriteFile((dir / "script.csv").string(), "t,arm,button,pressed\n0.3,right,1,1\n0.6,right,1,0\n");
   testing::CliOutput device;
   std::thread board([&] {
     device = testing::RunCli("haptics device --listen " + std::to_string(port) + " --log " + (dir / "device.csv").string() +
