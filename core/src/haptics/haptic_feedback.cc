@@ -77,7 +77,6 @@ void HapticFeedback::Update(const HapticInputs& in, HapticOutputs* out) const {
         default: break;
       }
       out->squeeze[arm][place] = Squeeze(b, force);
-      out->vibrate[arm][place] = HapticPattern::kNone;
     }
 }
 

@@ -111,12 +111,8 @@ void TpoHaptics::Send(double now, const TpoController& tpo, const KinematicData&
   in.gripper_force_n = gripper_force_n;
   if (now + 1e-9 < next_send_) return;
   next_send_ = now + kSendPeriod_s;
-  const auto vibrate = outputs_.vibrate;  // the button acks recorded since the last send
   feedback_.Update(in, &outputs_);
-  for (int a = 0; a < 2; ++a)
-    for (int p = 0; p < 2; ++p)
-      if (vibrate[a][p] != HapticPattern::kNone) outputs_.vibrate[a][p] = vibrate[a][p];
-  link_.Send(now, outputs_);
+  link_.Send(now, outputs_);  // with the button acks recorded since the last send
   for (auto& arm : outputs_.vibrate) arm.fill(HapticPattern::kNone);
 }
 

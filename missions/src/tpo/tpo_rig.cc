@@ -9,10 +9,10 @@
 #include "marionette/config/tpo_config.h"
 #include "marionette/missions/end_effector_forces.h"
 #include "marionette/missions/tpo_setup.h"
-#include "tpo_haptics.h"
 #include "marionette/operator_input/csv_pose_source.h"
 #include "marionette/operator_input/udp_pose_source.h"
 #include "marionette/viewer/real_time_pacer.h"
+#include "tpo_haptics.h"
 
 namespace marionette {
 namespace {

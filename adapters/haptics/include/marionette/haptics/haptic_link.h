@@ -55,7 +55,7 @@ class HapticLink {
   HapticLinkParams params_;
   UdpSocket socket_;
   std::array<HapticArmStatus, 2> status_{};
-  std::array<marionette_fw::SeqGate, 2> gates_{marionette_fw::SeqGate(500), marionette_fw::SeqGate(500)};
+  std::array<marionette_fw::SeqGate, 2> gates_;  // resync after lost_after_s
   std::array<double, 2> last_heard_{-1e9, -1e9};
   std::array<std::uint32_t, 2> seq_{};
 };

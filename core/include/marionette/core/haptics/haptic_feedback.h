@@ -94,7 +94,8 @@ class HapticFeedback {
  public:
   explicit HapticFeedback(const HapticMappingParams& params);  // throws std::invalid_argument if invalid
 
-  // The belts' squeeze for this cycle; clears last cycle's vibration starts.
+  // The belts' squeeze for this cycle (the vibration starts OnButtons recorded are left for
+  // the caller to send and clear).
   void Update(const HapticInputs& inputs, HapticOutputs* out) const;
 
   // A board's debounced buttons (true = pressed); returns the number of actions (0..2) written
