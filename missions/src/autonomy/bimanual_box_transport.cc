@@ -49,11 +49,8 @@ class BimanualBoxTransport final : public Mission {
     Simulation& sim = robot.sim();
     mjModel* m = sim.model();
     std::mt19937_64 rng(options.seed);
-    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     const int box_q = PlaceBlockOnTable(&sim, &rng, 1.3, 1.5);
-    const int table = sim.BodyId("block_table"), box = sim.BodyId("block"), place = sim.BodyId("place_area");
-    m->body_pos[3 * place + 0] = m->body_pos[3 * table] - 0.15 + uniform(-0.05, 0.05);
-    m->body_pos[3 * place + 1] = uniform(0.95, 1.25);
+    const int box = sim.BodyId("block"), place = PlaceBesideBlockTable(&sim, &rng, "place_area", 0.95, 1.25);
     rig.SetBodyMass("block", mass);
     mj_resetData(m, sim.data());
     sim.Forward();

@@ -201,17 +201,15 @@ bool BimanualGraspPhases::PutDown(const std::function<Eigen::Vector3d()>& guide,
     Squeeze(c, xdot, true);
   };
   auto load = [&] { return -(rig_->left_force().z() + rig_->right_force().z()); };
-  bool low_enough = false;
   rig_->RunPhase("put it down", 15.0, [&](BimanualCommand* c) {
     if (resting.Update(load() < kRestingShare * weight, now)) return true;
-    low_enough = std::min(rig_->left_position().z(), rig_->right_position().z()) <= lowest_hand_z;
-    if (low_enough) return true;
+    if (std::min(rig_->left_position().z(), rig_->right_position().z()) <= lowest_hand_z) return true;
     down(c, kLowerSpeed);
     return false;
   });
   // Into a deep container the hands let go from here: pressing a block that hangs tilted flat
   // would push the hands into the walls; let go, it tips flat by itself.
-  if (low_enough || std::isfinite(lowest_hand_z)) return true;
+  if (std::isfinite(lowest_hand_z)) return true;
   // Held at two points an object may hang tilted about the grip axis and land on an edge: the
   // hands go on down (it pivots flat on the support) until they would have to slide down its
   // faces (the support pushes back with more than kPressShare of its weight) or kPressDepth.

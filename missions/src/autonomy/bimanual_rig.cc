@@ -57,6 +57,15 @@ int PlaceBlockOnTable(Simulation* sim, std::mt19937_64* rng, double table_x_lo, 
   return q;
 }
 
+int PlaceBesideBlockTable(Simulation* sim, std::mt19937_64* rng, const std::string& body, double y_lo, double y_hi) {
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); };
+  mjModel* m = sim->model();
+  const int table = sim->BodyId("block_table"), b = sim->BodyId(body);
+  m->body_pos[3 * b + 0] = m->body_pos[3 * table] - 0.15 + uniform(-0.05, 0.05);
+  m->body_pos[3 * b + 1] = uniform(y_lo, y_hi);
+  return b;
+}
+
 BimanualRig::BimanualRig(const MissionOptions& options, const std::filesystem::path& world,
                          std::vector<std::string> extra_columns)
     : options_(options),
@@ -167,8 +176,11 @@ void BimanualRig::Measure() {
   const KinematicData& data = robot_->controller().data();
   f_left_ = forces_->force(0);
   f_right_ = forces_->force(1);
-  p_left_ = FramePose(data, left_.link, left_.X_LP).translation;
-  p_right_ = FramePose(data, right_.link, right_.X_LP).translation;
+  const RigidTransform X_left = FramePose(data, left_.link, left_.X_LP), X_right = FramePose(data, right_.link, right_.X_LP);
+  p_left_ = X_left.translation;
+  p_right_ = X_right.translation;
+  R_left_ = X_left.rotation;
+  R_right_ = X_right.rotation;
   // Each arm's VTR along the base axes.
   const Eigen::Matrix3d R = R_WB();
   auto weights = [&](const LinkFrame& hand, const std::vector<int>& arm) {
@@ -215,8 +227,8 @@ void BimanualRig::Cycle(const BimanualCommand& command) {
     task.velocity.head<3>() = side == 0 ? command.left : command.right;
     Eigen::Vector3d omega = Eigen::Vector3d::Zero();
     if (command.hold_orientation) {
-      const Eigen::AngleAxisd error((side == 0 ? R_left_start_ : R_right_start_) *
-                                    FramePose(robot_->controller().data(), hand.link, hand.X_LP).rotation.transpose());
+      const Eigen::AngleAxisd error(side == 0 ? Eigen::Matrix3d(R_left_phase_ * R_left_.transpose())
+                                              : Eigen::Matrix3d(R_right_phase_ * R_right_.transpose()));
       omega = kOrientationGain * error.angle() * error.axis();
       if (omega.norm() > kMaxOrientationSpeed) omega *= kMaxOrientationSpeed / omega.norm();
     }
@@ -248,8 +260,8 @@ bool BimanualRig::RunPhase(const std::string& name, double timeout_s, const std:
   phases_.push_back({name, robot_->sim().time(), robot_->sim().time(), false});
   if (failed_) return false;
   const double start = robot_->sim().time();
-  R_left_start_ = FramePose(robot_->controller().data(), left_.link, left_.X_LP).rotation;
-  R_right_start_ = FramePose(robot_->controller().data(), right_.link, right_.X_LP).rotation;
+  R_left_phase_ = R_left_;
+  R_right_phase_ = R_right_;
   bool done = false;
   while (robot_->sim().time() - start < timeout_s) {
     BimanualCommand command;

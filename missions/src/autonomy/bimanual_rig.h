@@ -58,6 +58,10 @@ struct BimanualCommand {
 // y ±0.05 from its centre, yaw ±0.15 rad. Call before mj_resetData (it sets qpos0). Returns the
 // block's free joint qpos address.
 int PlaceBlockOnTable(Simulation* sim, std::mt19937_64* rng, double table_x_lo, double table_x_hi);
+// A side table (world body `body`, e.g. the place area) beside the block table, as the bimanual
+// worlds document: x = block_table.x - 0.15 +- 0.05, y in [y_lo, y_hi]. After PlaceBlockOnTable,
+// before mj_resetData. Returns its body id.
+int PlaceBesideBlockTable(Simulation* sim, std::mt19937_64* rng, const std::string& body, double y_lo, double y_hi);
 
 class BimanualRig {
  public:
@@ -146,9 +150,10 @@ class BimanualRig {
   VtrThresholds vtr_thresholds_;
   Eigen::VectorXd q_start_;  // the measured configuration at Start
   // The hands' orientations when the running phase began (held through it).
-  Eigen::Matrix3d R_left_start_ = Eigen::Matrix3d::Identity(), R_right_start_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R_left_phase_ = Eigen::Matrix3d::Identity(), R_right_phase_ = Eigen::Matrix3d::Identity();
   Eigen::MatrixXd J_, J_arm_;
   Eigen::Vector3d p_left_ = Eigen::Vector3d::Zero(), p_right_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_left_ = Eigen::Matrix3d::Identity(), R_right_ = Eigen::Matrix3d::Identity();  // this cycle's
   Eigen::Vector3d f_left_ = Eigen::Vector3d::Zero(), f_right_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_left_ = Eigen::Vector3d::Ones(), w_right_ = Eigen::Vector3d::Ones();
   BimanualCommand last_command_;

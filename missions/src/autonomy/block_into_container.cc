@@ -64,13 +64,9 @@ class BlockIntoContainer final : public Mission {
     std::mt19937_64 rng(options.seed);
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     const int block_q = PlaceBlockOnTable(&sim, &rng, 1.3, 1.5);
-    const int table = sim.BodyId("block_table"), block = sim.BodyId("block"), place = sim.BodyId("place_area");
-    const int container = sim.BodyId("container");
-    m->body_pos[3 * place + 0] = m->body_pos[3 * table] - 0.15 + uniform(-0.05, 0.05);
-    m->body_pos[3 * place + 1] = uniform(0.95, 1.25);
-    const int final_body = sim.BodyId("final_table");
-    m->body_pos[3 * final_body + 0] = m->body_pos[3 * table] - 0.15 + uniform(-0.05, 0.05);
-    m->body_pos[3 * final_body + 1] = uniform(-1.25, -0.95);
+    const int block = sim.BodyId("block"), container = sim.BodyId("container");
+    const int place = PlaceBesideBlockTable(&sim, &rng, "place_area", 0.95, 1.25);
+    const int final_table = PlaceBesideBlockTable(&sim, &rng, "final_table", -1.25, -0.95);
     const int container_q = m->jnt_qposadr[sim.JointId("container_free")];
     const double yaw = uniform(-0.1, 0.1);
     m->qpos0[container_q + 0] = m->body_pos[3 * place];
@@ -83,7 +79,6 @@ class BlockIntoContainer final : public Mission {
     sim.Forward();
     const mjData* d = sim.data();
     // The final place: the final table on the robot's right (its frame, on the top).
-    const int final_table = sim.BodyId("final_table");
     const Eigen::Vector3d final_place(m->body_pos[3 * final_table], m->body_pos[3 * final_table + 1],
                                       m->body_pos[3 * final_table + 2]);
     robot.SetJointPositions(robot.Posture("home", {{"head_pitch", -0.3}}));
