@@ -23,6 +23,9 @@ add_library(marionette_missions
   src/tpo/tpo_teaching.cc
   src/tpo/tpo_button.cc
   src/tpo/tpo_locomotion_box.cc
+  # haptics/: wearable haptics for TPO (thesis ch. 5)
+  src/haptics/operator_commands.cc
+  src/haptics/haptic_bottle.cc
   # autonomy/: autonomy for TPO (thesis ch. 6)
   src/autonomy/vtr_three_buttons.cc
   src/autonomy/bimanual_rig.cc

@@ -5,6 +5,7 @@ add_library(marionette_haptics
   src/udp_socket.cc
   src/haptic_link.cc
   src/board_script.cc
+  src/board_server.cc
 )
 add_library(marionette::haptics ALIAS marionette_haptics)
 marionette_target_defaults(marionette_haptics)

@@ -1,6 +1,7 @@
 // `marionette haptics device`: a stand-in wearable board on UDP (wiring only: the firmware's
 // HapticBoard behind a socket, a button script, a CSV log and its plot).
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -14,7 +15,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "marionette/haptics/board_script.h"
-#include "marionette/haptics/udp_socket.h"
+#include "marionette/haptics/board_server.h"
 #include "marionette/report/plot.h"
 #include "marionette_fw/haptic_board.h"
 
@@ -69,13 +70,7 @@ int RunHapticsCommand(const std::vector<std::string>& argv) {
   std::ofstream log(log_path);
   if (!log) throw std::runtime_error(log_path.string() + ": cannot write the log");
 
-  UdpSocket socket(args.Get("--address", "127.0.0.1"), static_cast<int>(port));
-  std::unique_ptr<marionette_fw::HapticBoard> boards[2];
-  for (int a = 0; a < 2; ++a) {
-    marionette_fw::HapticBoardConfig c;
-    c.arm = a == 0 ? marionette_fw::Arm::kLeft : marionette_fw::Arm::kRight;
-    if (serves[a]) boards[a] = std::make_unique<marionette_fw::HapticBoard>(c);
-  }
+  BoardServer server(args.Get("--address", "127.0.0.1"), static_cast<int>(port), {serves[0], serves[1]});
   const char* names[2] = {"left", "right"};
   log << "t";
   for (int a = 0; a < 2; ++a)
@@ -88,53 +83,29 @@ int RunHapticsCommand(const std::vector<std::string>& argv) {
   std::signal(SIGTERM, OnSignal);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  double first_command = -1.0, next_log = 0.0;
+  double next_log = 0.0;
   std::size_t next_row = 0;
-  bool pressed[2][2] = {};
-  UdpEndpoint controller{};
-  std::uint32_t unrouted = 0;
+  std::array<std::array<bool, 2>, 2> pressed{};
   while (!g_stop) {
     const double now = std::chrono::duration<double>(Clock::now() - start).count();
     if (duration > 0 && now >= duration) break;
     const std::uint32_t ms = static_cast<std::uint32_t>(now * 1000.0);
-    char buffer[marionette_fw::kMaxDatagram + 1];
-    std::size_t n = 0;
-    UdpEndpoint from;
-    for (int k = 0; k < 256 && socket.Receive(buffer, sizeof buffer, &n, &from); ++k) {
-      // Route by the datagram's own arm (a datagram that does not parse goes to the right
-      // board's counters, or the left one's); each board re-validates everything.
-      const bool fits = n <= marionette_fw::kMaxDatagram;
-      marionette_fw::CommandMessage parsed;
-      const bool valid = fits && marionette_fw::ParseCommand(buffer, n, &parsed) == marionette_fw::ParseStatus::kOk;
-      const int arm = valid ? (parsed.arm == marionette_fw::Arm::kLeft ? 0 : 1) : (boards[1] ? 1 : 0);
-      if (!boards[arm]) {
-        ++unrouted;
-        continue;
-      }
-      if (boards[arm]->OnDatagram(fits ? buffer : nullptr, fits ? n : 0, ms) == marionette_fw::ParseStatus::kOk) {
-        controller = from;
-        if (first_command < 0) first_command = now;
-      }
-    }
+    const double first_command = server.first_command_s();
     while (first_command >= 0 && next_row < script.size() && now - first_command >= script[next_row].t) {
       pressed[script[next_row].arm][script[next_row].button] = script[next_row].pressed;
       ++next_row;
     }
-    marionette_fw::BoardOutputs out[2];
-    for (int a = 0; a < 2; ++a) {
-      if (!boards[a]) continue;
-      char tx[128];
-      const std::size_t m = boards[a]->Step(ms, pressed[a][0], pressed[a][1], 0.9f, &out[a], tx, sizeof tx);
-      if (m > 0 && controller.port != 0) socket.SendTo(controller, tx, m);
-    }
+    server.Step(ms, pressed);
     if (now >= next_log) {
       next_log += 0.01;
       log << now;
       for (int a = 0; a < 2; ++a) {
-        if (!boards[a]) continue;
-        const marionette_fw::LinkCounters& c = boards[a]->counters();
-        log << "," << out[a].link_up << "," << boards[a]->squeeze_forearm() << "," << boards[a]->squeeze_finger() << ","
-            << out[a].forearm_deg << "," << out[a].finger_deg << "," << out[a].forearm_motor << "," << out[a].finger_motor
+        if (!server.serves(a)) continue;
+        const marionette_fw::HapticBoard& board = server.board(a);
+        const marionette_fw::LinkCounters& c = board.counters();
+        const marionette_fw::BoardOutputs& out = server.outputs(a);
+        log << "," << out.link_up << "," << board.squeeze_forearm() << "," << board.squeeze_finger() << ","
+            << out.forearm_deg << "," << out.finger_deg << "," << out.forearm_motor << "," << out.finger_motor
             << "," << pressed[a][0] << "," << pressed[a][1] << "," << c.accepted << "," << c.dropped();
       }
       log << "\n";
@@ -144,16 +115,16 @@ int RunHapticsCommand(const std::vector<std::string>& argv) {
   log.close();
   std::cout << "{\"log\":\"" << log_path.string() << "\"";
   for (int a = 0; a < 2; ++a) {
-    if (!boards[a]) continue;
-    const marionette_fw::LinkCounters& c = boards[a]->counters();
+    if (!server.serves(a)) continue;
+    const marionette_fw::LinkCounters& c = server.board(a).counters();
     std::cout << ",\"" << names[a] << "\":{\"accepted\":" << c.accepted << ",\"bad_json\":" << c.bad_json
               << ",\"bad_version\":" << c.bad_version << ",\"bad_field\":" << c.bad_field << ",\"out_of_range\":"
               << c.out_of_range << ",\"replayed\":" << c.replayed << ",\"wrong_arm\":" << c.wrong_arm << "}";
   }
-  std::cout << ",\"unrouted\":" << unrouted << "}\n";
+  std::cout << ",\"unrouted\":" << server.unrouted() << "}\n";
   std::vector<PlotSpec> panels;
   for (int a = 0; a < 2; ++a) {
-    if (!boards[a]) continue;
+    if (!server.serves(a)) continue;
     PlotSpec p = TimePlot(std::string(names[a]) + " board: squeeze (0..1), vibration motors and buttons", "");
     const std::string n = names[a];
     p.series = {{n + "_squeeze_forearm", "forearm squeeze"}, {n + "_squeeze_finger", "finger squeeze"},

@@ -4,6 +4,7 @@
 
 #include "marionette/missions/mission.h"
 #include "autonomy/autonomy_missions.h"
+#include "haptics/haptics_missions.h"
 #include "laser/laser_missions.h"
 #include "reach/reach_demo.h"
 #include "tpo/tpo_missions.h"
@@ -18,6 +19,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeTpoTeachingMission());
     all.push_back(MakeTpoButtonMission());
     all.push_back(MakeTpoLocomotionBoxMission());
+    all.push_back(MakeHapticBottleMission());
     all.push_back(MakeVtrThreeButtonsMission());
     all.push_back(MakeMassEstimationMission());
     all.push_back(MakeBimanualBoxTransportMission());

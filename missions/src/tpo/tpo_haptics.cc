@@ -31,13 +31,18 @@ HapticLinkParams ParseHapticsOption(const std::string& text) {
   return p;
 }
 
-TpoHaptics::TpoHaptics(const std::string& option, const HapticMappingParams& mapping, std::string locomotion_control_point)
-    : feedback_(mapping), link_(ParseHapticsOption(option)), locomotion_(std::move(locomotion_control_point)) {}
+TpoHaptics::TpoHaptics(const std::string& option, const HapticMappingParams& mapping, std::string locomotion_control_point,
+                       bool wall_clock)
+    : feedback_(mapping),
+      link_(ParseHapticsOption(option)),
+      locomotion_(std::move(locomotion_control_point)),
+      wall_clock_(wall_clock) {}
 
 void TpoHaptics::Poll(double now, const TpoController& tpo, std::vector<OperatorEvent>* events) {
-  // The boards live in wall-clock time (heartbeats, 0.5 s loss): a simulation running faster
+  // Real boards live in wall-clock time (heartbeats, 0.5 s loss): a simulation running faster
   // than real time must not take the gap between two heartbeats for a lost board.
-  link_.Poll(std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+  link_.Poll(wall_clock_ ? std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()
+                         : now);
   const auto& inputs = tpo.inputs();
   const auto& cps = tpo.params().control_points;
   // What the operator's other channels changed (a recording's activations, the simulated
@@ -112,6 +117,10 @@ void TpoHaptics::Send(double now, const TpoController& tpo, const KinematicData&
   if (now + 1e-9 < next_send_) return;
   next_send_ = now + kSendPeriod_s;
   feedback_.Update(in, &outputs_);
+  if (!feedback_on_) {
+    for (auto& arm : outputs_.squeeze) arm.fill(0.0);
+    for (auto& arm : outputs_.vibrate) arm.fill(HapticPattern::kNone);
+  }
   link_.Send(now, outputs_);  // with the button acks recorded since the last send
   for (auto& arm : outputs_.vibrate) arm.fill(HapticPattern::kNone);
 }

@@ -27,7 +27,13 @@ HapticLinkParams ParseHapticsOption(const std::string& text);
 
 class TpoHaptics {
  public:
-  TpoHaptics(const std::string& option, const HapticMappingParams& mapping, std::string locomotion_control_point);
+  // `wall_clock`: the boards live in wall-clock time (real boards, `marionette haptics device`);
+  // false: they step on the controller's clock (boards simulated with the mission).
+  TpoHaptics(const std::string& option, const HapticMappingParams& mapping, std::string locomotion_control_point,
+             bool wall_clock = true);
+  // Feedback off: the belts stay loose and the motors still (buttons only; the boards are still
+  // commanded at 50 Hz, so the link and the buttons work as with feedback).
+  void SetFeedback(bool on) { feedback_on_ = on; }
 
   // Start of a cycle: the boards' buttons -> operator events (appended to `events`), and the
   // gripper opening the buttons ask for (`gripper_closed`).
@@ -54,6 +60,8 @@ class TpoHaptics {
   std::array<double, 2> speed_{};
   double last_t_ = -1.0;
   int actions_ = 0;
+  bool wall_clock_ = true;
+  bool feedback_on_ = true;
 };
 
 }  // namespace marionette

@@ -83,6 +83,12 @@ void TpoRig::SetInitialControlPoint(InputSide side, const std::string& control_p
   initial_control_point_override_[Index(side)] = control_point;
 }
 
+void TpoRig::SetSimulatedHaptics(const std::string& option, bool feedback) {
+  options_.haptics = option;
+  haptics_simulated_ = true;
+  haptics_feedback_ = feedback;
+}
+
 void TpoRig::Start() {
   const TpoConfig config = LoadTpoConfig(options_.data_dir / "robots/centauro_like/tpo.yaml");
   TpoParams params = ResolveTpoConfig(config, *robot_);
@@ -103,7 +109,9 @@ void TpoRig::Start() {
   }
   if (!options_.haptics.empty()) {
     const std::string locomotion = config.vtr.planar_control_point.empty() ? "locomotion" : config.vtr.planar_control_point;
-    haptics_ = std::make_unique<TpoHaptics>(options_.haptics, LoadHapticsConfig(config.source), locomotion);
+    haptics_ = std::make_unique<TpoHaptics>(options_.haptics, LoadHapticsConfig(config.source), locomotion,
+                                            !haptics_simulated_);
+    haptics_->SetFeedback(haptics_feedback_);
     ee_forces_ = std::make_unique<EndEffectorForces>(robot_.get(),
                                                      std::vector<LinkFrame>{robot_->SiteFrame(robot_->config().end_effectors.at("left").site),
                                                                             robot_->SiteFrame(robot_->config().end_effectors.at("right").site)});
@@ -238,6 +246,8 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   if (!source_->Poll(now, &samples_, &events_)) source_exhausted_ = true;
   if (!samples_.empty() || !events_.empty()) last_input_time_ = now;
   if (haptics_) haptics_->Poll(now, *tpo_, &events_);  // ring buttons: the operator's events too
+  events_.insert(events_.end(), control_events_.begin(), control_events_.end());
+  control_events_.clear();
   robot_->BeginCycle();
   if (ee_forces_) {
     ee_forces_->Update();
@@ -261,8 +271,11 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
     const std::array<double, 2> external = {ee_forces_tared_ ? ee_forces_->force(0).norm() : 0.0,
                                             ee_forces_tared_ ? ee_forces_->force(1).norm() : 0.0};
     haptics_->Send(now, *tpo_, wb.data(), std::abs(robot_->state().gripper_effort) / kJawLever_m, external);
-    if (haptics_->gripper_commanded()) robot_->command().gripper_opening = haptics_->gripper_closed() ? 0.0 : 1.0;
   }
+  if (haptics_ && haptics_->gripper_commanded())
+    robot_->command().gripper_opening = haptics_->gripper_closed() ? 0.0 : 1.0;
+  else if (gripper_opening_ >= 0.0)
+    robot_->command().gripper_opening = gripper_opening_;
   ++cycles_;
   // Metrics: how long stale inputs take to bring their joints to rest (simulator velocities):
   // from going stale to the last moment, within kStopWindow_s, that a joint of the control point

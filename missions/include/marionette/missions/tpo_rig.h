@@ -60,6 +60,16 @@ class TpoRig {
   // the first of vtr.control_points).
   void SetVtrFocus(const std::string& control_point) { vtr_focus_name_ = control_point; }
 
+  // Wearable haptics boards the mission simulates itself (before Start()): `option` as
+  // --haptics, the boards stepping on the simulation clock; `feedback` false = buttons only.
+  void SetSimulatedHaptics(const std::string& option, bool feedback);
+  // A command from outside the suit (a second person at the control node's GUI), applied at the
+  // start of the next cycle like the suit's own events.
+  void QueueControlEvent(const OperatorEvent& event) { control_events_.push_back(event); }
+  // The gripper commanded from outside the suit (0 closed .. 1 open), held from the next cycle
+  // until the ring buttons command it.
+  void SetGripperOpening(double opening) { gripper_opening_ = opening; }
+
   // Call once the scene is placed (initial posture set): builds the controller and recorder.
   void Start();
   // One control cycle. Returns false when the viewer was closed or the input ended
@@ -120,6 +130,9 @@ class TpoRig {
   std::unique_ptr<TpoController> tpo_;
   std::unique_ptr<VtrForceShaper> vtr_;
   std::unique_ptr<class TpoHaptics> haptics_;  // --haptics
+  bool haptics_simulated_ = false, haptics_feedback_ = true;
+  std::vector<OperatorEvent> control_events_;
+  double gripper_opening_ = -1.0;  // < 0: not commanded from outside
   std::unique_ptr<class EndEffectorForces> ee_forces_;  // for the haptic feedback
   bool ee_forces_tared_ = false;
   bool vtr_enabled_ = false;
