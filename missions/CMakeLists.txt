@@ -10,9 +10,10 @@ add_library(marionette_missions
   src/common/mission_recorder.cc
   src/common/mission_checks.cc
   src/common/mission_sweep.cc
-  # humans/: the simulated people (TPO Suit wearer, laser pointer holder)
+  # humans/: the simulated people (TPO Suit wearer and its command channels, laser pointer holder)
   src/humans/simulated_operator.cc
   src/humans/pointing_operator.cc
+  src/humans/operator_commands.cc
   # reach/: whole-body control demo
   src/reach/reach_demo.cc
   # tpo/: TelePhysicalOperation (thesis ch. 4)
@@ -24,8 +25,8 @@ add_library(marionette_missions
   src/tpo/tpo_button.cc
   src/tpo/tpo_locomotion_box.cc
   # haptics/: wearable haptics for TPO (thesis ch. 5)
-  src/haptics/operator_commands.cc
   src/haptics/haptic_bottle.cc
+  src/haptics/haptics_study.cc
   # autonomy/: autonomy for TPO (thesis ch. 6)
   src/autonomy/vtr_three_buttons.cc
   src/autonomy/bimanual_rig.cc
@@ -54,12 +55,16 @@ target_link_libraries(marionette_missions
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME mission_checks_test SOURCES test/mission_checks_test.cc LIBS marionette::missions)
   marionette_add_test(NAME pointing_operator_test SOURCES test/pointing_operator_test.cc LIBS marionette::missions)
+  marionette_add_test(NAME operator_commands_test SOURCES test/operator_commands_test.cc LIBS marionette::missions)
   # Contact forces from joint torque sensing (momentum observer) against MuJoCo's contact forces.
   marionette_add_test(NAME force_estimation_test SOURCES test/force_estimation_test.cc LIBS marionette::missions)
   marionette_add_test(NAME reach_demo_test SOURCES test/reach_demo_test.cc
                       LIBS marionette::missions LABELS integration)
   # Manipulability-aware sharing (VTR) against the thesis's control-point switching.
   marionette_add_test(NAME autonomy_missions_test SOURCES test/autonomy_missions_test.cc
+                      LIBS marionette::missions LABELS integration)
+  # The haptics study's mission in conditions A, B, C (about 40 s).
+  marionette_add_test(NAME haptics_missions_test SOURCES test/haptics_missions_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME tpo_missions_test SOURCES test/tpo_missions_test.cc
                       LIBS marionette::missions marionette::operator_input LABELS integration)

@@ -14,8 +14,10 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "data_dir.h"
 #include "marionette/haptics/board_script.h"
 #include "marionette/haptics/board_server.h"
+#include "marionette/missions/haptics_study.h"
 #include "marionette/report/plot.h"
 #include "marionette_fw/haptic_board.h"
 
@@ -24,6 +26,7 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: marionette haptics device --listen PORT --log FILE.csv [--arm left|right|both]
                                  [--script FILE.csv] [--duration S] [--address A]
+       marionette haptics study --out DIR [--trials N] [--seed FIRST]   (--help for details)
 
 A stand-in for the wearable haptics boards (docs/haptics-protocol.md): listens on A:PORT
 (default 127.0.0.1) for the controller's commands for --arm (both boards on one port by
@@ -35,12 +38,47 @@ motors, buttons, datagrams accepted / dropped) and plots it to FILE.png when it 
 --duration seconds (default: until Ctrl-C). Prints the counters as JSON.
 )";
 
+constexpr const char* kStudyUsage = R"(usage: marionette haptics study --out DIR [--trials N] [--seed FIRST] [--data DIR]
+
+The haptics user study's trials (thesis 5.3, Table 5.4): the haptic-bottle mission N times
+(default 4) in each condition, A (voice commands to a second person), B (ring buttons) and C
+(buttons + haptic feedback); trial i runs on seed FIRST+i-1 in all three (the same scene and
+simulated person), the conditions' order rotating ABC, BCA, CAB. Writes DIR/table.md (the
+thesis's table: completion time mean +- std over all trials and the last two, task failures),
+DIR/summary.json, DIR/trials.csv, DIR/completion_times.png and each run under DIR/C/trial-NN/.
+Prints the summary (and the table on stderr); exit 3 when a trial failed.
+)";
+
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
 }  // namespace
 
+int RunHapticsStudyCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {"--trials", "--out", "--seed", "--data"}, {});
+  if (args.help || !args.Has("--out")) {
+    std::cout << kStudyUsage;
+    return args.help ? 0 : 2;
+  }
+  HapticsStudyOptions o;
+  o.out_dir = args.Get("--out");
+  o.data_dir = ResolveDataDir(args.Get("--data"));
+  o.trials = static_cast<int>(args.GetInt("--trials", o.trials));
+  const long seed = args.GetInt("--seed", 1);
+  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  o.first_seed = static_cast<std::uint64_t>(seed);
+  nlohmann::json summary = RunHapticsStudy(o);
+  summary.erase("table");
+  std::cout << summary.dump(2) << "\n";
+  std::ifstream table(o.out_dir / "table.md");
+  std::cerr << table.rdbuf();
+  int successes = 0;
+  for (const auto& [name, c] : summary["conditions"].items()) successes += c.value("successes", 0);
+  return successes == 3 * o.trials ? 0 : 3;
+}
+
 int RunHapticsCommand(const std::vector<std::string>& argv) {
+  if (!argv.empty() && argv[0] == "study") return RunHapticsStudyCommand({argv.begin() + 1, argv.end()});
   if (argv.empty() || argv[0] != "device") {
     std::cout << kUsage;
     return !argv.empty() && (argv[0] == "--help" || argv[0] == "-h") ? 0 : 2;

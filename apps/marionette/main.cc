@@ -38,6 +38,9 @@ Commands:
                                  the thesis's mass-estimation trials: errors, mean +- std, plots
   haptics device --listen PORT --log FILE.csv [--script FILE]
                                  a stand-in wearable haptics board on UDP (logs, plots, buttons)
+  haptics study --out DIR [--trials N]
+                                 the haptics study's trials: haptic-bottle in conditions A, B, C,
+                                 the thesis's table of times and failures, plots
   study score --answers FILE.csv --out DIR
                                  user-study questionnaires (NASA-TLX, SUS, one-vs-one): scores.json,
                                  spider plot

@@ -36,7 +36,7 @@ void BoardServer::Step(std::uint32_t now_ms, const std::array<std::array<bool, 2
   for (int a = 0; a < 2; ++a) {
     if (!boards_[a]) continue;
     char tx[128];
-    const std::size_t m = boards_[a]->Step(now_ms, pressed[a][0], pressed[a][1], 0.9f, &outputs_[a], tx, sizeof tx);
+    const std::size_t m = boards_[a]->Step(now_ms, pressed[a][0], pressed[a][1], battery_, &outputs_[a], tx, sizeof tx);
     if (m > 0 && controller_.port != 0) socket_.SendTo(controller_, tx, m);
   }
 }

@@ -1,5 +1,6 @@
 #include "marionette/haptics/haptic_link.h"
 
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "marionette/haptics/board_server.h"
 #include "marionette_fw/haptic_board.h"
 
 namespace marionette {
@@ -14,39 +16,26 @@ namespace {
 
 namespace fw = marionette_fw;
 
-// A board on loopback: the firmware's HapticBoard behind a UDP socket.
+// A right-arm board on loopback: the firmware's HapticBoard behind a UDP socket (BoardServer),
+// belts without a slew limit.
 struct LoopbackBoard {
-  UdpSocket socket{"127.0.0.1", 0};
-  fw::HapticBoard board;
-  UdpEndpoint controller{};
-  explicit LoopbackBoard(fw::Arm arm) : board([&] {
-    fw::HapticBoardConfig c;
-    c.arm = arm;
-    c.forearm.max_speed_deg_s = 0.0f;
-    return c;
-  }()) {}
-  UdpEndpoint endpoint() const { return ParseUdpEndpoint("127.0.0.1:" + std::to_string(socket.port()), "test"); }
-  // Receives what is queued, steps, replies.
+  BoardServer server{"127.0.0.1", 0, {false, true}, [] {
+                       fw::HapticBoardConfig c;
+                       c.forearm.max_speed_deg_s = 0.0f;
+                       return c;
+                     }()};
+  LoopbackBoard() { server.SetBattery(0.7f); }
+  UdpEndpoint endpoint() const { return ParseUdpEndpoint("127.0.0.1:" + std::to_string(server.port()), "test"); }
   fw::BoardOutputs Step(std::uint32_t ms, bool b1, bool b2) {
-    char buffer[600];
-    std::size_t n = 0;
-    UdpEndpoint from;
-    while (socket.Receive(buffer, sizeof buffer, &n, &from)) {
-      controller = from;
-      board.OnDatagram(buffer, n, ms);
-    }
-    fw::BoardOutputs out;
-    char tx[128];
-    const std::size_t m = board.Step(ms, b1, b2, 0.7f, &out, tx, sizeof tx);
-    if (m > 0 && controller.port != 0) socket.SendTo(controller, tx, m);
-    return out;
+    server.Step(ms, {std::array<bool, 2>{false, false}, std::array<bool, 2>{b1, b2}});
+    return server.outputs(1);
   }
 };
 
 void Wait() { std::this_thread::sleep_for(std::chrono::milliseconds(2)); }
 
 TEST(HapticLink, SqueezeReachesTheBoardAndButtonsComeBack) {
-  LoopbackBoard right(fw::Arm::kRight);
+  LoopbackBoard right;
   HapticLinkParams params;
   params.board[1] = right.endpoint();
   HapticLink link(params);
@@ -81,9 +70,9 @@ TEST(HapticLink, SqueezeReachesTheBoardAndButtonsComeBack) {
 }
 
 TEST(HapticLink, AFloodOfGarbageIsBoundedPerPollAndCounted) {
-  LoopbackBoard right(fw::Arm::kRight);
+  UdpSocket attacker("127.0.0.1", 0);
   HapticLinkParams params;
-  params.board[1] = right.endpoint();
+  params.board[1] = ParseUdpEndpoint("127.0.0.1:" + std::to_string(attacker.port()), "test");
   params.max_datagrams_per_poll = 64;
   HapticLink link(params);
   const UdpEndpoint to = ParseUdpEndpoint("127.0.0.1:" + std::to_string(link.port()), "test");
@@ -91,7 +80,7 @@ TEST(HapticLink, AFloodOfGarbageIsBoundedPerPollAndCounted) {
     const std::string junk = k % 3 == 0 ? "{\"v\":1,\"arm\":\"right\",\"seq\":" + std::to_string(k) + ",\"buttons\":[1,0]}"
                              : k % 3 == 1 ? std::string(700, 'x')
                                           : "{\"v\":9}";
-    right.socket.SendTo(to, junk.data(), junk.size());
+    attacker.SendTo(to, junk.data(), junk.size());
   }
   Wait();
   link.Poll(0.0);

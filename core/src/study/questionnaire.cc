@@ -40,6 +40,8 @@ int TlxIndex(std::string name) {  // case-insensitive ("Mental" = "mental")
   return it == d.end() ? -1 : static_cast<int>(it - d.begin());
 }
 
+}  // namespace
+
 Stat Summarise(const std::vector<double>& x) {
   Stat s;
   s.n = static_cast<int>(x.size());
@@ -53,8 +55,6 @@ Stat Summarise(const std::vector<double>& x) {
   }
   return s;
 }
-
-}  // namespace
 
 const std::vector<std::string>& TlxDimensions() {
   static const std::vector<std::string> d = {"mental", "physical", "temporal", "performance", "effort", "frustration"};

@@ -52,6 +52,11 @@ control_points:
   - {name: right_ee_cartesian, kind: cartesian, site: right_ee, twin: left_ee_cartesian,
      joints: [torso_yaw, j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7],
      linear_gain: [0.6, 0.6, 0.6], task_rows: [1, 1, 1, 1, 1, 1]}
+  # The right gripper on its own arm (the torso stays: the left arm keeps its place while the
+  # gripper works), as the haptics study drives it.
+  - {name: right_gripper_cartesian, kind: cartesian, site: right_ee,
+     joints: [j_arm2_1, j_arm2_2, j_arm2_3, j_arm2_4, j_arm2_5, j_arm2_6, j_arm2_7],
+     linear_gain: [0.6, 0.6, 0.6], task_rows: [1, 1, 1, 1, 1, 1]}
 
 # Manipulability-aware shared locomanipulation (thesis §6.2): a force on a listed end-effector
 # moves the arm by W f and the base by K_nu (I - W) f, W from the arm's velocity transmission

@@ -6,26 +6,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "marionette/core/study/questionnaire.h"
 #include "marionette/missions/mission.h"
 #include "marionette/report/plot.h"
 
 namespace marionette {
 namespace {
 
-struct Stats {
-  double mean = 0.0, std = 0.0;
-};
-
-Stats MeanStd(const std::vector<double>& v) {
-  Stats s;
-  if (v.empty()) return s;
-  for (double x : v) s.mean += x / static_cast<double>(v.size());
-  if (v.size() > 1) {
-    for (double x : v) s.std += (x - s.mean) * (x - s.mean);
-    s.std = std::sqrt(s.std / static_cast<double>(v.size() - 1));
-  }
-  return s;
-}
+using study::Stat;
+using study::Summarise;
 
 std::string Number(double v) {
   std::ostringstream o;
@@ -70,7 +59,7 @@ nlohmann::json RunMassStudy(const MassStudyOptions& o) {
         << (ok ? 1 : 0) << "\n";
   }
   csv.close();
-  const Stats all = MeanStd(errors);
+  const Stat all = Summarise(errors);
   double mean_abs = 0.0, max_abs = 0.0;
   for (double e : errors) {
     mean_abs += std::abs(e) / static_cast<double>(errors.size());
@@ -80,7 +69,7 @@ nlohmann::json RunMassStudy(const MassStudyOptions& o) {
   std::ofstream force_csv(o.out_dir / "per_force.csv");
   force_csv << "initial_force_n,mean_error_kg,mean_plus_std,mean_minus_std\n";
   for (std::size_t g = 0; g < o.initial_forces_n.size(); ++g) {
-    const Stats s = MeanStd(by_force[g]);
+    const Stat s = Summarise(by_force[g]);
     per_force.push_back({{"initial_force_n", o.initial_forces_n[g]}, {"trials", by_force[g].size()},
                          {"mean_error_kg", s.mean}, {"std_error_kg", s.std}});
     force_csv << Number(o.initial_forces_n[g]) << "," << Number(s.mean) << "," << Number(s.mean + s.std) << ","

@@ -22,7 +22,7 @@
 #include "marionette/missions/tpo_rig.h"
 #include "marionette/mujoco/contacts.h"
 #include "haptics/haptics_missions.h"
-#include "haptics/operator_commands.h"
+#include "marionette/missions/operator_commands.h"
 
 namespace marionette {
 namespace {
@@ -104,7 +104,7 @@ class HapticBottle final : public Mission {
     robot.SetJointPositions(q0);
     robot.SetStaticObstacleAvoidance(true, {"button"});  // the hand presses the button's cap
     rig.SetInitialControlPoint(InputSide::kLeft, "left_ee");  // postural: the ball hand's orientation is free
-    rig.SetInitialControlPoint(InputSide::kRight, "right_ee_cartesian");
+    rig.SetInitialControlPoint(InputSide::kRight, "right_gripper_cartesian");
     // B, C: the operator's two boards (the firmware's logic) on a loopback port.
     std::unique_ptr<BoardServer> boards;
     if (simulated && condition != HapticCondition::kA) {
@@ -139,9 +139,9 @@ class HapticBottle final : public Mission {
       std::mt19937_64 person(options.seed * 104729 + 7);
       ops = std::make_unique<OperatorCommands>(condition, CommandTiming::Draw(&person));
     }
-    auto felt = [&](int arm, int place) {
+    auto felt = [&](int arm, int belt) {
       if (!boards) return 0.0;
-      return static_cast<double>(place == 0 ? boards->board(arm).squeeze_forearm() : boards->board(arm).squeeze_finger());
+      return static_cast<double>(belt == 0 ? boards->board(arm).squeeze_forearm() : boards->board(arm).squeeze_finger());
     };
     rig.SetCycleHook([&] {
       const double now = sim.time();
@@ -257,7 +257,7 @@ class HapticBottle final : public Mission {
         p.timeout_s = 60.0;
         run(p);
       };
-      auto gripper = [&] { return rig.PointOf("right_ee_cartesian"); };
+      auto gripper = [&] { return rig.PointOf("right_gripper_cartesian"); };
 
       // 1. Pick the bottle: behind it, in between the jaws, close, feel or see the grasp, lift.
       command(TpoCommand::kRightForce);
@@ -321,6 +321,12 @@ class HapticBottle final : public Mission {
         p.timeout_s = 10.0;
         p.done = [&] { return ops->SeenOpening(sim.time(), perceive()) > 0.6; };
         run(p);
+      }
+      // The fixed jaw leans on the released bottle: first away from it, then back.
+      {
+        const int site = sim.SiteId("right_ee");  // the fixed jaw is on the point's -x side
+        const Eigen::Vector3d away(-d->site_xmat[9 * site + 0], -d->site_xmat[9 * site + 3], -d->site_xmat[9 * site + 6]);
+        arm_to(InputSide::kRight, "fixed jaw off the bottle", gripper() + 0.015 * away, 0.005, 0.01);
       }
       arm_to(InputSide::kRight, "jaws back off the bottle", gripper() + Eigen::Vector3d(-0.10, 0, 0), 0.015, 0.03);
       arm_to(InputSide::kRight, "raise the arm", gripper() + Eigen::Vector3d(0, 0, 0.15), 0.02, 0.04);

@@ -26,6 +26,9 @@ class BoardServer {
   // each board with its raw button pins `pressed[arm][button]`, sends the due state messages.
   void Step(std::uint32_t now_ms, const std::array<std::array<bool, 2>, 2>& pressed);
 
+  // The charge the boards report, in [0, 1] (default 0.9).
+  void SetBattery(float charge) { battery_ = charge; }
+
   int port() const { return socket_.port(); }
   bool serves(int arm) const { return boards_[arm] != nullptr; }
   const marionette_fw::HapticBoard& board(int arm) const { return *boards_[arm]; }
@@ -42,6 +45,7 @@ class BoardServer {
   UdpEndpoint controller_{};
   long long first_command_ms_ = -1;
   std::uint32_t unrouted_ = 0;
+  float battery_ = 0.9f;
 };
 
 }  // namespace marionette

@@ -47,6 +47,8 @@ struct Stat {
   double std = 0.0;  // sample standard deviation (n - 1); 0 for one participant
   int n = 0;
 };
+// Mean and sample standard deviation of `x` (all zero when empty).
+Stat Summarise(const std::vector<double>& x);
 
 struct ConditionScores {
   std::optional<Stat> tlx;  // weighted workload 0-100 (raw TLX, the plain mean, without weights)

@@ -1,4 +1,4 @@
-#include "operator_commands.h"
+#include "marionette/missions/operator_commands.h"
 
 #include <algorithm>
 #include <cmath>
