@@ -31,7 +31,7 @@
      collision geometry) passes the obstacle's near face (x = 0.30 at most) with the base at
      x <= -0.20.  Collisions that fail a task: any robot part touching the obstacle, the
      bottle table, either drawer unit or the box.
-     Cameras: scene_camera behind the robot's right, over the whole course. -->
+     Cameras: scene_camera ahead of the robot on its right, over the whole course. -->
 <mujoco model="haptic_bottle">
   <compiler autolimits="true" angle="radian"/>
   <!-- 1 kHz, semi-implicit Euler; elliptic friction cones + impratio for grasps that do not
@@ -115,7 +115,7 @@
         </body>
       </body>
     </body>
-    <camera name="scene_camera" pos="-1.6 -1.9 2.9" xyaxes="0.70711 -0.70711 0 0.38 0.38 0.843" fovy="60"/>
+    <camera name="scene_camera" pos="2.9 -1.3 2.5" xyaxes="0.7419 0.6705 0 -0.2996 0.3314 0.8947" fovy="50"/>
   </worldbody>
   <contact>
     <exclude body1="button" body2="button_cap"/>

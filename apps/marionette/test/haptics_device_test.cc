@@ -109,14 +109,17 @@ TEST(HapticsDevice, SqueezeFollowsTheCommandsAndScriptedPressesReachTheControlle
   EXPECT_GT(std::filesystem::file_size(dir / "log.png"), 1000u);
 }
 
-// A TPO run with --haptics: the belts squeeze with the operator's forces, a ring press (R1)
-// becomes the operator's deactivation, acknowledged by two short pulses on the right forearm.
+// A TPO run with --haptics: the belts squeeze with the operator's forces; ring presses drive the
+// robot: R1 becomes the operator's deactivation (acknowledged by two short pulses on the right
+// forearm), R2 opens the closed gripper, L2 moves the left rope to the base and back.
 TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
   const int port = 41000 + static_cast<int>(::getpid() % 20000);
   const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_tpo_" + std::to_string(port));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  testing::WriteFile((dir / "script.csv").string(), "t,arm,button,pressed\n0.3,right,1,1\n0.6,right,1,0\n");
+  testing::WriteFile((dir / "script.csv").string(),
+                     "t,arm,button,pressed\n0.3,right,1,1\n0.6,right,1,0\n0.9,right,2,1\n1.1,right,2,0\n"
+                     "1.4,left,2,1\n1.6,left,2,0\n1.9,left,2,1\n2.1,left,2,0\n");
   testing::CliOutput device;
   std::thread board([&] {
     device = testing::RunCli("haptics device --listen " + std::to_string(port) + " --log " + (dir / "device.csv").string() +
@@ -131,7 +134,9 @@ TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_GT(s["haptic_messages_sent"].get<int>(), 1000);
   EXPECT_GT(s["haptics"]["right"]["received"].get<int>(), 5);
-  EXPECT_EQ(s["haptic_button_actions"].get<int>(), 1) << run.out << run.err;  // one press, one action
+  EXPECT_EQ(s["haptic_button_actions"].get<int>(), 4) << run.out << run.err;  // one action per press
+  EXPECT_GT(s["gripper_opening_end"].get<double>(), 0.9);  // R2: the jaws (closed at the start) opened
+  EXPECT_GE(s["control_point_switches"].get<int>(), 2);    // L2 twice: to the base and back
   EXPECT_EQ(s["nan_commands"].get<int>(), 0);
   const DeviceLog log = ReadDeviceLog(dir / "device.csv");
   double squeeze = 0.0;

@@ -38,7 +38,7 @@ TpoHaptics::TpoHaptics(const std::string& option, const HapticMappingParams& map
       locomotion_(std::move(locomotion_control_point)),
       wall_clock_(wall_clock) {}
 
-void TpoHaptics::Poll(double now, const TpoController& tpo, std::vector<OperatorEvent>* events) {
+void TpoHaptics::Poll(double now, const TpoController& tpo, double gripper_opening, std::vector<OperatorEvent>* events) {
   // Real boards live in wall-clock time (heartbeats, 0.5 s loss): a simulation running faster
   // than real time must not take the gap between two heartbeats for a lost board.
   link_.Poll(wall_clock_ ? std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()
@@ -53,6 +53,7 @@ void TpoHaptics::Poll(double now, const TpoController& tpo, std::vector<Operator
       rope_home_[side] = cps[inputs[side].control_point].name;
   }
   toggles_.left_on_base = inputs[0].control_point >= 0 && cps[inputs[0].control_point].name == locomotion_;
+  if (!gripper_commanded_) toggles_.gripper_closed = gripper_opening < 0.5;
   for (int side = 0; side < 2; ++side) {
     const HapticArmStatus& s = link_.status(side == 0 ? HapticArm::kLeft : HapticArm::kRight);
     // A lost board's buttons are not read at all: a button held through a dropout must not

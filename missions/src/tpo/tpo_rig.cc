@@ -245,7 +245,7 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   events_.clear();
   if (!source_->Poll(now, &samples_, &events_)) source_exhausted_ = true;
   if (!samples_.empty() || !events_.empty()) last_input_time_ = now;
-  if (haptics_) haptics_->Poll(now, *tpo_, &events_);  // ring buttons: the operator's events too
+  if (haptics_) haptics_->Poll(now, *tpo_, robot_->state().gripper_opening, &events_);  // ring buttons: the operator's events too
   events_.insert(events_.end(), control_events_.begin(), control_events_.end());
   control_events_.clear();
   robot_->BeginCycle();
@@ -421,6 +421,7 @@ void TpoRig::AddOperatorCheck(bool finished, MissionChecks* checks) const {
 void TpoRig::AddTpoSummary(nlohmann::json* summary) const {
   if (haptics_) haptics_->AddSummary(summary);
   (*summary)["operator"] = operator_ ? "simulated" : options_.operator_input;
+  if (robot_->io().has_gripper()) (*summary)["gripper_opening_end"] = robot_->state().gripper_opening;
   (*summary)["rejected_input_samples"] = source_->rejected_samples();
   (*summary)["stale_input_events"] = tpo_->stale_events();
   (*summary)["max_stale_stop_time_s"] = max_stale_stop_time_s_;
