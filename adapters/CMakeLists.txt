@@ -5,6 +5,7 @@ add_subdirectory(mujoco)   # MuJoCo: simulation, MJCF -> KinematicModel, RobotIo
 add_subdirectory(render)   # MuJoCo + EGL: headless RGB-D rendering
 add_subdirectory(viewer)   # MuJoCo + GLFW: interactive window when a display exists
 add_subdirectory(report)   # CSV, gnuplot plots, HTML report, ffmpeg video
+add_subdirectory(transport)  # POSIX UDP: the socket the live links share
 add_subdirectory(operator_input)  # TPO operator input: CSV playback, UDP stream
 add_subdirectory(haptics)  # POSIX UDP: the wearable haptics boards (protocol in firmware/)
 add_subdirectory(laser_sim)  # MuJoCo: simulated laser pointer spot, D435-like depth noise

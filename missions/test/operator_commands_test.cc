@@ -77,8 +77,8 @@ TEST(OperatorCommands, ConditionBConfirmsByLookingAndConditionCByThePulse) {
   for (int i = 0; i < 500; ++i) {
     tb += kDt;
     tc += kDt;
-    b.SeenOpening(tb, b_world.Perceive(tb));
-    c.SeenOpening(tc, c_world.Perceive(tc));
+    b.Observe(tb, b_world.Perceive(tb));
+    c.Observe(tc, c_world.Perceive(tc));
   }
   const double b_took = RunCommand(&b, &b_world, &tb), c_took = RunCommand(&c, &c_world, &tc);
   EXPECT_TRUE(b_world.right_active);

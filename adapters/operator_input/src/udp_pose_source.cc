@@ -1,16 +1,10 @@
 #include "marionette/operator_input/udp_pose_source.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 
 #include "marionette/operator_input/csv_pose_source.h"
+#include "marionette/transport/udp_socket.h"
 #include "operator_csv_row.h"
 
 namespace marionette {
@@ -21,25 +15,6 @@ constexpr std::size_t kReceiveBufferBytes = 65536;
 
 std::string Endpoint(const std::string& address, int port) {
   return address + ":" + std::to_string(port);
-}
-
-// IPv4 address in network byte order; "localhost" is 127.0.0.1.
-std::uint32_t ParseIpv4(const std::string& address, int port, const char* what) {
-  const std::string numeric = address == "localhost" ? "127.0.0.1" : address;
-  in_addr parsed{};
-  if (inet_pton(AF_INET, numeric.c_str(), &parsed) != 1) {
-    throw std::invalid_argument(std::string(what) + " " + Endpoint(address, port) + ": '" +
-                                address + "' is not an IPv4 address, expected e.g. 127.0.0.1");
-  }
-  return parsed.s_addr;
-}
-
-std::string SenderName(std::uint32_t address, std::uint16_t port) {
-  in_addr in{};
-  in.s_addr = address;
-  char text[INET_ADDRSTRLEN] = "?";
-  inet_ntop(AF_INET, &in, text, sizeof(text));
-  return std::string(text) + ":" + std::to_string(ntohs(port));
 }
 
 }  // namespace
@@ -55,35 +30,13 @@ UdpPoseSource::UdpPoseSource(const UdpPoseSourceParams& params)
     throw std::invalid_argument(where + ": max_datagrams_per_poll is " +
                                 std::to_string(params_.max_datagrams_per_poll) + ", expected >= 1");
   }
-  sockaddr_in local{};
-  local.sin_family = AF_INET;
-  local.sin_port = htons(static_cast<std::uint16_t>(params_.port));
-  local.sin_addr.s_addr = ParseIpv4(params_.bind_address, params_.port, "UDP pose source");
-
-  // Non-blocking datagram socket bound to the requested address.
-  socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (socket_ < 0) throw std::invalid_argument(where + ": cannot create a socket (" + std::strerror(errno) + ")");
-  if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof(local)) != 0) {
-    const int error = errno;
-    Close();
-    throw std::invalid_argument(where + ": cannot bind (" + std::strerror(error) + ")");
-  }
-  sockaddr_in bound{};
-  socklen_t length = sizeof(bound);
-  if (::getsockname(socket_, reinterpret_cast<sockaddr*>(&bound), &length) != 0) {
-    const int error = errno;
-    Close();
-    throw std::invalid_argument(where + ": cannot read the bound port (" + std::strerror(error) + ")");
-  }
-  bound_port_ = ntohs(bound.sin_port);
+  socket_ = std::make_unique<UdpSocket>(params_.bind_address, params_.port, "UDP pose source");
+  bound_port_ = socket_->port();
 }
 
 UdpPoseSource::~UdpPoseSource() { Close(); }
 
-void UdpPoseSource::Close() {
-  if (socket_ >= 0) ::close(socket_);
-  socket_ = -1;
-}
+void UdpPoseSource::Close() { socket_.reset(); }
 
 void UdpPoseSource::ResetClockOffsets() {
   for (Sender& sender : senders_) sender = Sender{};
@@ -106,21 +59,16 @@ UdpPoseSource::Sender& UdpPoseSource::FindSender(std::uint32_t address, std::uin
 
 bool UdpPoseSource::Poll(double now, std::vector<WristPoseSample>* samples,
                          std::vector<OperatorEvent>* events) {
-  if (socket_ < 0) return false;
+  if (!socket_) return false;
   for (int received = 0; received < params_.max_datagrams_per_poll; ++received) {
     // Next queued datagram, if any (never waits).
-    sockaddr_in from{};
-    socklen_t from_length = sizeof(from);
-    const ssize_t size = ::recvfrom(socket_, buffer_.data(), buffer_.size(), MSG_DONTWAIT | MSG_TRUNC,
-                                    reinterpret_cast<sockaddr*>(&from), &from_length);
-    if (size < 0) {
-      if (errno == EINTR) continue;
-      break;  // EAGAIN: nothing queued; other errors: try again next Poll
-    }
+    std::size_t size = 0;
+    UdpEndpoint from;
+    if (!socket_->Receive(buffer_.data(), buffer_.size(), &size, &from)) break;
     ++datagrams_received_;
-    Sender& sender = FindSender(from.sin_addr.s_addr, from.sin_port);
+    Sender& sender = FindSender(from.address, from.port);
     sender.last_heard = datagrams_received_;
-    if (static_cast<std::size_t>(size) > buffer_.size()) {
+    if (size > buffer_.size()) {
       Reject(sender, 0, "datagram of " + std::to_string(size) + " bytes exceeds the " +
                             std::to_string(buffer_.size()) + "-byte buffer");
       continue;
@@ -181,7 +129,7 @@ void UdpPoseSource::HandleDatagram(std::string_view datagram, double now, Sender
 void UdpPoseSource::Reject(const Sender& sender, int line, const std::string& reason) {
   ++rejected_;
   if (rejection_log_.size() >= kMaxLoggedRejections) return;
-  rejection_log_.push_back("udp " + SenderName(sender.address, sender.port) + " datagram " +
+  rejection_log_.push_back("udp " + UdpEndpoint{sender.address, sender.port}.ToString() + " datagram " +
                            std::to_string(datagrams_received_) + " line " + std::to_string(line) +
                            ": " + reason);
 }
@@ -191,31 +139,18 @@ UdpPoseSender::UdpPoseSender(const std::string& address, int port) {
     throw std::invalid_argument("UDP pose sender " + Endpoint(address, port) + ": port " +
                                 std::to_string(port) + " is out of range, expected 1 to 65535");
   }
-  address_ = ParseIpv4(address, port, "UDP pose sender");
-  port_ = htons(static_cast<std::uint16_t>(port));
-  socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (socket_ < 0) {
-    throw std::invalid_argument("UDP pose sender " + Endpoint(address, port) +
-                                ": cannot create a socket (" + std::strerror(errno) + ")");
-  }
+  const UdpEndpoint to = ParseUdpEndpoint(Endpoint(address, port), "UDP pose sender");
+  address_ = to.address;
+  port_ = to.port;
+  socket_ = std::make_unique<UdpSocket>("0.0.0.0", 0, "UDP pose sender");
 }
 
-UdpPoseSender::~UdpPoseSender() {
-  if (socket_ >= 0) ::close(socket_);
-}
+UdpPoseSender::~UdpPoseSender() = default;
 
 bool UdpPoseSender::Send(std::string_view datagram) {
-  sockaddr_in destination{};
-  destination.sin_family = AF_INET;
-  destination.sin_port = port_;
-  destination.sin_addr.s_addr = address_;
-  const ssize_t sent = ::sendto(socket_, datagram.data(), datagram.size(), 0,
-                                reinterpret_cast<const sockaddr*>(&destination), sizeof(destination));
-  if (sent < 0 || static_cast<std::size_t>(sent) != datagram.size()) {
-    last_error_ = sent < 0 ? std::strerror(errno) : "datagram sent only in part";
-    return false;
-  }
-  return true;
+  if (socket_->SendTo(UdpEndpoint{address_, port_}, datagram.data(), datagram.size())) return true;
+  last_error_ = socket_->last_error();
+  return false;
 }
 
 bool UdpPoseSender::SendSample(const WristPoseSample& sample) {

@@ -169,7 +169,8 @@ std::string PanelScript(const CsvColumns& columns, const PlotSpec& spec, bool sh
                                    ? std::string(kSeriesPalette[i % kSeriesPalette.size()])
                                    : CheckedColour(series.colour, "series '" + series.column + "'");
     plot += (i == 0 ? "" : ", \\\n     ") + data + " using " + std::to_string(x) + ":" +
-            std::to_string(y) + " skip 1 with lines lw " + FormatNumber(series.line_width) +
+            std::to_string(y) + " skip 1 with " + (series.points ? "linespoints pt 7 ps 1.2" : "lines") + " lw " +
+            FormatNumber(series.line_width) +
             (series.dashed ? " dt (8,5)" : " dt solid") + " lc rgb " + GnuplotString(colour) +
             " title " + GnuplotString(series.label.empty() ? series.column : series.label);
   }

@@ -71,6 +71,8 @@ class HapticBottle final : public Mission {
     if (simulated && !options.haptics.empty())
       throw std::invalid_argument("haptic-bottle: --haptics is for a recorded or live operator (--operator); the simulated "
                                   "operator wears the mission's own simulated boards (--condition B or C)");
+    if (!simulated && condition == HapticCondition::kA && !options.haptics.empty())
+      throw std::invalid_argument("haptic-bottle: --condition A has no wearable; leave out --haptics (or use B or C)");
     TpoRig rig(options, options.data_dir / "worlds/haptic_bottle.xml",
                {"bottle_x", "bottle_y", "bottle_z", "gripper_opening", "button_travel", "failures", "felt_right_finger",
                 "felt_left_finger", "buttons_pressed"});
@@ -111,6 +113,7 @@ class HapticBottle final : public Mission {
       boards = std::make_unique<BoardServer>("127.0.0.1", 0, std::array<bool, 2>{true, true});
       rig.SetSimulatedHaptics("udp:127.0.0.1:" + std::to_string(boards->port()), condition == HapticCondition::kC);
     }
+    if (!simulated) rig.SetHapticsFeedback(condition == HapticCondition::kC);  // real boards: B = buttons only
     rig.SetGripperOpening(1.0);  // held open until the operator's first gripper command
     rig.Start();
 
@@ -125,10 +128,18 @@ class HapticBottle final : public Mission {
     auto bottle_pos = [&] { return Eigen::Vector3d(d->qpos[bottle_qpos], d->qpos[bottle_qpos + 1], d->qpos[bottle_qpos + 2]); };
     auto bottle_upright = [&] { return d->xmat[9 * bottle_body + 8]; };  // cos of its tilt
 
-    // What the simulator measures every cycle: failures, the stopwatch, the columns.
+    // What the simulator measures every cycle: failures, the stopwatch, the columns. A
+    // collision is the robot touching any of `forbidden`, or the carried bottle touching the
+    // crate or a drawer unit.
     const std::array<int, 6> forbidden = {obstacle, table, box_drawer, box_body, button_drawer, button_body};
-    std::array<double, 6> last_touch;
+    const std::array<int, 3> bottle_forbidden = {obstacle, box_drawer, button_drawer};
+    std::array<double, 9> last_touch;
     last_touch.fill(-1e9);
+    auto bottle_touches = [&](int body) {
+      return CountTouchingContacts(m, d, [&](int b1, int b2) {
+               return (b1 == bottle_body && b2 == body) || (b2 == bottle_body && b1 == body);
+             }) > 0;
+    };
     int collisions = 0, drops = 0;
     bool bottle_down = false;
     double first_active_s = -1.0, pressed_s = -1.0, max_travel = 0.0;
@@ -143,22 +154,43 @@ class HapticBottle final : public Mission {
       if (!boards) return 0.0;
       return static_cast<double>(belt == 0 ? boards->board(arm).squeeze_forearm() : boards->board(arm).squeeze_finger());
     };
+    auto perceive = [&] {
+      CommandPerception p;
+      for (int side = 0; side < 2; ++side) p.force_active[side] = tpo.inputs()[side].active;
+      const int left_cp = tpo.inputs()[0].control_point;
+      p.left_on_base = left_cp >= 0 && tpo.params().control_points[left_cp].name == "locomotion";
+      p.gripper_opening = robot.state().gripper_opening;
+      p.object_resting = bottle_touches(box_body) &&  // on the box's floor, not leaning on a wall
+                         bottle_pos().z() - kBottleHalfHeight < box_centre.z() + kBoxFloorTop + 0.01;
+      p.object_fallen = bottle_down;
+      p.target_pressed = -d->qpos[press_qpos] >= kPressedTravel;
+      if (boards)
+        for (int arm = 0; arm < 2; ++arm) {
+          p.vibrating[arm] = {boards->outputs(arm).forearm_motor, boards->outputs(arm).finger_motor};
+          p.squeeze[arm] = {felt(arm, 0), felt(arm, 1)};
+        }
+      return p;
+    };
     rig.SetCycleHook([&] {
       const double now = sim.time();
       if (boards) boards->Step(static_cast<std::uint32_t>(std::lround(now * 1000.0)), ops->pressed());
-      for (std::size_t k = 0; k < forbidden.size(); ++k) {
-        if (robot.TouchingContactsWith(forbidden[k]) == 0) continue;
-        rig.recorder().CountForbiddenContact();
+      auto collision = [&](std::size_t k, bool touching, const std::string& what) {
+        if (!touching) return;
         if (now - last_touch[k] > kCollisionGap_s) {
           ++collisions;
-          failure_log.push_back({{"t", now}, {"failure", std::string("robot touched ") + mj_id2name(m, mjOBJ_BODY, forbidden[k])}});
+          failure_log.push_back({{"t", now}, {"failure", what}});
         }
         last_touch[k] = now;
+      };
+      for (std::size_t k = 0; k < forbidden.size(); ++k) {
+        const bool touching = robot.TouchingContactsWith(forbidden[k]) > 0;
+        if (touching) rig.recorder().CountForbiddenContact();
+        collision(k, touching, std::string("robot touched ") + mj_id2name(m, mjOBJ_BODY, forbidden[k]));
       }
-      // The floor is the world body's only geom.
-      const bool on_floor = CountTouchingContacts(m, d, [&](int b1, int b2) {
-                              return (b1 == bottle_body && b2 == 0) || (b2 == bottle_body && b1 == 0);
-                            }) > 0;
+      for (std::size_t k = 0; k < bottle_forbidden.size(); ++k)
+        collision(forbidden.size() + k, bottle_touches(bottle_forbidden[k]),
+                  std::string("bottle touched ") + mj_id2name(m, mjOBJ_BODY, bottle_forbidden[k]));
+      const bool on_floor = bottle_touches(0);  // the floor is the world body's only geom
       if (!bottle_down && (on_floor || bottle_upright() < std::cos(M_PI / 4))) {
         bottle_down = true;
         ++drops;
@@ -172,23 +204,11 @@ class HapticBottle final : public Mission {
       const int pressed = ops ? ops->pressed()[0][0] + ops->pressed()[0][1] + ops->pressed()[1][0] + ops->pressed()[1][1] : 0;
       extra = {b.x(), b.y(), b.z(), robot.state().gripper_opening, travel, static_cast<double>(collisions + drops),
                felt(1, 1), felt(0, 1), static_cast<double>(pressed)};
+      if (ops) ops->Observe(now, perceive());  // what the operator sees and feels, for later
     });
 
     bool completed = true;
     if (simulated) {
-      auto perceive = [&] {
-        CommandPerception p;
-        for (int side = 0; side < 2; ++side) p.force_active[side] = tpo.inputs()[side].active;
-        const int left_cp = tpo.inputs()[0].control_point;
-        p.left_on_base = left_cp >= 0 && tpo.params().control_points[left_cp].name == "locomotion";
-        p.gripper_opening = robot.state().gripper_opening;
-        if (boards)
-          for (int arm = 0; arm < 2; ++arm) {
-            p.vibrating[arm] = {boards->outputs(arm).forearm_motor, boards->outputs(arm).finger_motor};
-            p.squeeze[arm] = {felt(arm, 0), felt(arm, 1)};
-          }
-        return p;
-      };
       // A's second person, at the control node's GUI.
       bool helper_gripper_closed = false;
       auto execute = [&](TpoCommand c) {
@@ -214,9 +234,12 @@ class HapticBottle final : public Mission {
             break;
         }
       };
+      // A bottle seen falling ends the trial (the thesis's experimenter put it back in the
+      // gripper; this operator does not re-grasp): the remaining phases are not played.
       auto run = [&](OperatorPhase phase) {
         if (!completed) return;
         completed &= rig.RunPhase(phase, &extra);
+        completed &= !ops->Seen(sim.time()).object_fallen;
       };
       auto command = [&](TpoCommand c) {
         if (!completed) return;
@@ -225,7 +248,11 @@ class HapticBottle final : public Mission {
         p.hold_s = 0.0;
         p.timeout_s = 20.0;
         ops->Issue(c, sim.time());
-        p.done = [&] { return ops->Step(sim.time(), perceive(), execute); };
+        bool done = false;  // Step reports the end once
+        p.done = [&] {
+          if (!done) done = ops->Step(sim.time(), perceive(), execute);
+          return done;
+        };
         run(p);
         completed &= !ops->gave_up();
       };
@@ -302,16 +329,15 @@ class HapticBottle final : public Mission {
         arm_to(InputSide::kRight, "bottle over the box",
                gripper() + Eigen::Vector3d(box_centre.x() - b.x(), box_centre.y() - b.y(), 0), 0.012, 0.025);
       }
-      auto bottle_in_box = [&] {
-        return CountTouchingContacts(m, d, [&](int b1, int b2) {
-                 return (b1 == bottle_body && b2 == box_body) || (b2 == bottle_body && b1 == box_body);
-               }) > 0;
+      auto bottle_seen_in_box = [&] {
+        const CommandPerception& seen = ops->Seen(sim.time());
+        return seen.object_resting || seen.object_fallen;
       };
       {
         const double bottom = bottle_pos().z() - kBottleHalfHeight;
         const double floor_z = box_centre.z() + kBoxFloorTop;
         arm_to(InputSide::kRight, "lower it into the box", gripper() - Eigen::Vector3d(0, 0, bottom - floor_z + 0.01), 0.01,
-               0.0, bottle_in_box);
+               0.0, bottle_seen_in_box);
       }
       command(TpoCommand::kGripper);
       if (completed) {
@@ -319,7 +345,7 @@ class HapticBottle final : public Mission {
         p.name = "jaws seen open";
         p.hold_s = 0.0;
         p.timeout_s = 10.0;
-        p.done = [&] { return ops->SeenOpening(sim.time(), perceive()) > 0.6; };
+        p.done = [&] { return ops->Seen(sim.time()).gripper_opening > 0.6; };
         run(p);
       }
       // The fixed jaw leans on the released bottle: first away from it, then back.
@@ -341,7 +367,7 @@ class HapticBottle final : public Mission {
       command(TpoCommand::kLeftForce);
       arm_to(InputSide::kLeft, "hand over the button", cap_top + Eigen::Vector3d(0, 0, kBallRadius + 0.04), 0.012, 0.03);
       arm_to(InputSide::kLeft, "press the button", cap_top + Eigen::Vector3d(0, 0, kBallRadius - 0.02), 1.0, 0.0,
-             [&] { return -d->qpos[press_qpos] >= kPressedTravel; });
+             [&] { return ops->Seen(sim.time()).target_pressed; });
       arm_to(InputSide::kLeft, "release the button", cap_top + Eigen::Vector3d(0, 0, kBallRadius + 0.06), 0.02, 0.04);
       command(TpoCommand::kLeftForce);
       rig.Idle(1.0);
@@ -379,7 +405,7 @@ class HapticBottle final : public Mission {
     summary["collisions"] = collisions;
     summary["bottle_drops"] = drops;
     summary["failure_log"] = failure_log;
-    summary["button_presses"] = ops ? ops->presses() : 0;
+    summary["button_presses"] = 0;  // set below
     summary["repeated_presses"] = ops ? ops->repeated_presses() : 0;
     summary["voice_commands"] = ops ? ops->spoken() : 0;
     summary["commands"] = ops ? ops->commands() : 0;
@@ -388,6 +414,9 @@ class HapticBottle final : public Mission {
     summary["box_centre"] = {box_centre.x(), box_centre.y(), box_centre.z()};
     summary["button_max_travel_m"] = max_travel;
     rig.AddTpoSummary(&summary);
+    // Ring presses made: the simulated operator's; a live or recorded one's as the controller
+    // took them.
+    summary["button_presses"] = ops ? ops->presses() : summary.value("haptic_button_actions", 0);
     if (ops) {
       const CommandTiming& t = ops->timing();
       summary["operator_timing_s"] = {{"speech", t.speech_s}, {"helper_reaction", t.helper_reaction_s}, {"ok", t.ok_s},

@@ -26,7 +26,13 @@ std::string Fixed(double v, int digits) {
 using study::Stat;
 using study::Summarise;
 
-nlohmann::json StatJson(const Stat& s) { return {{"mean", s.mean}, {"std", s.std}}; }
+// {"mean", "std"}; nulls without samples.
+nlohmann::json StatJson(const Stat& s) {
+  if (s.n == 0) return {{"mean", nullptr}, {"std", nullptr}};
+  return {{"mean", s.mean}, {"std", s.std}};
+}
+
+std::string MeanStd(const Stat& s) { return s.n == 0 ? "—" : Fixed(s.mean, 1) + " ± " + Fixed(s.std, 1); }
 
 }  // namespace
 
@@ -77,7 +83,9 @@ nlohmann::json RunHapticsStudy(const HapticsStudyOptions& o) {
      << "|---|---|---|---|---|\n";
   for (const char* c : kConditions) {
     const std::vector<double>& all = times[c];
-    const std::vector<double> last(all.size() > 2 ? all.end() - 2 : all.begin(), all.end());
+    std::vector<double> last;  // the last two trials' times (a trial that never pressed the button has none)
+    for (std::size_t t = time_by_trial[c].size() > 2 ? time_by_trial[c].size() - 2 : 0; t < time_by_trial[c].size(); ++t)
+      if (time_by_trial[c][t] >= 0) last.push_back(time_by_trial[c][t]);
     const Stat a = Summarise(all), l = Summarise(last);
     conditions[c] = {{"trials", o.trials},
                      {"successes", successes[c]},
@@ -87,9 +95,11 @@ nlohmann::json RunHapticsStudy(const HapticsStudyOptions& o) {
                      {"last_two_completion_time_s", StatJson(l)},
                      {"button_presses", presses[c]},
                      {"haptic_messages_sent", messages[c]}};
-    md << "| **" << c << "** | " << Fixed(a.mean, 1) << " ± " << Fixed(a.std, 1) << " | " << Fixed(l.mean, 1) << " ± "
-       << Fixed(l.std, 1) << " | " << failures[c] << " | " << successes[c] << "/" << o.trials << " |\n";
+    md << "| **" << c << "** | " << MeanStd(a) << " | " << MeanStd(l) << " | " << failures[c] << " | " << successes[c]
+       << "/" << o.trials << " |\n";
   }
+  md << "\nCompletion time: from the first activation to the emergency button's press, over the trials that "
+        "pressed it (mean ± sample std); task failures: robot or bottle collisions and bottle falls.\n";
   std::ofstream(o.out_dir / "table.md") << md.str();
   nlohmann::json summary = {{"mission", "haptic-bottle"},
                             {"trials", o.trials},
@@ -117,9 +127,9 @@ nlohmann::json RunHapticsStudy(const HapticsStudyOptions& o) {
   plot.x_label = "trial";
   plot.y_label = "completion time [s]";
   plot.x_column = "trial";
-  plot.series = {{"A", "A: voice, second person", false, "#d62728"},
-                 {"B", "B: ring buttons", false, "#1f77b4"},
-                 {"C", "C: buttons + haptics", false, "#2ca02c"}};
+  plot.series = {{"A", "A: voice, second person", false, "#d62728", 2.0, true},
+                 {"B", "B: ring buttons", false, "#1f77b4", 2.0, true},
+                 {"C", "C: buttons + haptics", false, "#2ca02c", 2.0, true}};
   WritePlotPng(o.out_dir / "times.csv", plot, o.out_dir / "completion_times.png");
   return summary;
 }

@@ -74,12 +74,18 @@ OperatorCommands::OperatorCommands(HapticCondition condition, const CommandTimin
     : condition_(condition), timing_(timing) {}
 
 void OperatorCommands::Remember(double now, const CommandPerception& p) {
+  if (!seen_.empty() && seen_.back().first >= now) {
+    seen_.back().second = p;  // observed twice this cycle
+    return;
+  }
   seen_.emplace_back(now, p);
   // Keep one view older than the delay (the one the operator sees now).
   while (seen_.size() > 2 && seen_[1].first <= now - timing_.visual_delay_s) seen_.pop_front();
 }
 
 const CommandPerception& OperatorCommands::Seen(double now) const {
+  static const CommandPerception kNothingSeen;
+  if (seen_.empty()) return kNothingSeen;
   for (auto it = seen_.rbegin(); it != seen_.rend(); ++it)
     if (it->first <= now - timing_.visual_delay_s) return it->second;
   return seen_.front().second;
@@ -106,7 +112,7 @@ void OperatorCommands::Issue(TpoCommand command, double now) {
   tries_ = 0;
   gave_up_ = false;
   ack_felt_at_ = -1.0;
-  before_ = seen_.empty() ? CommandPerception{} : Seen(now);
+  before_ = Seen(now);
   if (condition_ == HapticCondition::kA) {
     state_ = State::kSpeaking;
     until_ = now + timing_.speech_s;
@@ -196,16 +202,17 @@ bool OperatorCommands::GraspSensed(double now, const CommandPerception& perceive
   // Felt: the right finger belt squeezes as the grasp force builds.
   if (perceived.squeeze[1][1] >= kGraspSqueeze && squeeze_felt_at_ < 0) squeeze_felt_at_ = now;
   if (squeeze_felt_at_ >= 0 && now >= squeeze_felt_at_ + timing_.tactile_reaction_s) return true;
-  // Seen: the jaws closed on something and have looked still for grasp_settle_s.
+  // Seen: the jaws closed on something and have looked still for grasp_settle_s (judged on
+  // views 0.1 s apart: a rate over one cycle reads nothing but noise).
   const double opening = Seen(now).gripper_opening;
-  if (last_opening_t_ >= 0 && now > last_opening_t_) {
+  if (last_opening_t_ < 0) {
+    last_opening_ = opening;
+    last_opening_t_ = now;
+  } else if (now - last_opening_t_ >= 0.1) {
     const double rate = std::abs(opening - last_opening_) / (now - last_opening_t_);
     const bool still = rate < kStillRate && opening > 0.05 && opening < 0.9;  // stopped on something
     if (!still) still_since_ = -1.0;
-    else if (still_since_ < 0) still_since_ = now;
-  }
-  // Sampled every 0.1 s (a rate over one cycle reads nothing but noise).
-  if (last_opening_t_ < 0 || now - last_opening_t_ >= 0.1) {
+    else if (still_since_ < 0) still_since_ = last_opening_t_;  // still since the previous look
     last_opening_ = opening;
     last_opening_t_ = now;
   }

@@ -36,8 +36,8 @@ class TpoHaptics {
   void SetFeedback(bool on) { feedback_on_ = on; }
 
   // Start of a cycle: the boards' buttons -> operator events (appended to `events`), and the
-  // gripper opening the buttons ask for (`gripper_closed`); `gripper_opening` is the measured
-  // one (0 closed .. 1 open: until a button commands it, R2 toggles from what the jaws do).
+  // gripper opening the buttons ask for (`gripper_closed`); `gripper_opening` is the one
+  // commanded now (0 closed .. 1 open: until a button commands it, R2 toggles from it).
   void Poll(double now, const TpoController& tpo, double gripper_opening, std::vector<OperatorEvent>* events);
   // End of a cycle: the belts' squeeze from this cycle's forces (sent every 20 ms).
   void Send(double now, const TpoController& tpo, const KinematicData& data, double gripper_force_n,

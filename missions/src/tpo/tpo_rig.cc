@@ -75,6 +75,7 @@ TpoRig::TpoRig(const MissionOptions& options, const std::filesystem::path& world
   right_ee_site_ = robot_->sim().SiteId(robot_->config().end_effectors.at("right").site);
   samples_.reserve(64);
   events_.reserve(16);
+  control_events_.reserve(8);
 }
 
 TpoRig::~TpoRig() = default;
@@ -88,6 +89,8 @@ void TpoRig::SetSimulatedHaptics(const std::string& option, bool feedback) {
   haptics_simulated_ = true;
   haptics_feedback_ = feedback;
 }
+
+void TpoRig::SetHapticsFeedback(bool feedback) { haptics_feedback_ = feedback; }
 
 void TpoRig::Start() {
   const TpoConfig config = LoadTpoConfig(options_.data_dir / "robots/centauro_like/tpo.yaml");
@@ -245,7 +248,7 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   events_.clear();
   if (!source_->Poll(now, &samples_, &events_)) source_exhausted_ = true;
   if (!samples_.empty() || !events_.empty()) last_input_time_ = now;
-  if (haptics_) haptics_->Poll(now, *tpo_, robot_->state().gripper_opening, &events_);  // ring buttons: the operator's events too
+  if (haptics_) haptics_->Poll(now, *tpo_, robot_->command().gripper_opening, &events_);  // ring buttons: the operator's events too
   events_.insert(events_.end(), control_events_.begin(), control_events_.end());
   control_events_.clear();
   robot_->BeginCycle();
@@ -265,12 +268,18 @@ bool TpoRig::Cycle(const std::vector<double>& extra) {
   robot_->EndCycle();
   tpo_->AfterSolve(wb);
   if (haptics_) {
-    // The gripper's grasp force from its jaw effort (N·m over the jaws' 6 cm lever); the
-    // end-effectors' external forces from the joint torques (zero until the tare).
-    constexpr double kJawLever_m = 0.06;
+    // The gripper's grasp force from its jaw effort (N·m over the jaws' 6 cm lever) while the
+    // jaws are stalled (a servo driving free jaws saturates its effort too: that is no grasp);
+    // the end-effectors' external forces from the joint torques (zero until the tare).
+    constexpr double kJawLever_m = 0.06, kStalledRate = 0.05;  // opening per second
+    const double opening = robot_->state().gripper_opening;
+    if (last_gripper_opening_ >= 0.0)
+      gripper_rate_ += 0.05 * (std::abs(opening - last_gripper_opening_) / robot_->dt() - gripper_rate_);
+    last_gripper_opening_ = opening;
+    const double grasp_n = gripper_rate_ < kStalledRate ? std::abs(robot_->state().gripper_effort) / kJawLever_m : 0.0;
     const std::array<double, 2> external = {ee_forces_tared_ ? ee_forces_->force(0).norm() : 0.0,
                                             ee_forces_tared_ ? ee_forces_->force(1).norm() : 0.0};
-    haptics_->Send(now, *tpo_, wb.data(), std::abs(robot_->state().gripper_effort) / kJawLever_m, external);
+    haptics_->Send(now, *tpo_, wb.data(), grasp_n, external);
   }
   if (haptics_ && haptics_->gripper_commanded())
     robot_->command().gripper_opening = haptics_->gripper_closed() ? 0.0 : 1.0;

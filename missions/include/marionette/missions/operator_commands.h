@@ -51,6 +51,9 @@ struct CommandPerception {
   std::array<bool, 2> force_active{};  // [left, right] arrow drawn active
   bool left_on_base = false;           // the left arrow on the base
   double gripper_opening = 1.0;        // jaws, 0 closed .. 1 open
+  bool object_resting = false;         // the carried object sits on where it goes
+  bool object_fallen = false;          // ... or fell
+  bool target_pressed = false;         // the button the hand presses gave way
   // Felt (the boards' motors and belts; all zero without boards): [arm][place: forearm, finger]
   std::array<std::array<bool, 2>, 2> vibrating{};
   std::array<std::array<double, 2>, 2> squeeze{};
@@ -59,6 +62,9 @@ struct CommandPerception {
 class OperatorCommands {
  public:
   OperatorCommands(HapticCondition condition, const CommandTiming& timing);
+
+  // Every cycle: what there is to see and feel now (kept for the visual delay).
+  void Observe(double now, const CommandPerception& perceived) { Remember(now, perceived); }
 
   // Starts a command (the previous one must be done).
   void Issue(TpoCommand command, double now);
@@ -73,11 +79,9 @@ class OperatorCommands {
   void StartGraspWait(double now);
   bool GraspSensed(double now, const CommandPerception& perceived);
 
-  // The jaws' opening as the operator sees it now (the visual_delay_s old view).
-  double SeenOpening(double now, const CommandPerception& perceived) {
-    Remember(now, perceived);
-    return Seen(now).gripper_opening;
-  }
+  // The robot as the operator sees it now: the visual_delay_s old view (the oldest one kept
+  // while the history is shorter; Observe() first).
+  const CommandPerception& Seen(double now) const;
 
   // The ring buttons as pressed now [arm][button] (B, C; released in A).
   const std::array<std::array<bool, 2>, 2>& pressed() const { return pressed_; }
@@ -91,7 +95,6 @@ class OperatorCommands {
  private:
   enum class State { kIdle, kSpeaking, kHelper, kOk, kReaching, kHolding, kConfirming };
   void Remember(double now, const CommandPerception& p);
-  const CommandPerception& Seen(double now) const;  // the visual_delay_s old view
   bool SeenDone(const CommandPerception& seen) const;
   bool FeltAck(const CommandPerception& felt) const;
 

@@ -63,6 +63,8 @@ class TpoRig {
   // Wearable haptics boards the mission simulates itself (before Start()): `option` as
   // --haptics, the boards stepping on the simulation clock; `feedback` false = buttons only.
   void SetSimulatedHaptics(const std::string& option, bool feedback);
+  // The --haptics boards' feedback on or off (before Start(); default on): off = buttons only.
+  void SetHapticsFeedback(bool feedback);
   // A command from outside the suit (a second person at the control node's GUI), applied at the
   // start of the next cycle like the suit's own events.
   void QueueControlEvent(const OperatorEvent& event) { control_events_.push_back(event); }
@@ -133,6 +135,7 @@ class TpoRig {
   bool haptics_simulated_ = false, haptics_feedback_ = true;
   std::vector<OperatorEvent> control_events_;
   double gripper_opening_ = -1.0;  // < 0: not commanded from outside
+  double last_gripper_opening_ = -1.0, gripper_rate_ = 0.0;  // measured, for the grasp force
   std::unique_ptr<class EndEffectorForces> ee_forces_;  // for the haptic feedback
   bool ee_forces_tared_ = false;
   bool vtr_enabled_ = false;

@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "marionette/haptics/udp_socket.h"
+#include "marionette/transport/udp_socket.h"
 #include "marionette_fw/haptic_board.h"
 
 namespace marionette {

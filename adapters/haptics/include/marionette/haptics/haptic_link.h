@@ -16,7 +16,7 @@
 #include <string>
 
 #include "marionette/core/haptics/haptic_feedback.h"
-#include "marionette/haptics/udp_socket.h"
+#include "marionette/transport/udp_socket.h"
 #include "marionette_fw/protocol.h"
 
 namespace marionette {

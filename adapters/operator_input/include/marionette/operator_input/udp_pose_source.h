@@ -37,6 +37,7 @@
 // control point names longer than the small-string buffer.
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -52,6 +53,8 @@ struct UdpPoseSourceParams {
   int port = 5005;                         // 0: an ephemeral port (see bound_port())
   int max_datagrams_per_poll = 1000;       // bounds the time one Poll may take
 };
+
+class UdpSocket;  // marionette/transport/udp_socket.h
 
 class UdpPoseSource final : public PoseSource {
  public:
@@ -77,12 +80,12 @@ class UdpPoseSource final : public PoseSource {
   void ResetClockOffsets();
   // Closes the socket; Poll then forwards nothing and returns false.
   void Close();
-  bool is_open() const { return socket_ >= 0; }
+  bool is_open() const { return socket_ != nullptr; }
 
  private:
   struct Sender {
     std::uint32_t address = 0;  // network byte order
-    std::uint16_t port = 0;     // network byte order
+    std::uint16_t port = 0;     // host byte order
     bool in_use = false;
     bool has_offset = false;
     double offset = 0.0;        // controller time − sender time, s
@@ -96,7 +99,7 @@ class UdpPoseSource final : public PoseSource {
   void Reject(const Sender& sender, int line, const std::string& reason);
 
   UdpPoseSourceParams params_;
-  int socket_ = -1;
+  std::unique_ptr<UdpSocket> socket_;
   int bound_port_ = 0;
   std::vector<char> buffer_;  // one datagram, allocated up front
   std::array<Sender, kMaxSenders> senders_;
@@ -135,9 +138,9 @@ class UdpPoseSender {
   const std::string& last_error() const { return last_error_; }
 
  private:
-  int socket_ = -1;
+  std::unique_ptr<UdpSocket> socket_;
   std::uint32_t address_ = 0;  // network byte order
-  std::uint16_t port_ = 0;     // network byte order
+  std::uint16_t port_ = 0;     // host byte order
   std::string row_;                              // reused row buffer
   std::string last_error_;
 };

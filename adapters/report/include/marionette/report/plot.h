@@ -26,6 +26,7 @@ struct PlotSeries {
   bool dashed = false;  // dashed line, for reference signals
   std::string colour;   // "#rrggbb" or a gnuplot colour name ("black"); empty = palette
   double line_width = 2.0;
+  bool points = false;  // a marker at every sample too (sparse data: trials, a single row)
 };
 
 struct ShadedInterval {

@@ -1,4 +1,4 @@
-#include "marionette/haptics/udp_socket.h"
+#include "marionette/transport/udp_socket.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -42,9 +42,10 @@ UdpEndpoint ParseUdpEndpoint(const std::string& text, const std::string& what) {
   return {ParseAddress(text.substr(0, colon), what + " '" + text + "'"), static_cast<std::uint16_t>(port)};
 }
 
-UdpSocket::UdpSocket(const std::string& bind_address, int port) {
-  const std::string where = "UDP " + bind_address + ":" + std::to_string(port);
-  if (port < 0 || port > 65535) throw std::invalid_argument(where + ": the port must be 0..65535");
+UdpSocket::UdpSocket(const std::string& bind_address, int port, const std::string& what) {
+  const std::string where = what + " " + bind_address + ":" + std::to_string(port);
+  if (port < 0 || port > 65535)
+    throw std::invalid_argument(where + ": port " + std::to_string(port) + " is out of range, expected 0 (ephemeral) to 65535");
   sockaddr_in local{};
   local.sin_family = AF_INET;
   local.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -71,15 +72,21 @@ bool UdpSocket::SendTo(const UdpEndpoint& to, const char* data, std::size_t leng
   peer.sin_family = AF_INET;
   peer.sin_port = htons(to.port);
   peer.sin_addr.s_addr = to.address;
-  return ::sendto(fd_, data, length, MSG_DONTWAIT | MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&peer), sizeof peer) ==
-         static_cast<ssize_t>(length);
+  const ssize_t sent =
+      ::sendto(fd_, data, length, MSG_DONTWAIT | MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&peer), sizeof peer);
+  if (sent == static_cast<ssize_t>(length)) return true;
+  last_error_ = sent < 0 ? std::strerror(errno) : "datagram sent only in part";
+  return false;
 }
 
 bool UdpSocket::Receive(char* buffer, std::size_t capacity, std::size_t* length_out, UdpEndpoint* from) {
   sockaddr_in peer{};
   socklen_t length = sizeof peer;
-  const ssize_t n = ::recvfrom(fd_, buffer, capacity, MSG_DONTWAIT | MSG_TRUNC, reinterpret_cast<sockaddr*>(&peer), &length);
-  if (n < 0) return false;
+  ssize_t n = -1;
+  do {
+    n = ::recvfrom(fd_, buffer, capacity, MSG_DONTWAIT | MSG_TRUNC, reinterpret_cast<sockaddr*>(&peer), &length);
+  } while (n < 0 && errno == EINTR);
+  if (n < 0) return false;  // EAGAIN: nothing queued; other errors: try again next time
   if (from) *from = {peer.sin_addr.s_addr, ntohs(peer.sin_port)};
   *length_out = static_cast<std::size_t>(n);
   return true;

@@ -1,7 +1,7 @@
 #pragma once
-// A non-blocking IPv4 UDP socket (POSIX) for the haptics links: bind, send to an endpoint,
-// receive what is queued. Never blocks; errors at construction throw std::invalid_argument
-// naming the address.
+// A non-blocking IPv4 UDP socket (POSIX) for the live links (the TPO operator's stream, the
+// haptics boards): bind, send to an endpoint, receive what is queued. Never blocks; errors at
+// construction throw std::invalid_argument naming `what` and the address.
 
 #include <cstddef>
 #include <cstdint>
@@ -22,15 +22,18 @@ UdpEndpoint ParseUdpEndpoint(const std::string& text, const std::string& what);
 
 class UdpSocket {
  public:
-  // Binds `bind_address` ("127.0.0.1", "0.0.0.0", "localhost") : `port` (0 = ephemeral).
-  UdpSocket(const std::string& bind_address, int port);
+  // Binds `bind_address` ("127.0.0.1", "0.0.0.0", "localhost") : `port` (0 = ephemeral);
+  // errors read "WHAT ADDRESS:PORT: ...".
+  UdpSocket(const std::string& bind_address, int port, const std::string& what = "UDP");
   ~UdpSocket();
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;
 
   int port() const { return port_; }
-  // Returns false if the datagram could not be queued (the peer is absent: never an error).
+  // Returns false if the datagram could not be queued whole (the peer is absent: never an
+  // error); last_error() then says why.
   bool SendTo(const UdpEndpoint& to, const char* data, std::size_t length);
+  const char* last_error() const { return last_error_; }
   // One queued datagram into `buffer`: false when none is queued; `length` is its full length
   // (> capacity: it was truncated, the caller drops it; 0: an empty datagram).
   bool Receive(char* buffer, std::size_t capacity, std::size_t* length, UdpEndpoint* from);
@@ -38,6 +41,7 @@ class UdpSocket {
  private:
   int fd_ = -1;
   int port_ = 0;
+  const char* last_error_ = "";
 };
 
 }  // namespace marionette
