@@ -241,19 +241,23 @@ class HapticBottle final : public Mission {
         completed &= rig.RunPhase(phase, &extra);
         completed &= !ops->Seen(sim.time()).object_fallen;
       };
+      // A phase with the hands at rest, until the operator perceives `perceived`.
+      auto wait_until = [&](const std::string& name, double timeout_s, std::function<bool()> perceived) {
+        OperatorPhase p;
+        p.name = name;
+        p.hold_s = 0.0;
+        p.timeout_s = timeout_s;
+        p.done = std::move(perceived);
+        run(p);
+      };
       auto command = [&](TpoCommand c) {
         if (!completed) return;
-        OperatorPhase p;
-        p.name = std::string("command: ") + CommandWord(c);
-        p.hold_s = 0.0;
-        p.timeout_s = 20.0;
         ops->Issue(c, sim.time());
         bool done = false;  // Step reports the end once
-        p.done = [&] {
+        wait_until(std::string("command: ") + CommandWord(c), 20.0, [&] {
           if (!done) done = ops->Step(sim.time(), perceive(), execute);
           return done;
-        };
-        run(p);
+        });
         completed &= !ops->gave_up();
       };
       auto point_goal = [](const Eigen::Vector3d& target, const Eigen::Vector3d& mask = Eigen::Vector3d::Ones()) {
@@ -300,15 +304,8 @@ class HapticBottle final : public Mission {
         run(p);
       }
       command(TpoCommand::kGripper);
-      if (completed) {
-        OperatorPhase p;
-        p.name = "grasp felt or seen";
-        p.hold_s = 0.0;
-        p.timeout_s = 10.0;
-        ops->StartGraspWait(sim.time());
-        p.done = [&] { return ops->GraspSensed(sim.time(), perceive()); };
-        run(p);
-      }
+      ops->StartGraspWait(sim.time());
+      wait_until("grasp felt or seen", 10.0, [&] { return ops->GraspSensed(sim.time(), perceive()); });
       arm_to(InputSide::kRight, "lift the bottle", gripper() + Eigen::Vector3d(0, 0, kLift), 0.015, 0.03);
       command(TpoCommand::kRightForce);
       // 2. The left rope to the base; back off, round the crate, to the box.
@@ -340,14 +337,7 @@ class HapticBottle final : public Mission {
                0.0, bottle_seen_in_box);
       }
       command(TpoCommand::kGripper);
-      if (completed) {
-        OperatorPhase p;
-        p.name = "jaws seen open";
-        p.hold_s = 0.0;
-        p.timeout_s = 10.0;
-        p.done = [&] { return ops->Seen(sim.time()).gripper_opening > 0.6; };
-        run(p);
-      }
+      wait_until("jaws seen open", 10.0, [&] { return ops->Seen(sim.time()).gripper_opening > 0.6; });
       // The fixed jaw leans on the released bottle: first away from it, then back.
       {
         const int site = sim.SiteId("right_ee");  // the fixed jaw is on the point's -x side
