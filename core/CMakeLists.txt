@@ -39,6 +39,7 @@ add_library(marionette_core
   src/locomanip/action_nodes.cc
   src/locomanip/whole_body_mapping.cc
   src/study/questionnaire.cc
+  src/text/csv_fields.cc
   src/haptics/haptic_feedback.cc
 )
 add_library(marionette::core ALIAS marionette_core)

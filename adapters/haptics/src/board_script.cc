@@ -5,15 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "marionette/core/text/csv_fields.h"
+
 namespace marionette {
-namespace {
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  return b == std::string::npos ? "" : s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-}  // namespace
 
 std::vector<BoardScriptRow> ParseBoardScript(const std::string& text, const std::string& source) {
   std::vector<BoardScriptRow> rows;
@@ -24,12 +18,9 @@ std::vector<BoardScriptRow> ParseBoardScript(const std::string& text, const std:
   auto fail = [&](const std::string& what) { throw std::invalid_argument(source + ":" + std::to_string(number) + ": " + what); };
   while (std::getline(in, line)) {
     ++number;
-    line = Trim(line);
+    line = std::string(TrimBlanks(line));
     if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(Trim(cell));
+    const std::vector<std::string> f = SplitCsvFields(line);
     if (!header) {
       if (f != std::vector<std::string>{"t", "arm", "button", "pressed"}) fail("expected the header 't,arm,button,pressed'");
       header = true;

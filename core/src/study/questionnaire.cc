@@ -6,14 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "marionette/core/text/csv_fields.h"
+
 namespace marionette::study {
 namespace {
 
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
 
 [[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
   throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + what);
@@ -75,13 +72,9 @@ std::vector<AnswerRow> ParseAnswersCsv(const std::string& text, const std::strin
   bool header = false;
   while (std::getline(in, line)) {
     ++number;
-    line = Trim(line);
+    line = std::string(TrimBlanks(line));
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(Trim(cell));
-    if (!line.empty() && line.back() == ',') f.push_back("");
+    const std::vector<std::string> f = SplitCsvFields(line);
     if (!header) {
       if (f != std::vector<std::string>{"participant", "condition", "instrument", "item", "value"})
         Fail(source, number, "expected the header 'participant,condition,instrument,item,value', got '" + line + "'");

@@ -1,4 +1,5 @@
 #include "marionette/core/study/questionnaire.h"
+#include "marionette/core/text/csv_fields.h"
 
 #include <cmath>
 #include <sstream>
@@ -126,6 +127,14 @@ TEST(Questionnaire, AComparisonWrittenBothWaysIsOneComparison) {
   EXPECT_DOUBLE_EQ(scores.at("A").pair_score.at(1), (3.0 + 2.0) / 2);  // B-A +3 is towards A
   EXPECT_DOUBLE_EQ(scores.at("B").pair_score.at(1), 0.0);
   ExpectError(std::string(kHeader) + "p1,A-B,pair,1,-3\np1,B-A,pair,1,3\n", "f.csv:3: pair 1 for participant p1, condition B-A was already given on line 2");
+}
+
+// The line splitter the hand-written formats share (core/text/csv_fields.h).
+TEST(CsvFields, FieldsAreTrimmedAndATrailingCommaIsAnEmptyField) {
+  EXPECT_EQ(TrimBlanks(" \t a b \r"), "a b");
+  EXPECT_EQ(SplitCsvFields(" a , b,c "), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(SplitCsvFields("a,,b,"), (std::vector<std::string>{"a", "", "b", ""}));
+  EXPECT_TRUE(SplitCsvFields("").empty());
 }
 
 }  // namespace
