@@ -13,6 +13,7 @@
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
 #include "marionette/mujoco/contacts.h"
+#include "marionette/mujoco/free_body.h"
 #include "operator_carry.h"
 
 namespace marionette {
@@ -100,9 +101,7 @@ class BimanualBoxTransport final : public Mission {
     // Judged from the simulator.
     const Eigen::Vector3d b = box_pos();
     const Eigen::Vector3d offset = b - target;
-    const int box_dof = m->jnt_dofadr[sim.JointId("block_free")];
-    double box_speed = 0.0;
-    for (int i = 0; i < 6; ++i) box_speed = std::max(box_speed, std::abs(d->qvel[box_dof + i]));
+    const double box_speed = FreeBodySpeed(m, d, sim.JointId("block_free"));
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_box(d->xmat + 9 * box);
     // The footprint inside the rectangle: the box's corners, in the table frame.
     double outside = -1.0;

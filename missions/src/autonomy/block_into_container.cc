@@ -15,6 +15,7 @@
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
 #include "marionette/mujoco/contacts.h"
+#include "marionette/mujoco/free_body.h"
 #include "operator_carry.h"
 
 namespace marionette {
@@ -177,9 +178,7 @@ class BlockIntoContainer final : public Mission {
                               std::abs(block_in_c.y()) <= kContainerInnerHalf.y() - kBlockHalf.y() + 0.01 &&
                               std::abs(block_in_c.z() - (kContainerFloor + kBlockHalf.z())) < 0.02;
     const Eigen::Vector3d offset = c - final_place;
-    const int container_dof = m->jnt_dofadr[sim.JointId("container_free")];
-    double speed = 0.0;
-    for (int i = 0; i < 6; ++i) speed = std::max(speed, std::abs(d->qvel[container_dof + i]));
+    const double speed = FreeBodySpeed(m, d, sim.JointId("container_free"));
     const bool placed = offset.head<2>().norm() <= kFinalTolerance && std::abs(offset.z()) < 0.01 && R_c(2, 2) > 0.995 &&
                         speed < 0.02 && robot.TouchingContactsWith(container) == 0;
     MissionChecks checks;

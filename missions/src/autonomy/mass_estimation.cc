@@ -13,6 +13,7 @@
 #include "autonomy_missions.h"
 #include "bimanual_grasp_phases.h"
 #include "marionette/mujoco/contacts.h"
+#include "marionette/mujoco/free_body.h"
 
 namespace marionette {
 namespace {
@@ -97,9 +98,7 @@ class MassEstimation final : public Mission {
 
     // Judged from the simulator.
     const Eigen::Vector3d b = block_pos();
-    const int m_block_q = m->jnt_dofadr[sim.JointId("block_free")];
-    double block_speed = 0.0;
-    for (int i = 0; i < 6; ++i) block_speed = std::max(block_speed, std::abs(d->qvel[m_block_q + i]));
+    const double block_speed = FreeBodySpeed(m, d, sim.JointId("block_free"));
     const int touching = robot.TouchingContactsWith(block);
     const double error = mass_estimate - mass;
     MissionChecks checks;

@@ -18,11 +18,12 @@
 #include <memory>
 #include <random>
 
+#include "haptics/haptics_missions.h"
 #include "marionette/haptics/board_server.h"
+#include "marionette/missions/operator_commands.h"
 #include "marionette/missions/tpo_rig.h"
 #include "marionette/mujoco/contacts.h"
-#include "haptics/haptics_missions.h"
-#include "marionette/missions/operator_commands.h"
+#include "marionette/mujoco/free_body.h"
 
 namespace marionette {
 namespace {
@@ -369,8 +370,7 @@ class HapticBottle final : public Mission {
     // Judged from the simulator.
     const Eigen::Vector3d b = bottle_pos();
     const Eigen::Vector2d offset = (b - box_centre).head<2>();
-    double bottle_speed = 0.0;
-    for (int i = 0; i < 6; ++i) bottle_speed = std::max(bottle_speed, std::abs(d->qvel[m->jnt_dofadr[bottle_joint] + i]));
+    const double bottle_speed = FreeBodySpeed(m, d, bottle_joint);
     const double slack = kBoxInnerHalf - kBottleRadius;
     const bool inside = std::abs(offset.x()) <= slack && std::abs(offset.y()) <= slack &&
                         std::abs(b.z() - (box_centre.z() + kBoxFloorTop + kBottleHalfHeight)) < 0.01;

@@ -16,6 +16,7 @@
 
 #include "marionette/missions/tpo_rig.h"
 #include "marionette/mujoco/contacts.h"
+#include "marionette/mujoco/free_body.h"
 #include "tpo_missions.h"
 
 namespace marionette {
@@ -264,8 +265,7 @@ class LocomotionBox final : public Mission {
     // Judged from the simulator: where the box is and whether it is at rest on the place table.
     const Eigen::Vector3d b = box_pos();
     const Eigen::Vector3d offset = b - place_centre;
-    double box_speed = 0.0;
-    for (int i = 0; i < 6; ++i) box_speed = std::max(box_speed, std::abs(d->qvel[m->jnt_dofadr[box_joint] + i]));
+    const double box_speed = FreeBodySpeed(m, d, box_joint);
     const int robot_box_contacts = robot.TouchingContactsWith(box_body);
     // Marker 0.46 x 0.28 m; the box footprint (robot facing +y) 0.40 x 0.25 m: centre within the
     // slack, box flat on the table (its centre kBoxHalfHeight above the top) and still.
