@@ -23,6 +23,12 @@ long Args::GetInt(const std::string& name, long fallback) const {
   return value;
 }
 
+std::uint64_t Args::GetSeed(const std::string& name, std::uint64_t fallback) const {
+  const long seed = GetInt(name, static_cast<long>(fallback));
+  if (seed < 0) throw std::invalid_argument(name + " must be >= 0");
+  return static_cast<std::uint64_t>(seed);
+}
+
 double Args::GetDouble(const std::string& name, double fallback) const {
   if (!Has(name)) return fallback;
   const std::vector<double> v = ParseNumberList(name, options.at(name));

@@ -2,6 +2,7 @@
 // Minimal command-line parsing for the marionette subcommands: positional arguments and
 // "--name value" / "--flag" options. Unknown options are errors (std::invalid_argument).
 
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -17,6 +18,8 @@ struct Args {
   bool Has(const std::string& name) const { return options.count(name) > 0; }
   std::string Get(const std::string& name, const std::string& fallback = "") const;
   long GetInt(const std::string& name, long fallback) const;
+  // --seed S (or `name`): an integer >= 0.
+  std::uint64_t GetSeed(const std::string& name = "--seed", std::uint64_t fallback = 1) const;
   double GetDouble(const std::string& name, double fallback) const;
 };
 

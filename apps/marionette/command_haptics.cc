@@ -64,9 +64,7 @@ int RunHapticsStudyCommand(const std::vector<std::string>& argv) {
   o.out_dir = args.Get("--out");
   o.data_dir = ResolveDataDir(args.Get("--data"));
   o.trials = static_cast<int>(args.GetInt("--trials", o.trials));
-  const long seed = args.GetInt("--seed", 1);
-  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
-  o.first_seed = static_cast<std::uint64_t>(seed);
+  o.first_seed = args.GetSeed();
   nlohmann::json summary = RunHapticsStudy(o);
   summary.erase("table");
   std::cout << summary.dump(2) << "\n";

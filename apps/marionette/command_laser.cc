@@ -97,9 +97,7 @@ int Train(const Args& args) {
   if (o.epochs_b < 1 || o.epochs_a < (o.init.empty() ? 1 : 0))
     throw std::invalid_argument(o.init.empty() ? "--epochs, --epochs-a, --epochs-b must be >= 1"
                                                : "--epochs-b must be >= 1 and --epochs-a >= 0 (0: keep stage A of --init)");
-  const long seed = args.GetInt("--seed", 1);
-  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
+  o.seed = args.GetSeed();
   o.num_threads = static_cast<int>(args.GetInt("--threads", 2));
   const std::string summary = TrainSpotNet(o, [](const std::string& line) { std::cerr << "laser train: " << line << "\n"; });
   std::cout << summary << "\n";
@@ -111,9 +109,7 @@ int Dataset(const Args& args) {
   LaserDatasetOptions o;
   o.out_dir = args.Get("--out");
   o.count = static_cast<int>(args.GetInt("--count", 0));
-  const long seed = args.GetInt("--seed", 1);
-  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
+  o.seed = args.GetSeed();
   o.width = static_cast<int>(args.GetInt("--width", 1280));
   o.height = static_cast<int>(args.GetInt("--height", 720));
   o.procedural_fraction = args.GetDouble("--procedural", 0.3);

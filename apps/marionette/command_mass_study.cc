@@ -35,9 +35,7 @@ DIR/mass_errors_by_force.png and every trial's own report under DIR/trial-NN/.
   o.model_mass_error = args.GetDouble("--model-mass-error", 0.0);
   if (!(o.model_mass_error >= 0.0 && o.model_mass_error <= 0.2))
     throw std::invalid_argument("--model-mass-error: expected a fraction in [0, 0.2]");
-  const long seed = args.GetInt("--seed", 1);
-  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
-  o.first_seed = static_cast<std::uint64_t>(seed);
+  o.first_seed = args.GetSeed();
   nlohmann::json summary = RunMassStudy(o);
   summary.erase("table");
   std::cout << summary.dump(2) << "\n";

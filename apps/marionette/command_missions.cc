@@ -95,9 +95,7 @@ Mission options (only the named mission takes them):
   MissionOptions options;
   options.out_dir = args.Get("--out");
   options.data_dir = ResolveDataDir(args.Get("--data"));
-  const long seed = args.GetInt("--seed", 1);
-  if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
-  options.seed = static_cast<std::uint64_t>(seed);
+  options.seed = args.GetSeed();
   options.video = args.Has("--video");
   options.viewer = args.Has("--viewer");
   options.world = args.Get("--world");
