@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include "cli_runner.h"
 #include "marionette/haptics/haptic_link.h"
+#include "marionette/transport/udp_socket.h"
 
 namespace marionette {
 namespace {
@@ -147,6 +149,64 @@ TEST(HapticsDevice, ALiveTpoRunSqueezesTheBeltsAndTakesRingPresses) {
   }
   EXPECT_GT(squeeze, 0.3);   // the operator's pulls reached the belt
   EXPECT_GE(motor_rows, 2);  // the acknowledgement pulses (10 ms rows)
+}
+
+// A hostile "board" on the haptics port — garbage, wrong versions and types, out-of-range values,
+// oversized datagrams, replays, a flood — changes nothing the robot does: the same seed gives
+// the same time series, byte for byte, as a run without haptics, and no button action.
+TEST(HapticsDevice, AHostileBoardChangesNothingTheRobotDoes) {
+  const int port = 43000 + static_cast<int>(::getpid() % 20000);
+  const auto dir = std::filesystem::temp_directory_path() / ("marionette_haptics_hostile_" + std::to_string(port));
+  std::filesystem::remove_all(dir);
+  const testing::CliOutput base = testing::RunCli("run tpo-arms-workspace --seed 3 --out " + (dir / "base").string());
+  ASSERT_EQ(base.status, 0) << base.err;
+  std::atomic<bool> stop{false};
+  std::atomic<long> commands{0};
+  std::thread hostile([&] {
+    UdpSocket socket("127.0.0.1", port);
+    const std::vector<std::string> junk = {
+        "garbage",
+        "{\"v\":2,\"arm\":\"right\",\"seq\":100,\"buttons\":[true,true],\"battery\":0.5}",
+        "{\"v\":1,\"arm\":\"middle\",\"seq\":101,\"buttons\":[true,true],\"battery\":0.5}",
+        "{\"v\":1,\"arm\":\"right\",\"seq\":102,\"buttons\":[1,1],\"battery\":0.5}",
+        "{\"v\":1,\"arm\":\"left\",\"seq\":103,\"buttons\":[true,true],\"battery\":7}",
+        "{\"v\":1,\"arm\":\"left\",\"seq\":",
+        std::string(2000, '{'),
+        // Valid but released: the first copy is a heartbeat, the rest replays.
+        "{\"v\":1,\"arm\":\"right\",\"seq\":9,\"buttons\":[false,false],\"battery\":0.5}"};
+    char buffer[4096];
+    std::size_t n = 0;
+    UdpEndpoint controller{}, from{};
+    std::size_t k = 0;
+    while (!stop) {
+      while (socket.Receive(buffer, sizeof buffer, &n, &from)) {
+        controller = from;
+        ++commands;
+      }
+      if (controller.port != 0)
+        for (int burst = 0; burst < 20; ++burst, ++k) socket.SendTo(controller, junk[k % junk.size()].data(), junk[k % junk.size()].size());
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  const testing::CliOutput run = testing::RunCli("run tpo-arms-workspace --seed 3 --out " + (dir / "hostile").string() +
+                                                 " --haptics udp:127.0.0.1:" + std::to_string(port));
+  stop = true;
+  hostile.join();
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_GT(commands.load(), 100);  // the run did talk to it
+  std::ifstream in(dir / "hostile" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["haptic_button_actions"].get<int>(), 0);
+  EXPECT_GT(s["haptics"]["right"]["dropped"].get<int>(), 1000);
+  auto read = [](const std::filesystem::path& p) {
+    std::ifstream f(p);
+    std::stringstream text;
+    text << f.rdbuf();
+    return text.str();
+  };
+  const std::string a = read(dir / "base" / "timeseries.csv"), b = read(dir / "hostile" / "timeseries.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b) << "the time series differ";
 }
 
 TEST(HapticsDevice, BadArgumentsAndScriptsAreOneLineErrors) {
