@@ -25,6 +25,8 @@ add_library(marionette_missions
   src/tpo/tpo_button.cc
   src/tpo/tpo_locomotion_box.cc
   # haptics/: wearable haptics for TPO (thesis ch. 5)
+  src/haptics/bottle_scene.cc
+  src/haptics/bottle_operator.cc
   src/haptics/haptic_bottle.cc
   src/haptics/haptics_study.cc
   # autonomy/: autonomy for TPO (thesis ch. 6)
