@@ -41,6 +41,8 @@ add_library(marionette_core
   src/study/questionnaire.cc
   src/text/csv_fields.cc
   src/haptics/haptic_feedback.cc
+  src/assistive/dwell_goal.cc
+  src/assistive/paper_keyboard.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -60,6 +62,9 @@ if(MARIONETTE_BUILD_TESTS)
   # Wearable haptics: belt squeeze mapping, ring buttons and their acknowledgements.
   marionette_add_test(NAME haptics_test SOURCES test/haptics/haptic_feedback_test.cc LIBS marionette::core)
   # User-study questionnaires: NASA-TLX (weighted), SUS, one-vs-one comparison scores.
+  # Assistive laser interface: dwell goals and the paper keyboard.
+  marionette_add_test(NAME assistive_test SOURCES test/assistive/dwell_goal_test.cc test/assistive/paper_keyboard_test.cc
+                      LIBS marionette::core)
   marionette_add_test(NAME study_test SOURCES test/study/questionnaire_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)

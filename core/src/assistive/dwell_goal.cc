@@ -1,0 +1,73 @@
+#include "marionette/core/assistive/dwell_goal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace marionette {
+
+void ValidateDwellGoalParams(const DwellGoalParams& p) {
+  auto positive = [](double v, const char* name) {
+    if (!std::isfinite(v) || v <= 0.0)
+      throw std::invalid_argument(std::string("dwell.") + name + ": expected a positive number, got " + std::to_string(v));
+  };
+  positive(p.dwell_s, "dwell_s");
+  positive(p.radius_m, "radius_m");
+  positive(p.cancel_after_s, "cancel_after_s");
+  positive(p.lost_after_s, "lost_after_s");
+}
+
+DwellGoalSelector::DwellGoalSelector(const DwellGoalParams& params) : params_(params) {
+  ValidateDwellGoalParams(params_);
+}
+
+double DwellGoalSelector::progress(double t) const {
+  if (!holding_ || emitted_) return 0.0;
+  return std::clamp((t - hold_start_) / params_.dwell_s, 0.0, 1.0);
+}
+
+DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot) {
+  DwellEvent event;
+  if (spot == nullptr || !spot->allFinite()) {
+    if (holding_ && t - last_seen_ > params_.lost_after_s) holding_ = false;
+    return event;
+  }
+  last_seen_ = t;
+  // A hold: every sample within radius_m of where it began.
+  if (!holding_ || (*spot - anchor_).norm() > params_.radius_m) {
+    holding_ = true;
+    emitted_ = false;
+    hold_start_ = t;
+    anchor_ = *spot;
+    sum_.setZero();
+    count_ = 0;
+  }
+  sum_ += *spot;
+  ++count_;
+  if (!emitted_ && t - hold_start_ >= params_.dwell_s) {
+    emitted_ = true;
+    goal_ = sum_ / count_;
+    goal_pending_ = true;
+    away_since_ = -1.0;
+    event.type = DwellEventType::kGoal;
+    event.goal = goal_;
+    return event;
+  }
+  // Pointing away from a goal the robot is still going to.
+  if (goal_pending_) {
+    if ((*spot - goal_).norm() <= params_.radius_m) {
+      away_since_ = -1.0;
+    } else {
+      if (away_since_ < 0) away_since_ = t;
+      if (t - away_since_ >= params_.cancel_after_s) {
+        goal_pending_ = false;
+        away_since_ = -1.0;
+        event.type = DwellEventType::kCancel;
+      }
+    }
+  }
+  return event;
+}
+
+}  // namespace marionette
