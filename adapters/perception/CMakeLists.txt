@@ -10,6 +10,7 @@ add_library(marionette_perception
   src/image_augment.cc
   src/laser_labels.cc
   src/aruco_marker.cc
+  src/keyboard_sheet.cc
 )
 add_library(marionette::perception ALIAS marionette_perception)
 marionette_target_defaults(marionette_perception)

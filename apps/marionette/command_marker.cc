@@ -1,10 +1,12 @@
-// `marionette marker`: writes an ArUco marker image (to print, or as a simulator texture).
+// `marionette marker`, `marionette keyboard`: the printables — an ArUco marker image, the
+// assistive interface's paper keyboard (to print, or as simulator textures).
 
 #include <iostream>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "marionette/perception/aruco_marker.h"
+#include "marionette/perception/keyboard_sheet.h"
 
 namespace marionette::cli {
 
@@ -26,6 +28,24 @@ transposed, so the simulated camera sees the true marker).
   params.id = static_cast<int>(args.GetInt("--id", params.id));
   WriteArucoMarkerPng(params, static_cast<int>(args.GetInt("--pixels", 400)), static_cast<int>(args.GetInt("--margin", 50)),
                       args.Get("--out"), args.Has("--texture"));
+  std::cout << args.Get("--out") << "\n";
+  return 0;
+}
+
+int RunKeyboardCommand(const std::vector<std::string>& argv) {
+  const Args args = Parse(argv, {"--out", "--dpi"}, {"--texture"});
+  if (args.help || !args.Has("--out")) {
+    std::cout << R"(usage: marionette keyboard --out FILE.png [--dpi 150] [--texture]
+
+Writes the assistive interface's paper keyboard (thesis 8.2): ten buttons of 0.105 x 0.099 m,
++x +y +z +yaw open on the top row, -x -y -z -yaw close below (directions in the table frame:
+x along the table's width, y along its length, z up), drawn to scale at --dpi to print on a
+0.525 x 0.198 m sheet. --texture flips it for a MuJoCo box face.
+)";
+    return args.help ? 0 : 2;
+  }
+  const double dpi = args.GetDouble("--dpi", 150.0);
+  WriteKeyboardSheetPng(PaperKeyboardParams{}, dpi / 0.0254, args.Get("--out"), args.Has("--texture"));
   std::cout << args.Get("--out") << "\n";
   return 0;
 }

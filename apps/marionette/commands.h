@@ -22,6 +22,7 @@ int RunMassStudyCommand(const std::vector<std::string>& argv);  // mass-study --
 int RunStudyCommand(const std::vector<std::string>& argv);       // study score --answers F --out DIR
 int RunHapticsCommand(const std::vector<std::string>& argv);     // haptics device --listen PORT --log F
 int RunMarkerCommand(const std::vector<std::string>& argv);   // marker --out FILE.png
+int RunKeyboardCommand(const std::vector<std::string>& argv);     // keyboard --out FILE.png
 int RunBenchDynamicsCommand(const std::vector<std::string>& argv);  // bench dynamics (argv after "dynamics")
 
 }  // namespace marionette::cli

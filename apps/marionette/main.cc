@@ -34,6 +34,7 @@ Commands:
   tpo stream FILE.csv [--to ADDRESS:PORT] [--speed S]
                                  send an operator CSV over UDP in real time (live TPO input)
   marker --out FILE.png [--id N] write an ArUco marker image (to print, or as a texture)
+  keyboard --out FILE.png        the assistive interface's paper keyboard, to scale (to print)
   mass-study --out DIR [--trials 15]
                                  the thesis's mass-estimation trials: errors, mean +- std, plots
   haptics device --listen PORT --log FILE.csv [--script FILE]
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
     if (command == "tpo") return marionette::cli::RunTpoCommand(args);
     if (command == "laser") return marionette::cli::RunLaserCommand(args);
     if (command == "marker") return marionette::cli::RunMarkerCommand(args);
+    if (command == "keyboard") return marionette::cli::RunKeyboardCommand(args);
     if (command == "mass-study") return marionette::cli::RunMassStudyCommand(args);
     if (command == "study") return marionette::cli::RunStudyCommand(args);
     if (command == "haptics") return marionette::cli::RunHapticsCommand(args);

@@ -10,6 +10,7 @@
 #include "marionette/perception/hsv_spot_detector.h"
 #include "marionette/perception/image_augment.h"
 #include "marionette/perception/image_io.h"
+#include "marionette/perception/keyboard_sheet.h"
 
 namespace marionette {
 namespace {
@@ -178,6 +179,30 @@ TEST(ImageAugment, PastesObjectsWithTheirTransparency) {
   EXPECT_FALSE(PasteObject(&untouched, disc, away, &covered));
   EXPECT_EQ(covered.first, -1);
   EXPECT_EQ(untouched.rgb, Grey(100, 80, 100).rgb);
+}
+
+// The printed keyboard is the layout the code reads: to scale, each button outlined in its
+// colour, white between them.
+TEST(KeyboardSheet, IsDrawnToScaleFromTheLayout) {
+  const auto path = std::filesystem::temp_directory_path() / "marionette_keyboard_sheet.png";
+  const double px_per_m = 2000.0;
+  PaperKeyboardParams params;
+  WriteKeyboardSheetPng(params, px_per_m, path);
+  const cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, static_cast<int>(std::lround(5 * 0.105 * px_per_m)));
+  EXPECT_EQ(image.rows, static_cast<int>(std::lround(2 * 0.099 * px_per_m)));
+  // "+x" (top left): its outline 4 mm in from the edge is blue (BGR), its corner region white.
+  const int inset = static_cast<int>(std::lround(0.004 * px_per_m));
+  const cv::Vec3b outline = image.at<cv::Vec3b>(image.rows / 4, inset);
+  EXPECT_GT(outline[0], 150);
+  EXPECT_LT(outline[2], 60);
+  EXPECT_EQ(image.at<cv::Vec3b>(1, 1), cv::Vec3b(255, 255, 255));
+  // "close" (bottom right) is red.
+  const cv::Vec3b red = image.at<cv::Vec3b>(3 * image.rows / 4, image.cols - 1 - inset);
+  EXPECT_GT(red[2], 150);
+  EXPECT_LT(red[0], 60);
+  EXPECT_THROW(WriteKeyboardSheetPng(params, 10.0, path), std::invalid_argument);
 }
 
 }  // namespace
