@@ -43,6 +43,7 @@ add_library(marionette_core
   src/haptics/haptic_feedback.cc
   src/assistive/dwell_goal.cc
   src/assistive/paper_keyboard.cc
+  src/assistive/laser_modes.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -64,6 +65,7 @@ if(MARIONETTE_BUILD_TESTS)
   # User-study questionnaires: NASA-TLX (weighted), SUS, one-vs-one comparison scores.
   # Assistive laser interface: dwell goals and the paper keyboard.
   marionette_add_test(NAME assistive_test SOURCES test/assistive/dwell_goal_test.cc test/assistive/paper_keyboard_test.cc
+                              test/assistive/laser_modes_test.cc
                       LIBS marionette::core)
   marionette_add_test(NAME study_test SOURCES test/study/questionnaire_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)

@@ -27,15 +27,16 @@ double DwellGoalSelector::progress(double t) const {
   return std::clamp((t - hold_start_) / params_.dwell_s, 0.0, 1.0);
 }
 
-DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot) {
+DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot, bool selectable) {
   DwellEvent event;
   if (spot == nullptr || !spot->allFinite()) {
     if (holding_ && t - last_seen_ > params_.lost_after_s) holding_ = false;
     return event;
   }
   last_seen_ = t;
+  if (!selectable) holding_ = false;
   // A hold: every sample within radius_m of where it began.
-  if (!holding_ || (*spot - anchor_).norm() > params_.radius_m) {
+  if (selectable && (!holding_ || (*spot - anchor_).norm() > params_.radius_m)) {
     holding_ = true;
     emitted_ = false;
     hold_start_ = t;
@@ -43,9 +44,11 @@ DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot) {
     sum_.setZero();
     count_ = 0;
   }
-  sum_ += *spot;
-  ++count_;
-  if (!emitted_ && t - hold_start_ >= params_.dwell_s) {
+  if (holding_) {
+    sum_ += *spot;
+    ++count_;
+  }
+  if (holding_ && !emitted_ && t - hold_start_ >= params_.dwell_s) {
     emitted_ = true;
     goal_ = sum_ / count_;
     goal_pending_ = true;
@@ -56,7 +59,7 @@ DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot) {
   }
   // Pointing away from a goal the robot is still going to.
   if (goal_pending_) {
-    if ((*spot - goal_).norm() <= params_.radius_m) {
+    if (selectable && (*spot - goal_).norm() <= params_.radius_m) {
       away_since_ = -1.0;
     } else {
       if (away_since_ < 0) away_since_ = t;

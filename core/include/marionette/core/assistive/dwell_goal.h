@@ -33,7 +33,9 @@ class DwellGoalSelector {
 
   // One spot sample at time `t` (s, non-decreasing); `spot` null = no spot this cycle. Returns
   // kGoal on the cycle a hold completes, kCancel on the cycle pointing away cancels the goal.
-  DwellEvent Update(double t, const Eigen::Vector3d* spot);
+  // `selectable` false: the spot is somewhere that is no goal (the paper keyboard): it starts no
+  // hold, and counts as pointing away.
+  DwellEvent Update(double t, const Eigen::Vector3d* spot, bool selectable = true);
   // The robot reached the goal: pointing away no longer cancels it (the user may look at the
   // keyboard or elsewhere).
   void GoalReached() { goal_pending_ = false; }
