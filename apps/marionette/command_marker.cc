@@ -33,19 +33,20 @@ transposed, so the simulated camera sees the true marker).
 }
 
 int RunKeyboardCommand(const std::vector<std::string>& argv) {
-  const Args args = Parse(argv, {"--out", "--dpi"}, {"--texture"});
+  const Args args = Parse(argv, {"--out", "--dpi"}, {});
   if (args.help || !args.Has("--out")) {
-    std::cout << R"(usage: marionette keyboard --out FILE.png [--dpi 150] [--texture]
+    std::cout << R"(usage: marionette keyboard --out FILE.png [--dpi 150]
 
 Writes the assistive interface's paper keyboard (thesis 8.2): ten buttons of 0.105 x 0.099 m,
 +x +y +z +yaw open on the top row, -x -y -z -yaw close below (directions in the table frame:
 x along the table's width, y along its length, z up), drawn to scale at --dpi to print on a
-0.525 x 0.198 m sheet. --texture flips it for a MuJoCo box face.
+0.525 x 0.198 m sheet. As a MuJoCo texture it reads right, unchanged, on the +z face of a box
+whose frame is the sheet's.
 )";
     return args.help ? 0 : 2;
   }
   const double dpi = args.GetDouble("--dpi", 150.0);
-  WriteKeyboardSheetPng(PaperKeyboardParams{}, dpi / 0.0254, args.Get("--out"), args.Has("--texture"));
+  WriteKeyboardSheetPng(PaperKeyboardParams{}, dpi / 0.0254, args.Get("--out"));
   std::cout << args.Get("--out") << "\n";
   return 0;
 }

@@ -9,8 +9,7 @@
 
 namespace marionette {
 
-void WriteKeyboardSheetPng(const PaperKeyboardParams& params, double pixels_per_m, const std::filesystem::path& path,
-                           bool texture) {
+void WriteKeyboardSheetPng(const PaperKeyboardParams& params, double pixels_per_m, const std::filesystem::path& path) {
   ValidatePaperKeyboardParams(params);
   if (!(pixels_per_m >= 500.0 && pixels_per_m <= 20000.0))
     throw std::invalid_argument("keyboard sheet: " + std::to_string(pixels_per_m) + " px/m (expected 500..20000)");
@@ -42,7 +41,6 @@ void WriteKeyboardSheetPng(const PaperKeyboardParams& params, double pixels_per_
     cv::putText(image, k.name, cv::Point(c.x - size.width / 2, c.y + size.height / 2), cv::FONT_HERSHEY_SIMPLEX, scale,
                 colour, stroke, cv::LINE_AA);
   }
-  if (texture) cv::flip(image, image, 0);
   if (!cv::imwrite(path.string(), image)) throw std::runtime_error(path.string() + ": cannot write the keyboard sheet");
 }
 

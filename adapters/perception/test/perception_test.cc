@@ -1,6 +1,8 @@
 // The HSV baseline detector and image I/O.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -184,7 +186,7 @@ TEST(ImageAugment, PastesObjectsWithTheirTransparency) {
 // The printed keyboard is the layout the code reads: to scale, each button outlined in its
 // colour, white between them.
 TEST(KeyboardSheet, IsDrawnToScaleFromTheLayout) {
-  const auto path = std::filesystem::temp_directory_path() / "marionette_keyboard_sheet.png";
+  const auto path = std::filesystem::temp_directory_path() / ("marionette_keyboard_sheet_" + std::to_string(::getpid()) + ".png");
   const double px_per_m = 2000.0;
   PaperKeyboardParams params;
   WriteKeyboardSheetPng(params, px_per_m, path);
@@ -202,7 +204,31 @@ TEST(KeyboardSheet, IsDrawnToScaleFromTheLayout) {
   const cv::Vec3b red = image.at<cv::Vec3b>(3 * image.rows / 4, image.cols - 1 - inset);
   EXPECT_GT(red[2], 150);
   EXPECT_LT(red[0], 60);
+  // The rows the right way up: "+z" (top row) has the plus sign's vertical stroke, "-z" (bottom
+  // row) none: ink in the column through the sign's centre above and below its bar.
+  auto ink_in_column = [&](int row_centre, int col_centre) {
+    int ink = 0;
+    for (int dy = -60; dy <= 60; ++dy) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(row_centre + dy, col_centre);
+      ink += p[0] < 200 || p[2] < 200;
+    }
+    return ink;
+  };
+  auto sign_column = [&](const KeyboardButton& k) {  // the sign is the label's first glyph
+    return static_cast<int>(std::lround((k.centre_K.x() + 2.5 * 0.105) * px_per_m)) - 42;
+  };
+  const KeyboardButton& plus_z = params.buttons[2];
+  const KeyboardButton& minus_z = params.buttons[7];
+  ASSERT_EQ(plus_z.name, "+z");
+  ASSERT_EQ(minus_z.name, "-z");
+  int best_plus = 0, best_minus = 0;
+  for (int dx = -30; dx <= 30; ++dx) {
+    best_plus = std::max(best_plus, ink_in_column(image.rows / 4, sign_column(plus_z) + dx));
+    best_minus = std::max(best_minus, ink_in_column(3 * image.rows / 4, sign_column(minus_z) + dx));
+  }
+  EXPECT_GT(best_plus, 2 * best_minus + 20) << best_plus << " vs " << best_minus;
   EXPECT_THROW(WriteKeyboardSheetPng(params, 10.0, path), std::invalid_argument);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -23,14 +23,19 @@ DwellGoalSelector::DwellGoalSelector(const DwellGoalParams& params) : params_(pa
 }
 
 double DwellGoalSelector::progress(double t) const {
-  if (!holding_ || emitted_) return 0.0;
+  if (!holding_) return 0.0;
+  if (emitted_) return 1.0;
   return std::clamp((t - hold_start_) / params_.dwell_s, 0.0, 1.0);
 }
 
 DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot, bool selectable) {
   DwellEvent event;
+  if (!std::isfinite(t) || t < last_t_) holding_ = false;  // a clock we cannot trust
+  if (!std::isfinite(t)) return event;
+  last_t_ = t;
   if (spot == nullptr || !spot->allFinite()) {
-    if (holding_ && t - last_seen_ > params_.lost_after_s) holding_ = false;
+    if (holding_ && t - last_seen_ >= params_.lost_after_s) holding_ = false;
+    away_ = false;  // a lost spot is not pointing away: the count starts again when it is back
     return event;
   }
   last_seen_ = t;
@@ -52,20 +57,25 @@ DwellEvent DwellGoalSelector::Update(double t, const Eigen::Vector3d* spot, bool
     emitted_ = true;
     goal_ = sum_ / count_;
     goal_pending_ = true;
-    away_since_ = -1.0;
+    away_ = false;
     event.type = DwellEventType::kGoal;
     event.goal = goal_;
     return event;
   }
-  // Pointing away from a goal the robot is still going to.
+  // Pointing away from a goal the robot is still going to (the hold that gave it, going on,
+  // is not away even where it drifts past radius_m from the mean).
   if (goal_pending_) {
-    if (selectable && (*spot - goal_).norm() <= params_.radius_m) {
-      away_since_ = -1.0;
+    const bool at_goal = selectable && ((holding_ && emitted_) || (*spot - goal_).norm() <= params_.radius_m);
+    if (at_goal) {
+      away_ = false;
     } else {
-      if (away_since_ < 0) away_since_ = t;
+      if (!away_) {
+        away_ = true;
+        away_since_ = t;
+      }
       if (t - away_since_ >= params_.cancel_after_s) {
         goal_pending_ = false;
-        away_since_ = -1.0;
+        away_ = false;
         event.type = DwellEventType::kCancel;
       }
     }

@@ -42,12 +42,17 @@ void ValidatePaperKeyboardParams(const PaperKeyboardParams& p) {
   positive(p.plane_tolerance_m, "plane_tolerance_m");
   positive(p.lost_after_s, "lost_after_s");
   if (!p.X_WK.matrix().allFinite()) throw std::invalid_argument("keyboard.pose: expected finite numbers");
+  const Eigen::Matrix3d R = p.X_WK.linear();
+  if (!(R.transpose() * R).isIdentity(1e-6) || R.determinant() < 0.0)
+    throw std::invalid_argument("keyboard.pose: the rotation is not a rotation (orthonormal, determinant +1)");
   for (int i = 0; i < kKeyboardButtons; ++i) {
     const KeyboardButton& k = p.buttons[i];
     const std::string where = "keyboard.buttons[" + std::to_string(i) + "] '" + k.name + "'";
     if (!k.centre_K.allFinite()) throw std::invalid_argument(where + ": centre: expected finite numbers");
     if (k.action == KeyAction::kLinear && std::abs(k.direction.norm() - 1.0) > 1e-6)
       throw std::invalid_argument(where + ": direction: expected a unit vector");
+    if (k.action == KeyAction::kYaw && k.sign != 1.0 && k.sign != -1.0)
+      throw std::invalid_argument(where + ": sign: expected +1 or -1");
     for (int j = 0; j < i; ++j) {
       const Eigen::Vector2d d = (p.buttons[j].centre_K - k.centre_K).cwiseAbs();
       if (d.x() < p.button_size.x() - 1e-9 && d.y() < p.button_size.y() - 1e-9)
@@ -56,11 +61,14 @@ void ValidatePaperKeyboardParams(const PaperKeyboardParams& p) {
   }
 }
 
-PaperKeyboard::PaperKeyboard(const PaperKeyboardParams& params) : params_(params) { ValidatePaperKeyboardParams(params_); }
+PaperKeyboard::PaperKeyboard(const PaperKeyboardParams& params) : params_(params) {
+  ValidatePaperKeyboardParams(params_);
+  X_KW_ = params_.X_WK.inverse(Eigen::Isometry);
+}
 
 bool PaperKeyboard::InPlane(const Eigen::Vector3d& spot_W, Eigen::Vector2d* on_sheet) const {
   if (!spot_W.allFinite()) return false;
-  const Eigen::Vector3d p_K = params_.X_WK.inverse() * spot_W;
+  const Eigen::Vector3d p_K = X_KW_ * spot_W;
   if (std::abs(p_K.z()) > params_.plane_tolerance_m) return false;
   *on_sheet = p_K.head<2>();
   return true;
@@ -94,6 +102,14 @@ double PaperKeyboard::progress(double t) const {
 
 KeyboardCommand PaperKeyboard::Update(double t, const Eigen::Vector3d* spot_W) {
   KeyboardCommand command;
+  if (spot_W && !spot_W->allFinite()) spot_W = nullptr;
+  if (!std::isfinite(t) || t < last_t_ || t - last_t_ > params_.lost_after_s) {  // a clock we cannot trust
+    candidate_ = -1;
+    pressed_ = false;
+    last_seen_ = -1e9;
+  }
+  if (!std::isfinite(t)) return command;
+  last_t_ = t;
   if (spot_W) last_seen_ = t;
   const bool gone = !spot_W && t - last_seen_ >= params_.lost_after_s;
   const int at = spot_W ? ButtonAt(*spot_W) : gone ? -1 : candidate_;
@@ -104,7 +120,7 @@ KeyboardCommand PaperKeyboard::Update(double t, const Eigen::Vector3d* spot_W) {
   }
   if (candidate_ < 0) return command;
   const KeyboardButton& k = params_.buttons[candidate_];
-  if (!pressed_ && t - candidate_since_ >= params_.press_s) {
+  if (!pressed_ && spot_W && t - candidate_since_ >= params_.press_s) {
     pressed_ = true;
     if (k.action == KeyAction::kGripperOpen) command.gripper = 1;
     if (k.action == KeyAction::kGripperClose) command.gripper = -1;

@@ -35,7 +35,7 @@ TEST(DwellGoal, ASpotThatKeepsMovingNeverGivesAGoal) {
   for (double t = 0.0; t < 10.0; t += kDt) {
     const Eigen::Vector3d s(0.3 + 0.02 * t, 0.0, 0.75);  // 2 cm/s: leaves the 4 cm within 3 s
     ASSERT_EQ(dwell.Update(t, &s).type, DwellEventType::kNone) << t;
-    EXPECT_LE(dwell.progress(t), 1.0);
+    ASSERT_LT(dwell.progress(t), 1.0) << t;
   }
 }
 
@@ -64,6 +64,39 @@ TEST(DwellGoal, PointingAwayCancelsAGoalNotYetReachedAndANewHoldReplans) {
   // Reached: looking away no longer cancels.
   dwell.GoalReached();
   for (double end = t + 3.0; t < end; t += kDt) EXPECT_NE(dwell.Update(t, &a).type, DwellEventType::kCancel);
+}
+
+TEST(DwellGoal, AShortGapKeepsTheHoldALongOneStartsItOver) {
+  const Eigen::Vector3d p(0.4, 0.1, 0.75);
+  for (const double gap : {0.2, 0.5}) {
+    DwellGoalSelector dwell;
+    double t = 0.0, goal_t = -1.0;
+    for (; t < 1.5; t += kDt) dwell.Update(t, &p);
+    for (double end = t + gap; t < end; t += kDt) dwell.Update(t, nullptr);
+    for (; t < 6.0 && goal_t < 0; t += kDt)
+      if (dwell.Update(t, &p).type == DwellEventType::kGoal) goal_t = t;
+    if (gap < 0.3) EXPECT_NEAR(goal_t, 3.0, kDt + 1e-9);
+    else EXPECT_NEAR(goal_t, 1.5 + gap + 3.0, 2 * kDt + 1e-9);
+  }
+}
+
+// The hold that gave the goal drifting on (up to the radius from where it began, more from the
+// mean) is the user still pointing at it, not away.
+TEST(DwellGoal, TheHoldThatGaveTheGoalNeverCancelsIt) {
+  DwellGoalSelector dwell;
+  const Eigen::Vector3d start(0.4, 0.1, 0.75);
+  double t = 0.0;
+  // The hold begins at `start`, then sits 3.5 cm to one side: the mean ends near there.
+  dwell.Update(t, &start);
+  const Eigen::Vector3d side = start - Eigen::Vector3d(0.035, 0, 0);
+  for (t += kDt; t < 3.1; t += kDt) dwell.Update(t, &side);
+  ASSERT_TRUE(dwell.has_goal());
+  // Then 3.9 cm to the other side of the start: still the hold, ~7 cm from the goal.
+  const Eigen::Vector3d drifted = start + Eigen::Vector3d(0.039, 0, 0);
+  ASSERT_GT((drifted - dwell.goal()).norm(), 0.06);
+  for (double end = t + 3.0; t < end; t += kDt) ASSERT_NE(dwell.Update(t, &drifted).type, DwellEventType::kCancel) << t;
+  EXPECT_TRUE(dwell.has_goal());
+  EXPECT_DOUBLE_EQ(dwell.progress(t), 1.0);
 }
 
 TEST(DwellGoal, BadParametersNameTheField) {

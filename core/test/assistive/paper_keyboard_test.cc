@@ -2,6 +2,8 @@
 // while the spot stays, stops when it leaves; gripper buttons act once per press.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "marionette/core/assistive/paper_keyboard.h"
 
 namespace marionette {
@@ -65,6 +67,41 @@ TEST(PaperKeyboard, AMotionButtonMovesAfterOneSecondWhileTheSpotStays) {
   EXPECT_EQ(c.linear_T.norm(), 0.0);
 }
 
+// Directions are the table's, whatever the sheet's yaw; a spot gone for 0.3 s, a time going back
+// or jumping, a non-finite spot: nothing moves.
+TEST(PaperKeyboard, DirectionsAreTheTablesAndStaleInputStops) {
+  PaperKeyboard k(OnTable());  // the sheet turned 90 degrees
+  const Eigen::Vector3d plus_x = Centre(k, "+x");
+  double t = 0.0;
+  KeyboardCommand c;
+  for (; t < 1.2; t += kDt) c = k.Update(t, &plus_x);
+  EXPECT_TRUE(c.linear_T.isApprox(Eigen::Vector3d(0.025, 0, 0))) << c.linear_T.transpose();
+  EXPECT_DOUBLE_EQ(k.progress(t), 1.0);
+  double moving_without_spot = 0.0;
+  for (double end = t + 0.6; t < end; t += kDt)
+    if (k.Update(t, nullptr).linear_T.norm() > 0) moving_without_spot += kDt;
+  EXPECT_LT(moving_without_spot, 0.3 + kDt);
+  EXPECT_EQ(k.Update(t, nullptr).linear_T.norm(), 0.0);
+  for (double end = t + 1.2; t < end; t += kDt) c = k.Update(t, &plus_x);
+  ASSERT_GT(c.linear_T.norm(), 0.0);
+  EXPECT_EQ(k.Update(t - 1.0, &plus_x).linear_T.norm(), 0.0);  // the clock went back
+  for (double end = t + 1.2; t < end; t += kDt) c = k.Update(t, &plus_x);
+  ASSERT_GT(c.linear_T.norm(), 0.0);
+  EXPECT_EQ(k.Update(t + 5.0, &plus_x).linear_T.norm(), 0.0);  // no call for 5 s
+  const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
+  EXPECT_EQ(k.Update(t + 5.0 + kDt, &nan).linear_T.norm(), 0.0);
+  EXPECT_EQ(k.Update(std::nan(""), &plus_x).linear_T.norm(), 0.0);
+}
+
+TEST(PaperKeyboard, APressCompletesOnlyWhileTheSpotIsSeen) {
+  PaperKeyboard k(OnTable());
+  const Eigen::Vector3d close = Centre(k, "close");
+  double t = 0.0;
+  for (; t < 0.85; t += kDt) EXPECT_EQ(k.Update(t, &close).gripper, 0);
+  for (double end = t + 0.25; t < end; t += kDt) EXPECT_EQ(k.Update(t, nullptr).gripper, 0);  // lost past 1 s
+  EXPECT_EQ(k.Update(t, &close).gripper, -1);  // back: the press completes now, with the spot
+}
+
 TEST(PaperKeyboard, GripperButtonsActOncePerPress) {
   PaperKeyboard k(OnTable());
   const Eigen::Vector3d close = Centre(k, "close"), open = Centre(k, "open");
@@ -89,6 +126,17 @@ TEST(PaperKeyboard, BadLayoutsNameTheField) {
   }
   p = PaperKeyboardParams{};
   p.press_s = 0.0;
+  EXPECT_THROW(PaperKeyboard k(p), std::invalid_argument);
+  p = PaperKeyboardParams{};
+  p.X_WK.linear() = 1.1 * Eigen::Matrix3d::Identity();
+  try {
+    PaperKeyboard k(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("keyboard.pose"), std::string::npos) << e.what();
+  }
+  p = PaperKeyboardParams{};
+  p.buttons[3].sign = 0.0;
   EXPECT_THROW(PaperKeyboard k(p), std::invalid_argument);
 }
 

@@ -9,11 +9,11 @@
 
 namespace marionette {
 
-// Writes the sheet at `pixels_per_m` (e.g. 5906 = 150 dpi) to `path` (PNG). The image's x is the
-// sheet's x, its rows run along the sheet's -y (as printed, seen from above); `texture` flips it
-// for a MuJoCo box face's texture. Throws std::invalid_argument for a scale outside 500..20000
-// px/m, std::runtime_error when the file cannot be written.
-void WriteKeyboardSheetPng(const PaperKeyboardParams& params, double pixels_per_m, const std::filesystem::path& path,
-                           bool texture = false);
+// Writes the sheet at `pixels_per_m` (e.g. 5906 = 150 dpi) to `path` (PNG). The image's columns
+// run along the sheet's x, its rows down along the sheet's -y (as printed, seen from above): as
+// a MuJoCo 2D texture it reads right on the +z face of a box whose frame is the sheet's (MuJoCo
+// lays a box's texture along its local x, rows down along -y). Throws std::invalid_argument for
+// a scale outside 500..20000 px/m, std::runtime_error when the file cannot be written.
+void WriteKeyboardSheetPng(const PaperKeyboardParams& params, double pixels_per_m, const std::filesystem::path& path);
 
 }  // namespace marionette

@@ -34,7 +34,8 @@ class DwellGoalSelector {
   // One spot sample at time `t` (s, non-decreasing); `spot` null = no spot this cycle. Returns
   // kGoal on the cycle a hold completes, kCancel on the cycle pointing away cancels the goal.
   // `selectable` false: the spot is somewhere that is no goal (the paper keyboard): it starts no
-  // hold, and counts as pointing away.
+  // hold, and counts as pointing away. A non-finite spot is none; a time that is not finite or
+  // goes back starts the hold over.
   DwellEvent Update(double t, const Eigen::Vector3d* spot, bool selectable = true);
   // The robot reached the goal: pointing away no longer cancels it (the user may look at the
   // keyboard or elsewhere).
@@ -42,7 +43,8 @@ class DwellGoalSelector {
 
   bool has_goal() const { return goal_pending_; }
   const Eigen::Vector3d& goal() const { return goal_; }
-  // 0..1 of the hold in progress (for drawing the dwell), 0 without one.
+  // 0..1 of the hold in progress (for drawing the dwell; 1 while the hold that gave the goal
+  // goes on), 0 without one.
   double progress(double t) const;
   const DwellGoalParams& params() const { return params_; }
 
@@ -56,6 +58,8 @@ class DwellGoalSelector {
   bool goal_pending_ = false;  // accepted, not reached, not cancelled
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   double away_since_ = -1.0;
+  bool away_ = false;
+  double last_t_ = -1e9;
 };
 
 }  // namespace marionette

@@ -41,8 +41,9 @@ struct PaperKeyboardParams {
   std::array<KeyboardButton, kKeyboardButtons> buttons = DefaultButtons();
   static std::array<KeyboardButton, kKeyboardButtons> DefaultButtons(const Eigen::Vector2d& size = {0.105, 0.099});
 };
-// Throws std::invalid_argument naming the field: non-positive sizes, times or speeds, a linear
-// button without a unit direction, overlapping buttons.
+// Throws std::invalid_argument naming the field: non-positive sizes, times or speeds, a pose whose
+// rotation is not a rotation, a linear button without a unit direction, a yaw button whose sign
+// is not +-1, overlapping buttons.
 void ValidatePaperKeyboardParams(const PaperKeyboardParams& params);
 
 struct KeyboardCommand {
@@ -60,8 +61,10 @@ class PaperKeyboard {
   int ButtonAt(const Eigen::Vector3d& spot_W) const;
   // Whether the point lies on the sheet (any button or between them), for routing spots.
   bool OnSheet(const Eigen::Vector3d& spot_W) const;
-  // One spot sample at `t` (null: no spot; one missing for less than lost_after_s keeps the
-  // button as it was). The command for this cycle.
+  // One spot sample at `t` (null or non-finite: no spot; one missing for less than lost_after_s
+  // keeps the button as it was, but a press completes only on a cycle with a spot). A time that
+  // is not finite, goes back, or jumps by more than lost_after_s starts over (nothing moves).
+  // The command for this cycle.
   KeyboardCommand Update(double t, const Eigen::Vector3d* spot_W);
   // 0..1 of the press in progress (for drawing), 0 without one.
   double progress(double t) const;
@@ -74,6 +77,8 @@ class PaperKeyboard {
   int candidate_ = -1;        // the button the spot is in
   double candidate_since_ = 0.0;
   double last_seen_ = -1e9;
+  double last_t_ = -1e9;
+  Eigen::Isometry3d X_KW_ = Eigen::Isometry3d::Identity();  // the sheet's pose, inverted once
   bool pressed_ = false;      // candidate_ pressed (held)
 };
 
