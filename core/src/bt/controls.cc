@@ -21,38 +21,43 @@ using std::chrono::nanoseconds;
 //------------------------------------------------------------------------------------------
 // Controls
 
-// Sequence / AsyncSequence: ticks children in order, remembering the running one.
-class SequenceNode final : public ControlNode {
+// Sequence / AsyncSequence (stop_on = FAILURE) and Fallback / AsyncFallback (stop_on =
+// SUCCESS): tick children in order, remembering the running one; a child returning stop_on
+// ends the node with it, the others move on to the next child.
+struct OrderedKind {
+  bool sequence = true;
+  bool async = false;
+};
+
+class OrderedNode final : public ControlNode {
  public:
-  SequenceNode(const std::string& name, const NodeConfig& config, bool async)
-      : ControlNode(name, config), async_(async) {}
+  OrderedNode(const std::string& name, const NodeConfig& config, OrderedKind kind)
+      : ControlNode(name, config), kind_(kind) {}
 
  private:
   NodeStatus Tick() override {
+    const NodeStatus stop_on = kind_.sequence ? NodeStatus::kFailure : NodeStatus::kSuccess;
+    const NodeStatus go_on = kind_.sequence ? NodeStatus::kSuccess : NodeStatus::kFailure;
     const std::size_t n = children_.size();
     if (!IsActive(status())) skipped_ = 0;
     SetStatus(NodeStatus::kRunning);
     while (current_ < n) {
       TreeNode* child = children_[current_];
       const NodeStatus previous = child->status();
-      switch (child->ExecuteTick()) {
-        case NodeStatus::kRunning: return NodeStatus::kRunning;
-        case NodeStatus::kFailure:
-          ResetChildren();
-          current_ = 0;
-          return NodeStatus::kFailure;
-        case NodeStatus::kSuccess:
-          ++current_;
-          if (async_ && RequiresWakeUp() && previous == NodeStatus::kIdle && current_ < n) {
-            EmitWakeUpSignal();
-            return NodeStatus::kRunning;
-          }
-          break;
-        case NodeStatus::kSkipped:
-          ++current_;
-          ++skipped_;
-          break;
-        case NodeStatus::kIdle: ThrowIdleChild(*this);
+      const NodeStatus result = child->ExecuteTick();
+      if (result == NodeStatus::kRunning) return NodeStatus::kRunning;
+      if (result == NodeStatus::kIdle) ThrowIdleChild(*this);
+      if (result == stop_on) {
+        ResetChildren();
+        current_ = 0;
+        return stop_on;
+      }
+      ++current_;
+      if (result == NodeStatus::kSkipped) {
+        ++skipped_;
+      } else if (kind_.async && RequiresWakeUp() && previous == NodeStatus::kIdle && current_ < n) {
+        EmitWakeUpSignal();
+        return NodeStatus::kRunning;
       }
     }
     const bool all_skipped = skipped_ == n;
@@ -61,7 +66,7 @@ class SequenceNode final : public ControlNode {
       current_ = 0;
       skipped_ = 0;
     }
-    return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+    return all_skipped ? NodeStatus::kSkipped : go_on;
   }
   void Halt() override {
     current_ = 0;
@@ -70,7 +75,7 @@ class SequenceNode final : public ControlNode {
   }
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
-  bool async_;
+  OrderedKind kind_;
 };
 
 // Like Sequence, but a failure does not restart from the first child.
@@ -117,58 +122,6 @@ class SequenceWithMemoryNode final : public ControlNode {
   void Halt() override { ControlNode::Halt(); }
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
-};
-
-// Fallback / AsyncFallback.
-class FallbackNode final : public ControlNode {
- public:
-  FallbackNode(const std::string& name, const NodeConfig& config, bool async)
-      : ControlNode(name, config), async_(async) {}
-
- private:
-  NodeStatus Tick() override {
-    const std::size_t n = children_.size();
-    if (!IsActive(status())) skipped_ = 0;
-    SetStatus(NodeStatus::kRunning);
-    while (current_ < n) {
-      TreeNode* child = children_[current_];
-      const NodeStatus previous = child->status();
-      switch (child->ExecuteTick()) {
-        case NodeStatus::kRunning: return NodeStatus::kRunning;
-        case NodeStatus::kSuccess:
-          ResetChildren();
-          current_ = 0;
-          return NodeStatus::kSuccess;
-        case NodeStatus::kFailure:
-          ++current_;
-          if (async_ && RequiresWakeUp() && previous == NodeStatus::kIdle && current_ < n) {
-            EmitWakeUpSignal();
-            return NodeStatus::kRunning;
-          }
-          break;
-        case NodeStatus::kSkipped:
-          ++current_;
-          ++skipped_;
-          break;
-        case NodeStatus::kIdle: ThrowIdleChild(*this);
-      }
-    }
-    const bool all_skipped = skipped_ == n;
-    if (current_ == n) {
-      ResetChildren();
-      current_ = 0;
-      skipped_ = 0;
-    }
-    return all_skipped ? NodeStatus::kSkipped : NodeStatus::kFailure;
-  }
-  void Halt() override {
-    current_ = 0;
-    skipped_ = 0;
-    ControlNode::Halt();
-  }
-  std::size_t current_ = 0;
-  std::size_t skipped_ = 0;
-  bool async_;
 };
 
 // ReactiveSequence (stop_on = FAILURE) and ReactiveFallback (stop_on = SUCCESS): every tick
@@ -563,12 +516,12 @@ void detail::RegisterControlNodes(Factory& f) {
   using detail::Builder;
   using detail::BuilderWith;
   using detail::Manifest;
-  f.Register(Manifest(NT::kControl, "Sequence"), BuilderWith<SequenceNode>(false));
-  f.Register(Manifest(NT::kControl, "AsyncSequence"), BuilderWith<SequenceNode>(true));
+  f.Register(Manifest(NT::kControl, "Sequence"), BuilderWith<OrderedNode>(OrderedKind{true, false}));
+  f.Register(Manifest(NT::kControl, "AsyncSequence"), BuilderWith<OrderedNode>(OrderedKind{true, true}));
   f.Register(Manifest(NT::kControl, "SequenceWithMemory"), Builder<SequenceWithMemoryNode>());
   f.Register(Manifest(NT::kControl, "ReactiveSequence"), BuilderWith<ReactiveNode>(true));
-  f.Register(Manifest(NT::kControl, "Fallback"), BuilderWith<FallbackNode>(false));
-  f.Register(Manifest(NT::kControl, "AsyncFallback"), BuilderWith<FallbackNode>(true));
+  f.Register(Manifest(NT::kControl, "Fallback"), BuilderWith<OrderedNode>(OrderedKind{false, false}));
+  f.Register(Manifest(NT::kControl, "AsyncFallback"), BuilderWith<OrderedNode>(OrderedKind{false, true}));
   f.Register(Manifest(NT::kControl, "ReactiveFallback"), BuilderWith<ReactiveNode>(false));
   f.Register(Manifest(NT::kControl, "Parallel", ParallelNode::ProvidedPorts()), Builder<ParallelNode>());
   f.Register(Manifest(NT::kControl, "ParallelAll", ParallelAllNode::ProvidedPorts()), Builder<ParallelAllNode>());
