@@ -48,7 +48,8 @@ double RunCommand(OperatorCommands* ops, FakeWorld* world, double* t, double lim
   while (*t - start < limit_s) {
     *t += kDt;
     world->Step(*t, *ops);
-    if (ops->Step(*t, world->Perceive(*t), execute)) return *t - start;
+    ops->Observe(*t, world->Perceive(*t));
+    if (ops->Step(*t, execute)) return *t - start;
   }
   return -1.0;
 }
@@ -117,7 +118,8 @@ TEST(OperatorCommands, GraspIsFeltThroughTheFingerBeltOrSeenWhenTheJawsStayStill
       // Jaws close from open to 0.45 in 0.5 s and stop on the object; the force builds after.
       p.gripper_opening = t < 0.5 ? 1.0 - 1.1 * t : 0.45;
       if (feel) p.squeeze[1][1] = std::min(1.0, std::max(0.0, (t - 0.5) * 4.0));
-      if (ops.GraspSensed(t, p)) sensed = t;
+      ops.Observe(t, p);
+      if (ops.GraspSensed(t)) sensed = t;
     }
     if (feel) EXPECT_NEAR(sensed, 0.5 + 0.25 / 4.0 + timing.tactile_reaction_s, 0.01);
     else EXPECT_NEAR(sensed, 0.5 + timing.visual_delay_s + timing.grasp_settle_s, 0.12);
@@ -130,7 +132,8 @@ TEST(OperatorCommands, JawsClosedOnNothingAreNotAGrasp) {
   for (double t = kDt; t < 8.0; t += kDt) {
     CommandPerception p;
     p.gripper_opening = std::max(0.0, 1.0 - 2.0 * t);
-    ASSERT_FALSE(ops.GraspSensed(t, p)) << t;
+    ops.Observe(t, p);
+    ASSERT_FALSE(ops.GraspSensed(t)) << t;
   }
 }
 

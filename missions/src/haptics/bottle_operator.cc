@@ -1,5 +1,6 @@
 #include "bottle_operator.h"
 
+#include <functional>
 #include <string>
 
 namespace marionette {
@@ -24,8 +25,7 @@ constexpr double kButtonReach = 0.56;      // m, base x behind the button (the w
 
 }  // namespace
 
-bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands* ops,
-                        const std::function<CommandPerception()>& perceive, std::vector<double>* extra) {
+bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands* ops, std::vector<double>* extra) {
   const double& sim_time = rig->robot().sim().data()->time;
   auto now = [&] { return sim_time; };
   bool completed = true;
@@ -45,7 +45,9 @@ bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands*
       case TpoCommand::kChange:
         e.side = InputSide::kLeft;
         e.type = OperatorEventType::kSetControlPoint;
-        e.control_point = perceive().left_on_base ? "left_ee" : "locomotion";
+        e.control_point = rig->tpo().params().control_points[rig->tpo().inputs()[0].control_point].name == "locomotion"
+                              ? "left_ee"
+                              : "locomotion";  // the GUI shows where the left rope is
         rig->QueueControlEvent(e);
         break;
       case TpoCommand::kGripper:
@@ -75,7 +77,7 @@ bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands*
     ops->Issue(c, now());
     bool done = false;  // Step reports the end once
     wait_until(std::string("command: ") + CommandWord(c), 20.0, [&] {
-      if (!done) done = ops->Step(now(), perceive(), execute);
+      if (!done) done = ops->Step(now(), execute);
       return done;
     });
     completed &= !ops->gave_up();
@@ -125,7 +127,7 @@ bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands*
   }
   command(TpoCommand::kGripper);
   ops->StartGraspWait(now());
-  wait_until("grasp felt or seen", 10.0, [&] { return ops->GraspSensed(now(), perceive()); });
+  wait_until("grasp felt or seen", 10.0, [&] { return ops->GraspSensed(now()); });
   arm_to(InputSide::kRight, "lift the bottle", gripper() + Eigen::Vector3d(0, 0, kLift), 0.015, 0.03);
   command(TpoCommand::kRightForce);
   // 2. The left rope to the base; back off, round the crate, to the box.

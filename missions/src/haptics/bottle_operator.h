@@ -4,9 +4,9 @@
 // felt or seen, lift), the left rope to the base, round the crate to the box, the bottle into
 // the box (over its centre, down until it stands on the floor, open, the jaws off it, the arm
 // up), on to the button, the left rope back to the hand, press. The four extra inputs go
-// through `ops` (the condition's channel); the operator acts on what `perceive` gives it.
+// through `ops` (the condition's channel); the operator acts on what `ops` was given to
+// observe every cycle.
 
-#include <functional>
 #include <vector>
 
 #include "bottle_scene.h"
@@ -17,7 +17,6 @@ namespace marionette {
 
 // Plays the task to its end (or until a phase times out, or the bottle is seen falling).
 // Returns whether every phase completed. `extra` are the mission's columns (RunPhase).
-bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands* ops,
-                        const std::function<CommandPerception()>& perceive, std::vector<double>* extra);
+bool PlayBottleOperator(TpoRig* rig, const BottleScene& scene, OperatorCommands* ops, std::vector<double>* extra);
 
 }  // namespace marionette

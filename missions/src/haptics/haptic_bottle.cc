@@ -108,7 +108,7 @@ class HapticBottle final : public Mission {
 
     bool completed = true;
     if (simulated) {
-      completed = PlayBottleOperator(&rig, scene, ops.get(), perceive, &extra);
+      completed = PlayBottleOperator(&rig, scene, ops.get(), &extra);
     } else {
       rig.RunRecording(900.0, 2.0);
       rig.Idle(1.0);

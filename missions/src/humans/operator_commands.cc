@@ -73,7 +73,7 @@ CommandTiming CommandTiming::Draw(std::mt19937_64* rng) {
 OperatorCommands::OperatorCommands(HapticCondition condition, const CommandTiming& timing)
     : condition_(condition), timing_(timing) {}
 
-void OperatorCommands::Remember(double now, const CommandPerception& p) {
+void OperatorCommands::Observe(double now, const CommandPerception& p) {
   if (!seen_.empty() && seen_.back().first >= now) {
     seen_.back().second = p;  // observed twice this cycle
     return;
@@ -83,9 +83,14 @@ void OperatorCommands::Remember(double now, const CommandPerception& p) {
   while (seen_.size() > 2 && seen_[1].first <= now - timing_.visual_delay_s) seen_.pop_front();
 }
 
+namespace {
+const CommandPerception kNothingPerceived;
+}  // namespace
+
+const CommandPerception& OperatorCommands::Felt() const { return seen_.empty() ? kNothingPerceived : seen_.back().second; }
+
 const CommandPerception& OperatorCommands::Seen(double now) const {
-  static const CommandPerception kNothingSeen;
-  if (seen_.empty()) return kNothingSeen;
+  if (seen_.empty()) return kNothingPerceived;
   for (auto it = seen_.rbegin(); it != seen_.rend(); ++it)
     if (it->first <= now - timing_.visual_delay_s) return it->second;
   return seen_.front().second;
@@ -123,9 +128,8 @@ void OperatorCommands::Issue(TpoCommand command, double now) {
   }
 }
 
-bool OperatorCommands::Step(double now, const CommandPerception& perceived,
-                            const std::function<void(TpoCommand)>& execute) {
-  Remember(now, perceived);
+bool OperatorCommands::Step(double now, const std::function<void(TpoCommand)>& execute) {
+  const CommandPerception& perceived = Felt();
   const Placement place = PlacementOf(command_);
   switch (state_) {
     case State::kIdle:
@@ -197,8 +201,8 @@ void OperatorCommands::StartGraspWait(double) {
   squeeze_felt_at_ = -1.0;
 }
 
-bool OperatorCommands::GraspSensed(double now, const CommandPerception& perceived) {
-  Remember(now, perceived);
+bool OperatorCommands::GraspSensed(double now) {
+  const CommandPerception& perceived = Felt();
   // Felt: the right finger belt squeezes as the grasp force builds.
   if (perceived.squeeze[1][1] >= kGraspSqueeze && squeeze_felt_at_ < 0) squeeze_felt_at_ = now;
   if (squeeze_felt_at_ >= 0 && now >= squeeze_felt_at_ + timing_.tactile_reaction_s) return true;

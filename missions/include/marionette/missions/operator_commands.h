@@ -63,21 +63,22 @@ class OperatorCommands {
  public:
   OperatorCommands(HapticCondition condition, const CommandTiming& timing);
 
-  // Every cycle: what there is to see and feel now (kept for the visual delay).
-  void Observe(double now, const CommandPerception& perceived) { Remember(now, perceived); }
+  // Every cycle, first: what there is to see and feel now (kept for the visual delay). Step and
+  // GraspSensed act on what was observed.
+  void Observe(double now, const CommandPerception& perceived);
 
   // Starts a command (the previous one must be done).
   void Issue(TpoCommand command, double now);
   // Every cycle. `execute` carries out a spoken command (A's second person). Returns true on
   // the cycle the operator takes the current command as done.
-  bool Step(double now, const CommandPerception& perceived, const std::function<void(TpoCommand)>& execute);
+  bool Step(double now, const std::function<void(TpoCommand)>& execute);
   bool busy() const { return state_ != State::kIdle; }
   // The operator's view of whether the last command failed (pressed 3 times, never saw it).
   bool gave_up() const { return gave_up_; }
 
   // The grasp: true once the operator believes the closed gripper holds the object.
   void StartGraspWait(double now);
-  bool GraspSensed(double now, const CommandPerception& perceived);
+  bool GraspSensed(double now);
 
   // The robot as the operator sees it now: the visual_delay_s old view (the oldest one kept
   // while the history is shorter; Observe() first).
@@ -94,7 +95,7 @@ class OperatorCommands {
 
  private:
   enum class State { kIdle, kSpeaking, kHelper, kOk, kReaching, kHolding, kConfirming };
-  void Remember(double now, const CommandPerception& p);
+  const CommandPerception& Felt() const;  // the latest observation (touch has no delay)
   bool SeenDone(const CommandPerception& seen) const;
   bool FeltAck(const CommandPerception& felt) const;
 
