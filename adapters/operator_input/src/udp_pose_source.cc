@@ -22,14 +22,11 @@ std::string Endpoint(const std::string& address, int port) {
 UdpPoseSource::UdpPoseSource(const UdpPoseSourceParams& params)
     : params_(params), buffer_(kReceiveBufferBytes) {
   const std::string where = "UDP pose source " + Endpoint(params_.bind_address, params_.port);
-  if (params_.port < 0 || params_.port > 65535) {
-    throw std::invalid_argument(where + ": port " + std::to_string(params_.port) +
-                                " is out of range, expected 0 (ephemeral) to 65535");
-  }
   if (params_.max_datagrams_per_poll < 1) {
     throw std::invalid_argument(where + ": max_datagrams_per_poll is " +
                                 std::to_string(params_.max_datagrams_per_poll) + ", expected >= 1");
   }
+  // The socket checks the address and the port (0 = ephemeral .. 65535), naming the source.
   socket_ = std::make_unique<UdpSocket>(params_.bind_address, params_.port, "UDP pose source");
   bound_port_ = socket_->port();
 }

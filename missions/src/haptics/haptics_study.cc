@@ -41,8 +41,7 @@ nlohmann::json RunHapticsStudy(const HapticsStudyOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   Mission& mission = FindMission("haptic-bottle");
   nlohmann::json table = nlohmann::json::array();
-  std::map<std::string, std::vector<double>> times;        // completed trials' times, in trial order
-  std::map<std::string, std::vector<double>> time_by_trial;  // -1: not completed
+  std::map<std::string, std::vector<double>> time_by_trial;  // in trial order; -1: the button never pressed
   std::map<std::string, int> failures, successes, presses, messages;
   std::ofstream csv(o.out_dir / "trials.csv");
   csv << "trial,seed,condition,completion_time_s,failures,success,button_presses,voice_commands,haptic_messages_sent\n";
@@ -64,7 +63,6 @@ nlohmann::json RunHapticsStudy(const HapticsStudyOptions& o) {
       failures[condition] += fails;
       presses[condition] += s.value("button_presses", 0);
       messages[condition] += s.value("haptic_messages_sent", 0);
-      if (time >= 0) times[condition].push_back(time);
       time_by_trial[condition].push_back(time);
       table.push_back({{"trial", t + 1}, {"seed", run.seed}, {"condition", condition}, {"completion_time_s", time},
                        {"failures", fails}, {"success", ok},
@@ -82,10 +80,14 @@ nlohmann::json RunHapticsStudy(const HapticsStudyOptions& o) {
   md << "| Condition | Completion time [s], all | Last two trials | Task failures | Successes |\n"
      << "|---|---|---|---|---|\n";
   for (const char* c : kConditions) {
-    const std::vector<double>& all = times[c];
-    std::vector<double> last;  // the last two trials' times (a trial that never pressed the button has none)
-    for (std::size_t t = time_by_trial[c].size() > 2 ? time_by_trial[c].size() - 2 : 0; t < time_by_trial[c].size(); ++t)
-      if (time_by_trial[c][t] >= 0) last.push_back(time_by_trial[c][t]);
+    // Over the trials that pressed the button: all, and the last two trials'.
+    const std::vector<double>& by_trial = time_by_trial[c];
+    std::vector<double> all, last;
+    for (std::size_t t = 0; t < by_trial.size(); ++t) {
+      if (by_trial[t] < 0) continue;
+      all.push_back(by_trial[t]);
+      if (t + 2 >= by_trial.size()) last.push_back(by_trial[t]);
+    }
     const Stat a = Summarise(all), l = Summarise(last);
     conditions[c] = {{"trials", o.trials},
                      {"successes", successes[c]},
