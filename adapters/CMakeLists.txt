@@ -12,6 +12,7 @@ add_subdirectory(laser_sim)  # MuJoCo: simulated laser pointer spot, D435-like d
 add_subdirectory(perception)  # OpenCV: laser-spot detectors (HSV baseline), image I/O
 add_subdirectory(laser_nn)  # libtorch: SpotNet laser-spot detector and its training
 add_subdirectory(bt_xml)   # tinyxml2: BehaviorTree.CPP v4 XML trees, TreeNodesModel export
+add_subdirectory(planning)  # OMPL + FCL + OctoMap: collision-free arm motion from depth images
 add_subdirectory(groot2)   # ZeroMQ: Groot2 live monitor, .btlog transition logs
 if(MARIONETTE_WITH_KDL)
   add_subdirectory(kdl)    # Orocos KDL: cross-checks and benchmark baseline

@@ -44,6 +44,8 @@ add_library(marionette_core
   src/assistive/dwell_goal.cc
   src/assistive/paper_keyboard.cc
   src/assistive/laser_modes.cc
+  src/planning/joint_trajectory.cc
+  src/planning/pose_ik.cc
 )
 add_library(marionette::core ALIAS marionette_core)
 marionette_target_defaults(marionette_core)
@@ -67,6 +69,8 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME assistive_test SOURCES test/assistive/dwell_goal_test.cc test/assistive/paper_keyboard_test.cc
                               test/assistive/laser_modes_test.cc
                       LIBS marionette::core)
+  # Motion planning support: time parameterisation of joint paths.
+  marionette_add_test(NAME planning_core_test SOURCES test/planning/joint_trajectory_test.cc LIBS marionette::core)
   marionette_add_test(NAME study_test SOURCES test/study/questionnaire_test.cc LIBS marionette::core)
   marionette_add_test(NAME differential_ik_test SOURCES test/differential_ik_test.cc LIBS marionette::core)
   marionette_add_test(NAME tpo_test SOURCES test/tpo_test.cc LIBS marionette::core)

@@ -22,6 +22,7 @@ PACKAGES=(
   libopencv-contrib-dev                 # ArUco marker pose (bimanual grasp)
   libtorch-dev libopenblas0-pthread     # SpotNet laser-spot detector (libtorch, fast BLAS)
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev   # KDL cross-checks and baseline
+  libompl-dev libfcl-dev liboctomap-dev libccd-dev      # assistive arm: planning, collisions, occupancy
   libgtest-dev libgmock-dev             # tests
   python3-numpy python3-pil             # scripts/composite_spots.py (spots drawn by other models) and its test
   gnuplot-nox                           # plots in mission reports

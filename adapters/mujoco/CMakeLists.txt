@@ -6,6 +6,7 @@ add_library(marionette_mujoco
   src/mujoco_kinematics.cc
   src/mujoco_robot_io.cc
   src/proximity.cc
+  src/body_capsules.cc
 )
 add_library(marionette::mujoco ALIAS marionette_mujoco)
 marionette_target_defaults(marionette_mujoco)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "marionette/mujoco/body_capsules.h"
 #include "marionette/mujoco/contacts.h"
 
 namespace marionette {
@@ -147,44 +148,7 @@ void SimulatedRobot::MeasuredJointTorques(Eigen::VectorXd* tau) const {
 }
 
 std::vector<BodyCapsule> SimulatedRobot::BodyCapsules() const {
-  const mjModel* m = sim_.model();
-  const int root = root_body_;
-  std::vector<BodyCapsule> capsules;
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int body = m->geom_bodyid[g];
-    if (m->body_rootid[body] != root || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)) continue;
-    const int link = link_of_body_[body];
-    if (link < 0) continue;
-    const Eigen::Vector3d pos(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
-    const mjtNum* qg = m->geom_quat + 4 * g;
-    const Eigen::Matrix3d R = Eigen::Quaterniond(qg[0], qg[1], qg[2], qg[3]).normalized().toRotationMatrix();
-    const mjtNum* size = m->geom_size + 3 * g;
-    BodyCapsule c;
-    c.link = link;
-    c.a_L = c.b_L = pos;
-    switch (m->geom_type[g]) {
-      case mjGEOM_SPHERE: c.radius = size[0]; break;
-      case mjGEOM_CAPSULE:
-      case mjGEOM_CYLINDER:
-        c.radius = size[0];  // a cylinder's flat ends lie inside the capsule's caps
-        c.a_L = pos - size[1] * R.col(2);
-        c.b_L = pos + size[1] * R.col(2);
-        break;
-      case mjGEOM_BOX: {
-        int longest = 0;
-        for (int k = 1; k < 3; ++k)
-          if (size[k] > size[longest]) longest = k;
-        // The cross-section's corners lie on the radius; the segment spans the whole length.
-        c.radius = std::hypot(size[(longest + 1) % 3], size[(longest + 2) % 3]);
-        c.a_L = pos - size[longest] * R.col(longest);
-        c.b_L = pos + size[longest] * R.col(longest);
-        break;
-      }
-      default: c.radius = m->geom_rbound[g]; break;
-    }
-    capsules.push_back(c);
-  }
-  return capsules;
+  return marionette::BodyCapsules(sim_.model(), kinematics_.model, root_body_);
 }
 
 Eigen::VectorXd SimulatedRobot::Posture(const std::string& name, const std::map<std::string, double>& joints) const {

@@ -61,9 +61,7 @@ class SimulatedRobot {
   void MeasuredJointTorques(Eigen::VectorXd* tau) const;
   // q indices of the RobotIo joints (those with torque sensors), in RobotIo order.
   const std::vector<int>& sensed_joints() const { return controller_->params().io_joint_q; }
-  // Capsules (spheres, segments) covering the robot's collision geoms, on model links: the
-  // robot's own body for RobotBodyFilter. Boxes get the capsule along their longest axis that
-  // contains them, meshes and ellipsoids their bounding sphere.
+  // Capsules covering the robot's collision geoms, on model links (mujoco/body_capsules.h).
   std::vector<BodyCapsule> BodyCapsules() const;
 
   // robot.yaml's posture `name` (RobotIo joint order) with the joints named in `joints` set to
