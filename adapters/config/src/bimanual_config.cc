@@ -9,15 +9,6 @@ class BimanualReader : public YamlFields {
  public:
   using YamlFields::YamlFields;
 
-  // Visits every key of `node` (a mapping), failing on keys not in `known`.
-  template <typename F>
-  void Keys(const YAML::Node& node, const std::string& field, const std::string& known, F&& each) const {
-    if (!node.IsMap()) Fail(node, field, "expected a mapping (" + known + ")");
-    for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
-      if (!each(key, item.second)) Fail(item.first, field, "unknown key '" + key + "' (expected " + known + ")");
-    }
-  }
   double Positive(const YAML::Node& n, const std::string& f) const { return Number(n, f, Sign::kPositive); }
 
   BimanualConfig Read() {

@@ -73,6 +73,15 @@ class YamlFields {
     return v;
   }
 
+  // Visits every key of `node` (a mapping), failing on keys not in `known`.
+  template <typename F>
+  void Keys(const YAML::Node& node, const std::string& field, const std::string& known, F&& each) const {
+    if (!node.IsMap()) Fail(node, field, "expected a mapping (" + known + ")");
+    for (const auto& item : node) {
+      const std::string key = item.first.as<std::string>();
+      if (!each(key, item.second)) Fail(item.first, field, "unknown key '" + key + "' (expected " + known + ")");
+    }
+  }
   static std::string Scalar(const YAML::Node& node) { return node.IsScalar() ? node.Scalar() : std::string("<non-scalar>"); }
 
  private:
