@@ -44,6 +44,9 @@ add_library(marionette_missions
   src/laser/laser_waypoints.cc
   src/laser/laser_path.cc
   src/laser/laser_pick_place.cc
+  # assistive/: the assistive laser interface (thesis ch. 8)
+  src/assistive/assistive_planning.cc
+  src/assistive/plan_benchmark.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -51,8 +54,8 @@ target_include_directories(marionette_missions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(marionette_missions
   PUBLIC marionette::core marionette::mujoco marionette::config marionette::report nlohmann_json::nlohmann_json
-         marionette::operator_input marionette::perception marionette::haptics
-  PRIVATE marionette::render marionette::viewer marionette::laser_sim marionette::laser_nn marionette::bt_xml)
+         marionette::operator_input marionette::perception marionette::haptics marionette::planning marionette::render
+  PRIVATE marionette::viewer marionette::laser_sim marionette::laser_nn marionette::bt_xml)
 
 if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME mission_checks_test SOURCES test/mission_checks_test.cc LIBS marionette::missions)

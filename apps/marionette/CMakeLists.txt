@@ -15,6 +15,7 @@ add_executable(marionette
   command_laser.cc
   command_bench_laser.cc
   command_bench_dynamics.cc
+  command_bench_plan.cc
   command_marker.cc
   command_mass_study.cc
   command_study.cc
@@ -22,7 +23,7 @@ add_executable(marionette
 )
 marionette_target_defaults(marionette)
 target_link_libraries(marionette PRIVATE marionette::core marionette::urdf marionette::mujoco marionette::render marionette::viewer
-                      marionette::missions marionette::laser_tools marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2 marionette::haptics
+                      marionette::missions marionette::laser_tools marionette::perception marionette::laser_nn marionette::laser_sim marionette::operator_input marionette::config marionette::bt_xml marionette::groot2 marionette::haptics marionette::planning
                       nlohmann_json::nlohmann_json)
 if(MARIONETTE_WITH_KDL)
   target_link_libraries(marionette PRIVATE marionette::kdl)

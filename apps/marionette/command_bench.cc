@@ -220,9 +220,10 @@ int RunBenchCommand(const std::vector<std::string>& argv) {
   if (!argv.empty() && argv[0] == "bt") return RunBenchBtCommand({argv.begin() + 1, argv.end()});
   if (!argv.empty() && argv[0] == "laser") return RunBenchLaserCommand({argv.begin() + 1, argv.end()});
   if (!argv.empty() && argv[0] == "dynamics") return RunBenchDynamicsCommand({argv.begin() + 1, argv.end()});
+  if (!argv.empty() && argv[0] == "plan") return RunBenchPlanCommand({argv.begin() + 1, argv.end()});
   const Args args = Parse(argv, {"--data"}, {});
   if (args.help || args.positional.empty()) {
-    std::cout << R"(usage: marionette bench kinematics|tpo|bt|laser|dynamics [--data DIR]
+    std::cout << R"(usage: marionette bench kinematics|tpo|bt|laser|dynamics|plan [--data DIR]
 
 Prints JSON timings measured in this process, on one core:
   fk_and_both_arm_jacobians      our FK of the whole CENTAURO-like tree + both arms' Jacobians
@@ -244,7 +245,7 @@ tpo:
   } else if (which == "tpo") {
     std::cout << BenchTpo(ResolveDataDir(args.Get("--data"))).dump(2) << "\n";
   } else {
-    throw std::invalid_argument("bench: unknown benchmark '" + which + "', expected kinematics, tpo, bt, laser or dynamics");
+    throw std::invalid_argument("bench: unknown benchmark '" + which + "', expected kinematics, tpo, bt, laser, dynamics or plan");
   }
   return 0;
 }

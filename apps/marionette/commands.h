@@ -23,6 +23,7 @@ int RunStudyCommand(const std::vector<std::string>& argv);       // study score 
 int RunHapticsCommand(const std::vector<std::string>& argv);     // haptics device --listen PORT --log F
 int RunMarkerCommand(const std::vector<std::string>& argv);   // marker --out FILE.png
 int RunKeyboardCommand(const std::vector<std::string>& argv);     // keyboard --out FILE.png
-int RunBenchDynamicsCommand(const std::vector<std::string>& argv);  // bench dynamics (argv after "dynamics")
+int RunBenchDynamicsCommand(const std::vector<std::string>& argv);
+int RunBenchPlanCommand(const std::vector<std::string>& argv);  // bench plan (argv after "plan")  // bench dynamics (argv after "dynamics")
 
 }  // namespace marionette::cli

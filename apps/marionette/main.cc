@@ -51,6 +51,7 @@ Commands:
   bench bt                       behavior-tree ns per leaf tick (JSON)
   bench laser                    SpotNet vs HSV ms per 1280x720 frame on one core (JSON)
   bench dynamics                 RNEA/CRBA on the arms and whole robot vs KDL (JSON)
+  bench plan                     assistive-arm planning vs plain OMPL + FCL (JSON)
 
 Run `marionette COMMAND --help` for the options of each command.
 )";

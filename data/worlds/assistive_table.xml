@@ -30,6 +30,9 @@
     <material name="shirt" rgba="0.3 0.55 0.7 1"/>
     <material name="trousers" rgba="0.2 0.22 0.3 1"/>
     <material name="pole" rgba="0.6 0.6 0.62 1"/>
+    <!-- The paper keyboard (thesis 8.2), written by `marionette keyboard --out paper_keyboard.png --dpi 60`. -->
+    <texture name="keyboard_tex" type="2d" file="../textures/paper_keyboard.png"/>
+    <material name="keyboard_mat" texture="keyboard_tex" specular="0.05" shininess="0.1"/>
   </asset>
   <worldbody>
     <light name="sun" directional="true" pos="0 -0.3 6" dir="0.3 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="true"/>
@@ -43,6 +46,8 @@
       <geom name="table_leg_2" type="box" size="0.025 0.025 0.355" pos="-0.55 0.35 -0.395" material="table_leg"/>
       <geom name="table_leg_3" type="box" size="0.025 0.025 0.355" pos="-0.55 -0.35 -0.395" material="table_leg"/>
     </body>
+    <!-- the paper keyboard lying on the table, its frame the sheet's (assistive.yaml keyboard.center, yaw) -->
+    <geom name="paper_keyboard" type="box" size="0.2625 0.099 0.0005" pos="0.33 -0.10 0.7505" material="keyboard_mat" contype="0" conaffinity="0"/>
     <!-- the arm: arm_base on the table top near the far edge; its +x faces the user side (-y) -->
     <body name="arm_mount" pos="-0.35 0.22 0.75" quat="0.7071067812 0 0 -0.7071067812">
       <include file="../robots/assistive_arm/assistive_arm_body.xml"/>

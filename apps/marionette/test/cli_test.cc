@@ -201,6 +201,32 @@ TEST(CliBenchDynamics, TimesOursAndKdlOnTheSameChainsWithTheSameNumbers) {
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
 }
 
+// bench plan: the contract's keys, every reachable goal solved with paths that stay free, every
+// unreachable goal refused without a motion, both configurations on the same goals, a bad
+// planner name refused in one line.
+TEST(CliBench, PlanSolvesReachableGoalsAndRefusesTheRest) {
+  const Output o = RunCli("bench plan --goals 8 --unreachable 4 --seed 5");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json j = json::parse(o.out);
+  EXPECT_EQ(j["goals"], 8);
+  for (const char* config : {"project", "baseline"}) {
+    EXPECT_DOUBLE_EQ(j[config]["success_rate"].get<double>(), 1.0) << config << " " << j[config]["failures"];
+    EXPECT_EQ(j[config]["paths_in_collision"], 0) << config;
+    EXPECT_GT(j[config]["median_ms"].get<double>(), 0.0) << config;
+    EXPECT_GE(j[config]["p95_ms"].get<double>(), j[config]["median_ms"].get<double>()) << config;
+  }
+  EXPECT_TRUE(j["check_agreement"].get<bool>());
+  EXPECT_GT(j["baseline_over_project_median"].get<double>(), 0.0);
+  EXPECT_EQ(j["unreachable"]["refused"], 4);
+  EXPECT_EQ(j["unreachable"]["motions"], 0);
+  EXPECT_GT(j["scene"]["octomap_cells_plain"].get<int>(), j["scene"]["octomap_cells_for_collision"].get<int>());
+  const Output bad = RunCli("bench plan --goals 2 --planner RRTFast");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("planner 'RRTFast'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("RRTConnect"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+}
+
 TEST(CliModelInfo, ReadsOurMjcfRobot) {
   const Output o = RunCli(std::string("model info ") + MARIONETTE_TEST_DATA_DIR + "/worlds/centauro_empty.xml");
   ASSERT_EQ(o.status, 0) << o.err;

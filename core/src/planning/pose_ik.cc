@@ -38,9 +38,10 @@ PoseIk::PoseIk(const KinematicModel& model, std::vector<int> q_indices, int link
   if (q_.empty()) throw std::invalid_argument("PoseIk: at least one joint expected");
   for (int q : q_)
     if (q < 0 || q >= model.num_q()) throw std::invalid_argument("PoseIk: q index " + std::to_string(q) + " is not in the model");
-  if (params.max_iterations < 1 || params.restarts < 0 || !(params.position_tolerance > 0) ||
+  if (params.max_iterations < 1 || params.restarts < 0 || params.enough_solutions < 1 || !(params.position_tolerance > 0) ||
       !(params.rotation_tolerance > 0) || !(params.damping > 0) || !(params.max_step > 0))
-    throw std::invalid_argument("PoseIk: max_iterations >= 1, restarts >= 0, tolerances, damping and max_step > 0 expected");
+    throw std::invalid_argument(
+        "PoseIk: max_iterations >= 1, restarts >= 0, enough_solutions >= 1, tolerances, damping and max_step > 0 expected");
   lower_ = model.LowerLimits();
   upper_ = model.UpperLimits();
   for (int q : q_)
@@ -77,7 +78,8 @@ PoseIkStatus PoseIk::Solve(const Eigen::VectorXd& q_start, const RigidTransform&
   solutions_found_ = 0;
   bool converged_any = false;
   double best = std::numeric_limits<double>::infinity();
-  for (int attempt = 0; attempt <= params_.restarts; ++attempt) {
+  int accepted = 0;
+  for (int attempt = 0; attempt <= params_.restarts && accepted < params_.enough_solutions; ++attempt) {
     Eigen::VectorXd q = q_start;
     if (attempt > 0)
       for (int j : q_) q[j] = std::uniform_real_distribution<double>(lower_[j], upper_[j])(rng);
@@ -92,6 +94,11 @@ PoseIkStatus PoseIk::Solve(const Eigen::VectorXd& q_start, const RigidTransform&
     ForwardKinematics(model_, q, &data_);
     if (MinSingularValue(model_, data_, q_, link_, X_LP_) < params_.min_singular_value) continue;
     if (accept && !accept(q)) continue;
+    ++accepted;
+    if (attempt == 0) {  // reached continuously from the start
+      *q_goal = q;
+      return PoseIkStatus::kSolved;
+    }
     const double distance = (q - q_start).cwiseAbs().maxCoeff();
     if (distance < best) {
       best = distance;

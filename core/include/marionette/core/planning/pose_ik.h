@@ -3,10 +3,12 @@
 //
 // Damped least squares (Levenberg–Marquardt) on the 6-D pose error, over the joints in
 // `q_indices` (the rest keep their values from the start configuration), clamped to the joint
-// limits each iteration. It starts from the current configuration and then from seeded random
-// configurations, and returns the accepted solution nearest to the start (largest joint change
-// weighted equally): a 6-DoF arm has several solutions (elbow up/down, wrist flips), and a
-// caller's `accept` (collision-free, away from singularities) picks among them.
+// limits each iteration. It starts from the current configuration: when that converges and is
+// accepted it is the answer (the solution the arm reaches continuously). Otherwise it tries seeded
+// random configurations, up to `restarts` or until `enough_solutions` were accepted, and returns
+// the accepted one nearest to the start (largest joint change): a 6-DoF arm has several solutions
+// (elbow up/down, wrist flips), and a caller's `accept` (collision-free, away from
+// singularities) picks among them.
 // Deterministic for a given seed. Not for the control cycle (it allocates).
 
 #include <cstdint>
@@ -21,7 +23,8 @@ namespace marionette {
 
 struct PoseIkParams {
   int max_iterations = 80;
-  int restarts = 24;                 // random starts after the current configuration
+  int restarts = 200;                // random starts after the current configuration
+  int enough_solutions = 3;          // accepted distinct solutions that end the search
   double position_tolerance = 1e-3;  // m
   double rotation_tolerance = 5e-3;  // rad
   double damping = 0.02;
