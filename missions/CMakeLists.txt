@@ -47,6 +47,7 @@ add_library(marionette_missions
   # assistive/: the assistive laser interface (thesis ch. 8)
   src/assistive/assistive_planning.cc
   src/assistive/plan_benchmark.cc
+  src/assistive/assistive_rig.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -84,6 +85,9 @@ if(MARIONETTE_BUILD_TESTS)
   marionette_add_test(NAME laser_missions_test SOURCES test/laser_missions_test.cc
                       LIBS marionette::missions LABELS integration)
   marionette_add_test(NAME laser_pick_place_test SOURCES test/laser_pick_place_test.cc
+                      LIBS marionette::missions LABELS integration)
+  # The assistive rig: dwell -> planned motion, keyboard presses, with SpotNet in the loop.
+  marionette_add_test(NAME assistive_rig_test SOURCES test/assistive_rig_test.cc
                       LIBS marionette::missions LABELS integration)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.

@@ -11,7 +11,7 @@ if(NOT MARIONETTE_OMPL_LIBRARY)
   message(FATAL_ERROR "libompl.so not found (Debian: apt install libompl-dev)")
 endif()
 
-add_library(marionette_planning src/occupancy_map.cc src/collision_scene.cc src/arm_planner.cc)
+add_library(marionette_planning src/occupancy_map.cc src/collision_scene.cc src/arm_planner.cc src/shape_distance.cc)
 add_library(marionette::planning ALIAS marionette_planning)
 marionette_target_defaults(marionette_planning)
 target_include_directories(marionette_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

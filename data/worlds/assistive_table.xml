@@ -13,7 +13,8 @@
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="2048"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+    <!-- exposure as a camera would set it: white paper below saturation, so a laser spot shows on it -->
+    <headlight ambient="0.22 0.22 0.22" diffuse="0.28 0.28 0.28" specular="0.05 0.05 0.05"/>
     <map znear="0.005"/>
   </visual>
   <asset>
@@ -32,11 +33,11 @@
     <material name="pole" rgba="0.6 0.6 0.62 1"/>
     <!-- The paper keyboard (thesis 8.2), written by `marionette keyboard --out paper_keyboard.png --dpi 60`. -->
     <texture name="keyboard_tex" type="2d" file="../textures/paper_keyboard.png"/>
-    <material name="keyboard_mat" texture="keyboard_tex" specular="0.05" shininess="0.1"/>
+    <material name="keyboard_mat" texture="keyboard_tex" rgba="0.8 0.8 0.8 1" specular="0.05" shininess="0.1"/>
   </asset>
   <worldbody>
-    <light name="sun" directional="true" pos="0 -0.3 6" dir="0.3 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="true"/>
-    <light name="fill" directional="false" pos="-2 -3.3 3.5" dir="0.4 0.6 -0.6" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false" attenuation="1 0 0"/>
+    <light name="sun" directional="true" pos="0 -0.3 6" dir="0.3 0.2 -1" diffuse="0.42 0.42 0.42" specular="0.1 0.1 0.1" castshadow="true"/>
+    <light name="fill" directional="false" pos="-2 -3.3 3.5" dir="0.4 0.6 -0.6" diffuse="0.18 0.18 0.18" specular="0 0 0" castshadow="false" attenuation="1 0 0"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="floor_mat" condim="3"/>
     <!-- body frame at the centre of the table-top surface (z = 0.75) -->
     <body name="table" pos="0 0 0.75">

@@ -2,6 +2,7 @@
 // user is not (and says which), the arm folded onto itself is a self-collision, occupied cells
 // block, and the fast configuration answers exactly as plain FCL on random configurations.
 #include "marionette/planning/collision_scene.h"
+#include "marionette/planning/shape_distance.h"
 
 #include <random>
 
@@ -105,6 +106,25 @@ TEST(CollisionScene, BadInputIsRefused) {
   p = s.Params();
   p.reference_configurations = {Eigen::VectorXd::Zero(2)};
   EXPECT_THROW(CollisionScene(s.model, s.capsules, p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace marionette::planning
+
+namespace marionette::planning {
+namespace {
+
+TEST(ShapeDistance, MatchesClosedForms) {
+  const ShapeDistance d({{Shape::Type::kSphere, {0.1, 0, 0}}, {Shape::Type::kCapsule, {0.05, 0.2, 0}}},
+                        {{Shape::Type::kBox, {0.5, 0.5, 0.1}}});
+  Eigen::Isometry3d sphere = Eigen::Isometry3d::Identity(), capsule = Eigen::Isometry3d::Identity(),
+                    box = Eigen::Isometry3d::Identity();
+  sphere.translation() = Eigen::Vector3d(0, 0, 0.5);    // 0.5 - 0.1 (box top) - 0.1 = 0.3
+  capsule.translation() = Eigen::Vector3d(2, 0, 0.0);  // beside the box: 2 - 0.5 - 0.05 = 1.45
+  EXPECT_NEAR(d.Min({sphere, capsule}, {box}), 0.3, 1e-4);  // FCL's GJK tolerance
+  capsule.translation() = Eigen::Vector3d(0.3, 0, 0.4);  // along z: bottom at 0.4 - 0.2 - 0.05 = 0.15 above the box top 0.1
+  EXPECT_NEAR(d.Min({sphere, capsule}, {box}), 0.05, 1e-4);
+  EXPECT_THROW(ShapeDistance({{Shape::Type::kBox, {0.1, 0, 0.1}}}, {}), std::invalid_argument);
 }
 
 }  // namespace

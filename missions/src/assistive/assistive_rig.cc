@@ -1,0 +1,389 @@
+#include "assistive_rig.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "marionette/laser_nn/nn_spot_detector.h"
+#include "marionette/laser_sim/depth_noise.h"
+#include "marionette/laser_sim/laser_pointer.h"
+#include "marionette/laser_sim/laser_spot_drawing.h"
+#include "marionette/mujoco/camera_frame.h"
+#include "marionette/perception/hsv_spot_detector.h"
+#include "marionette/perception/image_io.h"
+#include "marionette/render/offscreen_renderer.h"
+
+namespace marionette {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string> RigColumns(const std::vector<std::string>& extra) {
+  std::vector<std::string> c = {"spot_valid", "spot_x", "spot_y", "spot_z", "hit_x", "hit_y", "hit_z", "mode",
+                                "executing", "tip_x", "tip_y", "tip_z", "tip_qw", "tip_qx", "tip_qy", "tip_qz",
+                                "goal_x", "goal_y", "goal_z", "tip_vx", "tip_vy", "tip_vz", "tip_wz",
+                                "gripper_q", "gripper_target", "gripper_effort"};
+  c.insert(c.end(), extra.begin(), extra.end());
+  return c;
+}
+
+planning::Shape GeomShape(const mjModel* m, int g) {
+  const mjtNum* s = m->geom_size + 3 * g;
+  planning::Shape shape;
+  shape.size = Eigen::Vector3d(s[0], s[1], s[2]);
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: shape.type = planning::Shape::Type::kSphere; break;
+    case mjGEOM_CAPSULE: shape.type = planning::Shape::Type::kCapsule; break;
+    case mjGEOM_CYLINDER: shape.type = planning::Shape::Type::kCylinder; break;
+    case mjGEOM_BOX: shape.type = planning::Shape::Type::kBox; break;
+    default:  // meshes, ellipsoids: their bounding sphere
+      shape.type = planning::Shape::Type::kSphere;
+      shape.size = Eigen::Vector3d(m->geom_rbound[g], 0, 0);
+  }
+  return shape;
+}
+
+Eigen::Isometry3d GeomPose(const mjData* d, int g) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
+  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * g);
+  return X;
+}
+
+}  // namespace
+
+AssistiveRig::AssistiveRig(const MissionOptions& options, const std::filesystem::path& world, AssistiveRigParams params)
+    : options_(options), params_(std::move(params)) {
+  if (!(params_.camera_rate_hz > 0) || !(params_.perception_latency_s >= 0))
+    throw std::invalid_argument("AssistiveRig: camera_rate_hz > 0 and perception_latency_s >= 0 expected");
+  const std::filesystem::path robot_dir = options.data_dir / "robots/assistive_arm";
+  robot_ = std::make_unique<SimulatedRobot>(options.world.empty() ? world : options.world, robot_dir / "robot.yaml");
+  config_ = LoadAssistiveConfig(robot_dir / "assistive.yaml");
+  AssistivePlanningOptions po;
+  po.seed = options.seed * 6151 + 3;
+  planning_ = std::make_unique<AssistivePlanning>(*robot_, config_, po);
+  rng_.seed(options.seed * 7727 + 5);
+  const mjModel* m = robot_->sim().model();
+  user_body_ = mj_name2id(m, mjOBJ_BODY, params_.user_body.c_str());
+  if (user_body_ < 0) throw std::invalid_argument("AssistiveRig: the world has no body '" + params_.user_body + "'");
+  // The laser on the user's head: PointingOperator's hand is the emitter.
+  PointingOperatorParams pointer;
+  const int head = mj_name2id(m, mjOBJ_GEOM, "user_head");
+  pointer.hand_W = Eigen::Vector3d(m->body_pos[3 * user_body_], m->body_pos[3 * user_body_ + 1], m->body_pos[3 * user_body_ + 2]) +
+                   (head >= 0 ? Eigen::Vector3d(m->geom_pos[3 * head], m->geom_pos[3 * head + 1], m->geom_pos[3 * head + 2])
+                              : Eigen::Vector3d(0, 0, 0.85)) +
+                   params_.laser_on_head;
+  laser_ = std::make_unique<PointingOperator>(pointer, options.seed * 104729 + 11);
+
+  OffscreenRendererOptions render;
+  render.buffer_width = std::max(params_.camera_width, 640);
+  render.buffer_height = std::max(params_.camera_height, 480);
+  renderer_ = std::make_unique<OffscreenRenderer>(m, render);
+  if (options.detector == "nn") detector_ = std::make_unique<NnSpotDetector>(options.data_dir / "models/spotnet.pt");
+  else if (options.detector == "hsv") detector_ = std::make_unique<HsvSpotDetector>();
+  else throw std::invalid_argument("assistive missions: detector '" + options.detector + "' unknown; expected nn or hsv");
+  body_filter_ = std::make_unique<RobotBodyFilter>(robot_->model(), robot_->BodyCapsules());
+  SpotPipelineParams sp;
+  // The spot is wanted on the table and what stands on it (world frame = R here).
+  sp.tracker.crop_box_R = Eigen::AlignedBox3d(config_.octomap_crop_min_W, config_.octomap_crop_max_W);
+  pipeline_ = std::make_unique<SpotPipeline>(sp, body_filter_.get());
+  modes_ = std::make_unique<LaserModes>(config_.dwell, config_.keyboard);
+  measured_ = std::make_unique<KinematicData>(robot_->model());
+
+  // Clearance to the user: the arm's collision geoms against the user's geoms (simulator).
+  std::vector<planning::Shape> arm, user;
+  const int root = robot_->sim().BodyId(robot_->config().root_body);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    bool on_arm = false;
+    for (int x = b; x > 0; x = m->body_parentid[x]) on_arm |= x == root;
+    if (on_arm && (m->geom_contype[g] || m->geom_conaffinity[g])) {
+      arm_geoms_.push_back(g);
+      arm.push_back(GeomShape(m, g));
+    } else if (b == user_body_) {
+      user_geoms_.push_back(g);
+      user.push_back(GeomShape(m, g));
+    }
+  }
+  clearance_ = std::make_unique<planning::ShapeDistance>(arm, user);
+  // Keep the arm off the user and the chair in the controller too; the table is touched on purpose.
+  robot_->SetStaticObstacleAvoidance(true, {"table"});
+  q_plan_.resize(planning_->arm_q().size());
+  qd_plan_.resize(planning_->arm_q().size());
+  row_.reserve(48);
+}
+
+AssistiveRig::~AssistiveRig() = default;
+
+double AssistiveRig::time() const { return robot_->sim().time(); }
+
+void AssistiveRig::Start(std::vector<std::string> extra_columns) {
+  recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, RigColumns(extra_columns));
+  gripper_target_ = robot_->state().gripper_opening;
+  next_frame_s_ = next_map_s_ = time();
+}
+
+void AssistiveRig::Perceive() {
+  const double t = time();
+  const mjModel* m = robot_->sim().model();
+  const mjData* d = robot_->sim().data();
+  renderer_->RenderCamera(d, config_.camera, params_.camera_width, params_.camera_height, true, &frame_);
+  dot_W_.reset();
+  const Eigen::Isometry3d X_WE = laser_->Pose(t);
+  if (laser_->laser_on()) {
+    if (const auto hit = CastLaser(m, d, X_WE, {}, user_body_)) {
+      dot_W_ = hit->point_W;
+      DrawLaserSpot(m, d, *hit, {}, {}, &frame_, &rng_);
+    }
+  }
+  ApplyDepthNoise({}, &rng_, &frame_);
+  const SpotDetection detection = detector_->Detect(RgbImageView{frame_.width(), frame_.height(), frame_.rgb.data()});
+  ++frames_;
+  detections_ += detection.detected;
+  SpotFrame f;
+  f.colour_stamp_s = f.depth_stamp_s = t;
+  f.detection = detection;
+  f.intrinsics = frame_.intrinsics;
+  f.depth = DepthImageView{frame_.width(), frame_.height(), frame_.depth_m.data()};
+  f.X_RC = planning_->X_WC();
+  pending_.emplace_back(t + params_.perception_latency_s, pipeline_->Process(f, measured_.get()));
+  if (t + 1e-9 >= next_map_s_) {
+    planning_->Integrate(frame_, *measured_);
+    next_map_s_ += 1.0 / config_.octomap_rate_hz;
+    // Monitoring: the rest of the executing path against the new map.
+    if (executing_ && !planning_->planner().RemainderValid(plan_.trajectory, t, q_measured_)) {
+      ++path_stops_;
+      plan_messages_.push_back("t=" + std::to_string(t) + ": stopped, the octomap changed in the path's way");
+      Stop();
+    }
+  }
+}
+
+void AssistiveRig::Deliver() {
+  while (!pending_.empty() && pending_.front().first <= time() + 1e-9) {
+    delivered_ = pending_.front().second;
+    pending_.pop_front();
+  }
+}
+
+void AssistiveRig::OpenInterval(const std::string& what) { commands_.push_back({what, time(), -1.0}); }
+
+void AssistiveRig::CloseInterval(const std::string& what) {
+  for (auto it = commands_.rbegin(); it != commands_.rend(); ++it)
+    if (it->what == what && it->end_s < it->begin_s) {
+      it->end_s = time();
+      return;
+    }
+}
+
+void AssistiveRig::Stop() {
+  if (!executing_) return;
+  executing_ = false;
+  CloseInterval("environment");
+}
+
+void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
+  const RigidTransform X_WT = FramePose(*measured_, planning_->tool().link, planning_->tool().X_LP);
+  const RigidTransform goal = planning_->GoalAbove(goal_W, AssistivePlanning::ToolYaw(X_WT));
+  Stop();
+  // From where the controller's references are (the arm is at rest between commands).
+  Eigen::VectorXd q_start = robot_->controller().q();
+  plan_ = planning_->planner().PlanToPose(q_start, goal, time());
+  ++plans_;
+  plan_ms_.push_back(plan_.total_ms);
+  if (!plan_.solved()) {
+    ++plan_failures_;
+    plan_messages_.push_back("t=" + std::to_string(time()) + ": " + planning::ToString(plan_.status) + ": " + plan_.message);
+    return;
+  }
+  executing_ = true;
+  OpenInterval("environment");
+}
+
+void AssistiveRig::Act() {
+  const double t = time();
+  const Eigen::Vector3d p = delivered_.p_R;
+  last_ = modes_->Update(t, delivered_.valid ? &p : nullptr);
+  if (last_.dwell.type == DwellEventType::kGoal) {
+    ++dwell_goals_;
+    StartPlan(last_.dwell.goal);
+  } else if (last_.dwell.type == DwellEventType::kCancel) {
+    ++cancels_;
+    Stop();
+  }
+  const KeyboardCommand& k = last_.keyboard;
+  if (k.button != last_button_) {
+    if (last_button_ >= 0) CloseInterval(config_.keyboard.buttons[last_button_].name);
+    if (k.button >= 0) {
+      ++keyboard_presses_;
+      OpenInterval(config_.keyboard.buttons[k.button].name);
+      Stop();  // the user takes over
+    }
+    last_button_ = k.button;
+  }
+  if (k.gripper > 0) gripper_target_ = 1.0;
+  if (k.gripper < 0) gripper_target_ = 0.0;
+
+  WholeBodyController& c = robot_->controller();
+  const std::vector<int>& arm_q = planning_->arm_q();
+  if (executing_) {
+    plan_.trajectory.Sample(t, q_plan_, qd_plan_);
+    double worst = 0.0;
+    for (std::size_t j = 0; j < arm_q.size(); ++j) {
+      const double error = q_plan_[j] - c.q()[arm_q[j]];
+      worst = std::max(worst, std::abs(error));
+      c.PrescribeJointVelocity(arm_q[j], qd_plan_[j] + params_.tracking_gain * error);
+    }
+    if (t >= plan_.trajectory.end_s() && worst < params_.arrival_tolerance_rad) {
+      ++goals_reached_;
+      modes_->dwell().GoalReached();
+      Stop();
+    }
+  } else if (k.button >= 0 && (k.linear_T.squaredNorm() > 0 || k.yaw_rate != 0)) {
+    // Keyboard motion: the tool's velocity in the table frame (the world's axes here), yaw
+    // about the tool axis; the orientation otherwise held.
+    const LinkFrame& tool = planning_->tool();
+    const RigidTransform X = FramePose(c.data(), tool.link, tool.X_LP);
+    CartesianTask task;
+    task.link = tool.link;
+    task.p_LP = tool.X_LP.translation;
+    task.velocity.head<3>() = k.linear_T;
+    task.velocity.tail<3>() = k.yaw_rate * X.rotation.col(2);
+    c.ik().AddTask(task);
+  }
+  robot_->command().gripper_opening = gripper_target_;
+}
+
+void AssistiveRig::MeasureClearance() {
+  const mjData* d = robot_->sim().data();
+  std::vector<Eigen::Isometry3d> a, b;
+  a.reserve(arm_geoms_.size());
+  b.reserve(user_geoms_.size());
+  for (int g : arm_geoms_) a.push_back(GeomPose(d, g));
+  for (int g : user_geoms_) b.push_back(GeomPose(d, g));
+  min_user_clearance_ = std::min(min_user_clearance_, clearance_->Min(a, b));
+}
+
+bool AssistiveRig::Cycle(const std::vector<double>& extra) {
+  robot_->BeginCycle();
+  const double t = time();
+  robot_->MeasuredConfiguration(&q_measured_);
+  ForwardKinematics(robot_->model(), q_measured_, measured_.get());
+  if (t + 1e-9 >= next_frame_s_) {
+    Perceive();
+    next_frame_s_ += 1.0 / params_.camera_rate_hz;
+  }
+  Deliver();
+  Act();
+  robot_->EndCycle();
+  if (std::llround(t * 1000) % 10 == 0) MeasureClearance();
+  if (cycle_hook_) cycle_hook_();
+  if (recorder_->RowDue()) {
+    row_ = Row();
+    row_.insert(row_.end(), extra.begin(), extra.end());
+  }
+  return recorder_->AfterCycle(row_);
+}
+
+bool AssistiveRig::RunUntil(double seconds, const std::function<bool()>& done, const std::vector<double>* extra) {
+  static const std::vector<double> kNone;
+  const double end = time() + seconds;
+  while (time() < end) {
+    if (!Cycle(extra ? *extra : kNone)) return false;
+    if (done && done()) return true;
+  }
+  return false;
+}
+
+std::optional<Eigen::Vector3d> AssistiveRig::LaserDot() const { return dot_W_; }
+
+Eigen::Vector3d AssistiveRig::TipPosition() const {
+  const int id = robot_->sim().SiteId(config_.tool_site);
+  return Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * id);
+}
+
+double AssistiveRig::TipYaw() const {
+  const int id = robot_->sim().SiteId(config_.tool_site);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(robot_->sim().data()->site_xmat + 9 * id);
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+double AssistiveRig::GripperOpening() const { return robot_->state().gripper_opening; }
+
+std::vector<double> AssistiveRig::Row() const {
+  const SpotEstimate& s = delivered_;
+  std::vector<double> r = {double(s.valid), s.valid ? s.p_R.x() : kNaN, s.valid ? s.p_R.y() : kNaN, s.valid ? s.p_R.z() : kNaN};
+  for (int k = 0; k < 3; ++k) r.push_back(dot_W_ ? (*dot_W_)[k] : kNaN);
+  r.push_back(static_cast<double>(last_.mode));
+  r.push_back(executing_);
+  const int id = robot_->sim().SiteId(config_.tool_site);
+  const mjData* d = robot_->sim().data();
+  const Eigen::Vector3d p = TipPosition();
+  r.insert(r.end(), {p.x(), p.y(), p.z()});
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->site_xmat + 9 * id);
+  const Eigen::Quaterniond q{Eigen::Matrix3d(R)};
+  r.insert(r.end(), {q.w(), q.x(), q.y(), q.z()});
+  if (executing_ && plan_.solved()) {
+    KinematicData goal(robot_->model());
+    ForwardKinematics(robot_->model(), plan_.q_goal, &goal);
+    const Eigen::Vector3d g = FramePose(goal, planning_->tool().link, planning_->tool().X_LP).translation;
+    r.insert(r.end(), {g.x(), g.y(), g.z()});
+  } else {
+    r.insert(r.end(), {kNaN, kNaN, kNaN});
+  }
+  // Tool velocity from the measured joints (the Jacobian at the measured configuration).
+  Eigen::MatrixXd J(6, robot_->model().num_q());
+  const LinkFrame& tool = planning_->tool();
+  PointJacobian(robot_->model(), *measured_, tool.link, tool.X_LP.translation, J);
+  Eigen::VectorXd v;
+  robot_->MeasuredVelocity(&v);
+  const Eigen::Matrix<double, 6, 1> twist = J * v;
+  r.insert(r.end(), {twist[0], twist[1], twist[2], twist[5]});
+  r.push_back(robot_->state().gripper_opening);
+  r.push_back(gripper_target_);
+  const int jaw = mj_name2id(robot_->sim().model(), mjOBJ_ACTUATOR, "dagana_jaw");
+  r.push_back(jaw >= 0 ? d->actuator_force[jaw] : kNaN);
+  return r;
+}
+
+void AssistiveRig::AddAssistiveSummary(nlohmann::json* summary) const {
+  nlohmann::json& s = *summary;
+  s["dwell_goals"] = dwell_goals_;
+  s["dwell_cancels"] = cancels_;
+  s["goals_reached"] = goals_reached_;
+  s["keyboard_presses"] = keyboard_presses_;
+  s["plans"] = plans_;
+  std::vector<double> ms = plan_ms_;
+  std::sort(ms.begin(), ms.end());
+  s["plan_time_ms_median"] = ms.empty() ? nlohmann::json(nullptr) : nlohmann::json(ms[ms.size() / 2]);
+  s["plan_failures"] = plan_failures_;
+  s["path_stops"] = path_stops_;
+  s["plan_log"] = plan_messages_;
+  s["min_user_clearance_m"] = min_user_clearance_;
+  s["camera_frames"] = frames_;
+  s["detections_per_s"] = frames_ > 0 ? detections_ / std::max(1e-9, time()) : 0.0;
+  s["octomap_cells"] = planning_->map().occupied_leaves();
+  s["planner"] = config_.planner;
+  s["perception"] = options_.detector;
+}
+
+void AssistiveRig::SaveCameraImage(const std::filesystem::path& png) const {
+  if (frame_.rgb.empty()) return;
+  RgbImage image;
+  image.width = frame_.width();
+  image.height = frame_.height();
+  image.rgb = frame_.rgb;
+  WriteRgbImage(png, image);
+}
+
+std::vector<ShadedInterval> AssistiveRig::Shading(const std::string& prefix) const {
+  std::vector<ShadedInterval> out;
+  for (const CommandInterval& c : commands_) {
+    if (!prefix.empty() && c.what.rfind(prefix, 0) != 0) continue;
+    out.push_back({c.begin_s, c.end_s < c.begin_s ? time() : c.end_s, c.what, "", 0.18});
+  }
+  return out;
+}
+
+}  // namespace marionette

@@ -1,0 +1,148 @@
+#pragma once
+// AssistiveRig: the assistive laser interface closed in simulation (thesis ch. 8):
+//
+//   head-worn laser (PointingOperator held at the user's head) -> spot drawn into the workspace
+//   camera's rendered image, D435-like depth noise -> SpotNet -> SpotPipeline (depth -> world
+//   with the camera's calibration, spots on the arm dropped, tracker) -> LaserModes:
+//     environment: a 3 s dwell -> goal above the spot -> PoseIk + OMPL/FCL over the octomap ->
+//                  timed trajectory, executed through the whole-body controller and monitored
+//                  against every octomap update; pointing away cancels;
+//     keyboard:    a 1 s press -> tool velocity in the table frame / yaw about the tool axis /
+//                  gripper open or close.
+//   The octomap is fed from the same depth images at `octomap.rate_hz`.
+// The robot side sees only the detector's output on rendered images and the noisy depth.
+// Judging (clearance to the user, object poses) reads the simulator in the missions.
+
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "marionette/core/assistive/laser_modes.h"
+#include "marionette/core/laser/spot_pipeline.h"
+#include "marionette/missions/assistive_planning.h"
+#include "marionette/missions/mission.h"
+#include "marionette/missions/mission_recorder.h"
+#include "marionette/missions/pointing_operator.h"
+#include "marionette/missions/simulated_robot.h"
+#include "marionette/planning/shape_distance.h"
+
+namespace marionette {
+
+class OffscreenRenderer;
+class SpotDetector;
+
+struct AssistiveRigParams {
+  int camera_width = 1280;
+  int camera_height = 720;
+  double camera_rate_hz = 15.0;
+  double perception_latency_s = 0.05;
+  std::string user_body = "user";        // the beam starts inside the head: not hit by it
+  Eigen::Vector3d laser_on_head = Eigen::Vector3d(0.0, 0.06, 0.10);  // from the head centre (glasses)
+  double tracking_gain = 8.0;            // 1/s, reference correction while following a plan
+  double arrival_tolerance_rad = 0.01;   // a plan is done when every joint is this close
+};
+
+// One interval during which the user commanded something (the thesis's coloured areas).
+struct CommandInterval {
+  std::string what;  // "environment", "+x", "open", ...
+  double begin_s = 0.0, end_s = -1.0;
+};
+
+class AssistiveRig {
+ public:
+  AssistiveRig(const MissionOptions& options, const std::filesystem::path& world, AssistiveRigParams params = {});
+  ~AssistiveRig();
+
+  SimulatedRobot& robot() { return *robot_; }
+  PointingOperator& laser() { return *laser_; }
+  AssistivePlanning& planning() { return *planning_; }
+  MissionRecorder& recorder() { return *recorder_; }
+  const AssistiveConfig& config() const { return config_; }
+  double time() const;
+
+  // Call once the scene is placed: the recorder, the first octomap frames.
+  void Start(std::vector<std::string> extra_columns = {});
+  // One 1 ms control cycle; false when the viewer window was closed.
+  bool Cycle(const std::vector<double>& extra = {});
+  bool RunUntil(double seconds, const std::function<bool()>& done, const std::vector<double>* extra = nullptr);
+  void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
+
+  // Robot-side state.
+  bool executing() const { return executing_; }
+  LaserMode mode() const { return last_.mode; }
+  const std::vector<CommandInterval>& commands() const { return commands_; }
+  // What a person sees (simulator): the laser dot, the gripper tip, its yaw, its opening.
+  std::optional<Eigen::Vector3d> LaserDot() const;
+  Eigen::Vector3d TipPosition() const;
+  double TipYaw() const;
+  double GripperOpening() const;
+  // Smallest distance from the arm's collision geoms to the user's body so far (simulator).
+  double min_user_clearance() const { return min_user_clearance_; }
+
+  // Summary fields: dwell_goals, keyboard_presses, plans, plan_time_ms_median, plan_failures,
+  // path_stops, min_user_clearance_m, perception counts.
+  void AddAssistiveSummary(nlohmann::json* summary) const;
+  // The last workspace-camera image as the detector saw it (PNG).
+  void SaveCameraImage(const std::filesystem::path& png) const;
+  // Spans of the command intervals for plots.
+  std::vector<ShadedInterval> Shading(const std::string& prefix = "") const;
+
+ private:
+  void Perceive();
+  void Deliver();
+  void Act();
+  void StartPlan(const Eigen::Vector3d& goal_W);
+  void Stop();
+  void MeasureClearance();
+  void OpenInterval(const std::string& what);
+  void CloseInterval(const std::string& what);
+  std::vector<double> Row() const;
+
+  MissionOptions options_;
+  AssistiveRigParams params_;
+  AssistiveConfig config_;
+  std::unique_ptr<SimulatedRobot> robot_;
+  std::unique_ptr<PointingOperator> laser_;
+  std::unique_ptr<AssistivePlanning> planning_;
+  std::unique_ptr<MissionRecorder> recorder_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<SpotDetector> detector_;
+  std::unique_ptr<RobotBodyFilter> body_filter_;
+  std::unique_ptr<SpotPipeline> pipeline_;
+  std::unique_ptr<LaserModes> modes_;
+  std::unique_ptr<planning::ShapeDistance> clearance_;
+  std::vector<int> arm_geoms_, user_geoms_;
+  std::function<void()> cycle_hook_;
+  std::mt19937_64 rng_;
+  RgbdFrame frame_;
+  std::unique_ptr<KinematicData> measured_;
+  Eigen::VectorXd q_measured_;
+  std::deque<std::pair<double, SpotEstimate>> pending_;
+  SpotEstimate delivered_;
+  LaserModesOutput last_;
+  std::optional<Eigen::Vector3d> dot_W_;
+  int user_body_ = -1;
+  double next_frame_s_ = 0.0, next_map_s_ = 0.0;
+  // Execution.
+  bool executing_ = false;
+  planning::PlanResult plan_;
+  Eigen::VectorXd q_plan_, qd_plan_;
+  double gripper_target_ = 1.0;
+  int last_button_ = -1;
+  // Statistics.
+  int dwell_goals_ = 0, cancels_ = 0, keyboard_presses_ = 0, plans_ = 0, plan_failures_ = 0, path_stops_ = 0;
+  int goals_reached_ = 0;
+  std::vector<double> plan_ms_;
+  std::vector<std::string> plan_messages_;
+  long frames_ = 0, detections_ = 0;
+  double min_user_clearance_ = std::numeric_limits<double>::infinity();
+  std::vector<CommandInterval> commands_;
+  std::vector<double> row_;
+};
+
+}  // namespace marionette

@@ -1,0 +1,82 @@
+// The assistive rig closed in simulation: a spot held on the block for 3 s (SpotNet on the
+// workspace camera's rendered images, noisy depth) brings the gripper 0.10 m above it along a
+// planned path that never nears the user; the keyboard's -z button then lowers it at 0.025 m/s
+// while the spot stays, and "open" opens the gripper once.
+#include <gtest/gtest.h>
+
+#include "../src/assistive/assistive_rig.h"
+
+namespace marionette {
+namespace {
+
+Eigen::Vector3d BodyPosition(SimulatedRobot& robot, const std::string& body) {
+  return Eigen::Map<const Eigen::Vector3d>(robot.sim().data()->xpos + 3 * robot.sim().BodyId(body));
+}
+
+TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
+  MissionOptions options;
+  options.data_dir = MARIONETTE_TEST_DATA_DIR;
+  options.out_dir = std::filesystem::temp_directory_path() / "marionette_assistive_rig_test";
+  options.seed = 3;
+  AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml");
+  rig.robot().SetJointPositions(rig.robot().Posture("home", {}));
+  rig.robot().sim().Forward();
+  rig.Start();
+  // The user looks at their lap (no spot on the table), then at the block's top face.
+  rig.laser().SetAim(Eigen::Vector3d(0.05, -0.6, 0.45));
+  rig.RunUntil(1.0, {});
+  const Eigen::Vector3d block = BodyPosition(rig.robot(), "block");
+  rig.laser().AimAt(rig.time(), block + Eigen::Vector3d(0, 0, 0.04));
+  int reached = 0;
+  rig.RunUntil(14.0, [&] {
+    nlohmann::json s;
+    rig.AddAssistiveSummary(&s);
+    reached = s["goals_reached"];
+    return reached > 0;
+  });
+  nlohmann::json s;
+  rig.AddAssistiveSummary(&s);
+  if (reached != 1) {
+    rig.SaveCameraImage(options.out_dir / "camera.png");
+    if (rig.LaserDot()) ADD_FAILURE() << "dot " << rig.LaserDot()->transpose() << " block " << block.transpose();
+  }
+  ASSERT_EQ(reached, 1) << s.dump(1);
+  EXPECT_EQ(s["plans"], 1);
+  EXPECT_EQ(s["plan_failures"], 0) << s["plan_log"];
+  const Eigen::Vector3d tip = rig.TipPosition();
+  EXPECT_LT((tip.head<2>() - block.head<2>()).norm(), 0.03) << tip.transpose() << " vs " << block.transpose();
+  EXPECT_NEAR(tip.z(), block.z() + 0.04 + 0.10, 0.03);
+  // The keyboard: -z for 3 s (1 s to press, then 2 s of motion: about 5 cm).
+  const auto& buttons = rig.config().keyboard.buttons;
+  auto centre = [&](const std::string& name) {
+    for (const KeyboardButton& b : buttons)
+      if (b.name == name) return Eigen::Vector3d(rig.config().keyboard.X_WK * Eigen::Vector3d(b.centre_K.x(), b.centre_K.y(), 0));
+    ADD_FAILURE() << name;
+    return Eigen::Vector3d::Zero().eval();
+  };
+  rig.laser().AimAt(rig.time(), centre("-z"));
+  const double z0 = rig.TipPosition().z();
+  rig.RunUntil(3.6, {});
+  if (rig.TipPosition().z() > z0 - 0.03) {
+    rig.SaveCameraImage(options.out_dir / "keyboard.png");
+    nlohmann::json k;
+    rig.AddAssistiveSummary(&k);
+    ADD_FAILURE() << "mode " << static_cast<int>(rig.mode()) << " dot " << rig.LaserDot().value_or(Eigen::Vector3d::Zero()).transpose() << " target " << centre("-z").transpose() << "\n" << k.dump(1);
+  }
+  rig.laser().AimAt(rig.time(), Eigen::Vector3d(0.05, -0.6, 0.45));
+  rig.RunUntil(1.0, {});
+  const Eigen::Vector3d lowered = rig.TipPosition();
+  EXPECT_GT(z0 - lowered.z(), 0.03);
+  EXPECT_LT(z0 - lowered.z(), 0.07);
+  EXPECT_LT((lowered.head<2>() - tip.head<2>()).norm(), 0.01);
+  EXPECT_LT(rig.GripperOpening(), 0.2);
+  rig.laser().AimAt(rig.time(), centre("open"));
+  rig.RunUntil(3.0, {});
+  EXPECT_GT(rig.GripperOpening(), 0.8);
+  rig.AddAssistiveSummary(&s);
+  EXPECT_GE(s["keyboard_presses"].get<int>(), 2);
+  EXPECT_GT(s["min_user_clearance_m"].get<double>(), 0.05);
+}
+
+}  // namespace
+}  // namespace marionette
