@@ -13,6 +13,7 @@
 #include "marionette/perception/hsv_spot_detector.h"
 #include "marionette/perception/image_io.h"
 #include "marionette/render/offscreen_renderer.h"
+#include "../common/run_until.h"
 
 namespace marionette {
 namespace {
@@ -287,13 +288,7 @@ bool AssistiveRig::Cycle(const std::vector<double>& extra) {
 }
 
 bool AssistiveRig::RunUntil(double seconds, const std::function<bool()>& done, const std::vector<double>* extra) {
-  static const std::vector<double> kNone;
-  const double end = time() + seconds;
-  while (time() < end) {
-    if (!Cycle(extra ? *extra : kNone)) return false;
-    if (done && done()) return true;
-  }
-  return false;
+  return RunRigUntil(*this, seconds, done, extra);
 }
 
 std::optional<Eigen::Vector3d> AssistiveRig::LaserDot() const { return dot_W_; }

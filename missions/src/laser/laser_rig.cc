@@ -21,6 +21,7 @@
 #include "marionette/perception/image_io.h"
 #include "marionette/mujoco/camera_frame.h"
 #include "marionette/render/offscreen_renderer.h"
+#include "../common/run_until.h"
 
 namespace marionette {
 namespace {
@@ -386,13 +387,7 @@ bool LaserRig::Cycle(const std::vector<double>& extra) {
 }
 
 bool LaserRig::RunUntil(double seconds, const std::function<bool()>& done, const std::vector<double>* extra) {
-  static const std::vector<double> kNone;
-  const double end = time() + seconds;
-  while (time() < end) {
-    if (!Cycle(extra ? *extra : kNone)) return false;
-    if (done && done()) return true;
-  }
-  return false;
+  return RunRigUntil(*this, seconds, done, extra);
 }
 
 std::optional<Eigen::Vector3d> LaserRig::LaserDot() const {
