@@ -48,6 +48,9 @@ add_library(marionette_missions
   src/assistive/assistive_planning.cc
   src/assistive/plan_benchmark.cc
   src/assistive/assistive_rig.cc
+  src/assistive/assist_block.cc
+  src/assistive/assist_ball.cc
+  src/humans/assistive_user.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)

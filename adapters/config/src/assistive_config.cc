@@ -49,10 +49,11 @@ class AssistiveReader : public YamlFields {
           return true;
         });
       } else if (key == "goal") {
-        Keys(v, "goal", "approach_height_m", [&](const std::string& k, const YAML::Node& x) {
-          if (k != "approach_height_m") return false;
-          c.approach_height_m = Number(x, "goal.approach_height_m", Sign::kNonNegative);
-          if (c.approach_height_m > 0.5) Fail(x, "goal.approach_height_m", "is " + Scalar(x) + ", expected metres (<= 0.5)");
+        Keys(v, "goal", "approach_height_m, carry_height_m", [&](const std::string& k, const YAML::Node& x) {
+          if (k != "approach_height_m" && k != "carry_height_m") return false;
+          const double h = Number(x, "goal." + k, Sign::kNonNegative);
+          if (h > 0.5) Fail(x, "goal." + k, "is " + Scalar(x) + ", expected metres (<= 0.5)");
+          (k == "approach_height_m" ? c.approach_height_m : c.carry_height_m) = h;
           return true;
         });
       } else if (key == "planning") {

@@ -19,6 +19,7 @@ dwell:                        # environment mode: a still spot becomes a goal
 
 goal:
   approach_height_m: 0.10     # the tip stops this far above the pointed surface, tool down
+  carry_height_m: 0.16        # ... while the gripper holds something (it hangs below the tip)
 
 planning:
   planner: RRTConnect         # any OMPL geometric planner by name (marionette bench plan --help)

@@ -87,11 +87,11 @@ int AssistivePlanning::Integrate(const RgbdFrame& frame, const KinematicData& me
   return map_->Insert(depth, frame.intrinsics, X_WC_, body_filter_.get(), &measured);
 }
 
-RigidTransform AssistivePlanning::GoalAbove(const Eigen::Vector3d& spot_W, double yaw) const {
+RigidTransform AssistivePlanning::GoalAbove(const Eigen::Vector3d& spot_W, double yaw, double height_m) const {
   RigidTransform X;
   // Tool axis (+z of the tool frame) down; its x (the jaws' opening direction) at `yaw`.
   X.rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
-  X.translation = spot_W + Eigen::Vector3d(0, 0, config_.approach_height_m);
+  X.translation = spot_W + Eigen::Vector3d(0, 0, height_m);
   return X;
 }
 

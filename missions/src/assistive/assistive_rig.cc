@@ -69,7 +69,7 @@ AssistiveRig::AssistiveRig(const MissionOptions& options, const std::filesystem:
   user_body_ = mj_name2id(m, mjOBJ_BODY, params_.user_body.c_str());
   if (user_body_ < 0) throw std::invalid_argument("AssistiveRig: the world has no body '" + params_.user_body + "'");
   // The laser on the user's head: PointingOperator's hand is the emitter.
-  PointingOperatorParams pointer;
+  PointingOperatorParams pointer = params_.pointer;
   const int head = mj_name2id(m, mjOBJ_GEOM, "user_head");
   pointer.hand_W = Eigen::Vector3d(m->body_pos[3 * user_body_], m->body_pos[3 * user_body_ + 1], m->body_pos[3 * user_body_ + 2]) +
                    (head >= 0 ? Eigen::Vector3d(m->geom_pos[3 * head], m->geom_pos[3 * head + 1], m->geom_pos[3 * head + 2])
@@ -162,9 +162,11 @@ void AssistiveRig::Perceive() {
 }
 
 void AssistiveRig::Deliver() {
+  delivered_now_ = false;
   while (!pending_.empty() && pending_.front().first <= time() + 1e-9) {
     delivered_ = pending_.front().second;
     pending_.pop_front();
+    delivered_now_ = true;
   }
 }
 
@@ -186,7 +188,10 @@ void AssistiveRig::Stop() {
 
 void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
   const RigidTransform X_WT = FramePose(*measured_, planning_->tool().link, planning_->tool().X_LP);
-  const RigidTransform goal = planning_->GoalAbove(goal_W, AssistivePlanning::ToolYaw(X_WT));
+  // Holding something (the gripper told to close, its jaws stopped apart): it hangs below the tip.
+  const bool holding = gripper_target_ < 0.5 && robot_->state().gripper_opening > 0.05;
+  const RigidTransform goal = planning_->GoalAbove(goal_W, AssistivePlanning::ToolYaw(X_WT),
+                                                   holding ? config_.carry_height_m : config_.approach_height_m);
   Stop();
   // From where the controller's references are (the arm is at rest between commands).
   Eigen::VectorXd q_start = robot_->controller().q();
@@ -204,8 +209,11 @@ void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
 
 void AssistiveRig::Act() {
   const double t = time();
+  // The modes see a spot when the camera delivered one this cycle (the tracker's estimate of an
+  // accepted detection); between frames and after a miss, none: they bridge short gaps
+  // themselves (lost_after_s), and a spot that left does not linger as the tracker's hold.
   const Eigen::Vector3d p = delivered_.p_R;
-  last_ = modes_->Update(t, delivered_.valid ? &p : nullptr);
+  last_ = modes_->Update(t, delivered_now_ && delivered_.valid && delivered_.fresh ? &p : nullptr);
   if (last_.dwell.type == DwellEventType::kGoal) {
     ++dwell_goals_;
     StartPlan(last_.dwell.goal);
@@ -282,7 +290,8 @@ bool AssistiveRig::Cycle(const std::vector<double>& extra) {
   if (cycle_hook_) cycle_hook_();
   if (recorder_->RowDue()) {
     row_ = Row();
-    row_.insert(row_.end(), extra.begin(), extra.end());
+    const std::vector<double> more = extra_values_ ? extra_values_() : extra;
+    row_.insert(row_.end(), more.begin(), more.end());
   }
   return recorder_->AfterCycle(row_);
 }
@@ -296,6 +305,12 @@ std::optional<Eigen::Vector3d> AssistiveRig::LaserDot() const { return dot_W_; }
 Eigen::Vector3d AssistiveRig::TipPosition() const {
   const int id = robot_->sim().SiteId(config_.tool_site);
   return Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * id);
+}
+
+Eigen::Vector3d AssistiveRig::GapCentre() const {
+  const int id = robot_->sim().SiteId(config_.tool_site);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(robot_->sim().data()->site_xmat + 9 * id);
+  return TipPosition() + R * params_.gap_T;
 }
 
 double AssistiveRig::TipYaw() const {

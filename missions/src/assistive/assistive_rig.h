@@ -43,6 +43,10 @@ struct AssistiveRigParams {
   double perception_latency_s = 0.05;
   std::string user_body = "user";        // the beam starts inside the head: not hit by it
   Eigen::Vector3d laser_on_head = Eigen::Vector3d(0.0, 0.06, 0.10);  // from the head centre (glasses)
+  PointingOperatorParams pointer;        // head tremor and sweep speed (hand_W is set to the head)
+  // Between the open jaws, from the tip (tool frame: x towards the moving jaw, z out of the
+  // gripper): 4.5 cm off the fixed jaw's inner face, 3 cm up from the tips.
+  Eigen::Vector3d gap_T = Eigen::Vector3d(0.045, 0.0, -0.03);
   double tracking_gain = 8.0;            // 1/s, reference correction while following a plan
   double arrival_tolerance_rad = 0.01;   // a plan is done when every joint is this close
 };
@@ -71,6 +75,8 @@ class AssistiveRig {
   bool Cycle(const std::vector<double>& extra = {});
   bool RunUntil(double seconds, const std::function<bool()>& done, const std::vector<double>* extra = nullptr);
   void SetCycleHook(std::function<void()> hook) { cycle_hook_ = std::move(hook); }
+  // The values of the extra columns (given to Start), asked whenever a row is recorded.
+  void SetExtraColumns(std::function<std::vector<double>()> values) { extra_values_ = std::move(values); }
 
   // Robot-side state.
   bool executing() const { return executing_; }
@@ -79,6 +85,9 @@ class AssistiveRig {
   // What a person sees (simulator): the laser dot, the gripper tip, its yaw, its opening.
   std::optional<Eigen::Vector3d> LaserDot() const;
   Eigen::Vector3d TipPosition() const;
+  // The middle of the gap between the open jaws (`gap_T` in the tool frame): what a user lines up
+  // over an object to grasp it.
+  Eigen::Vector3d GapCentre() const;
   double TipYaw() const;
   double GripperOpening() const;
   // Smallest distance from the arm's collision geoms to the user's body so far (simulator).
@@ -118,12 +127,14 @@ class AssistiveRig {
   std::unique_ptr<planning::ShapeDistance> clearance_;
   std::vector<int> arm_geoms_, user_geoms_;
   std::function<void()> cycle_hook_;
+  std::function<std::vector<double>()> extra_values_;
   std::mt19937_64 rng_;
   RgbdFrame frame_;
   std::unique_ptr<KinematicData> measured_;
   Eigen::VectorXd q_measured_;
   std::deque<std::pair<double, SpotEstimate>> pending_;
   SpotEstimate delivered_;
+  bool delivered_now_ = false;
   LaserModesOutput last_;
   std::optional<Eigen::Vector3d> dot_W_;
   int user_body_ = -1;

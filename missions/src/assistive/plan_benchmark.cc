@@ -102,8 +102,7 @@ nlohmann::json RunPlanBenchmark(const PlanBenchmarkOptions& options) {
   int sampled = 0;
   while (static_cast<int>(goals.size()) < options.goals && sampled < 100 * options.goals) {
     ++sampled;
-    RigidTransform X = fast.GoalAbove(Eigen::Vector3d(ux(rng), uy(rng), uz(rng)), uyaw(rng));
-    X.translation.z() -= config.approach_height_m;  // the sample is the tip itself
+    const RigidTransform X = fast.GoalAbove(Eigen::Vector3d(ux(rng), uy(rng), uz(rng)), uyaw(rng), 0.0);
     Eigen::VectorXd q;
     if (oracle.Solve(home, X, [&](const Eigen::VectorXd& c) { return fast.scene().IsValid(c); }, &q) == PoseIkStatus::kSolved)
       goals.push_back(X);
@@ -119,9 +118,7 @@ nlohmann::json RunPlanBenchmark(const PlanBenchmarkOptions& options) {
     } else {
       p = Eigen::Vector3d(ubx(rng), uby(rng), ubz(rng));
     }
-    RigidTransform X = fast.GoalAbove(p, uyaw(rng));
-    X.translation = p;
-    unreachable.push_back(X);
+    unreachable.push_back(fast.GoalAbove(p, uyaw(rng), 0.0));
   }
 
   auto run = [&](AssistivePlanning& setup, Run* out) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "marionette/missions/mission.h"
+#include "assistive/assistive_missions.h"
 #include "autonomy/autonomy_missions.h"
 #include "haptics/haptics_missions.h"
 #include "laser/laser_missions.h"
@@ -27,6 +28,8 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeLaserWaypointsMission());
     all.push_back(MakeLaserPathMission());
     all.push_back(MakeLaserPickPlaceMission());
+    all.push_back(MakeAssistBlockMission());
+    all.push_back(MakeAssistBallMission());
     return all;
   }();
   return missions;

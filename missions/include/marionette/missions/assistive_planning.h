@@ -38,9 +38,9 @@ class AssistivePlanning {
   // One workspace-camera depth frame into the occupancy map; `measured` is the arm's kinematics
   // when the frame was taken. Returns the points inserted.
   int Integrate(const RgbdFrame& frame, const KinematicData& measured);
-  // The goal for a pointed spot: the tool tip `approach_height_m` above it, tool axis down, the
-  // gripper turned `yaw` about the vertical.
-  RigidTransform GoalAbove(const Eigen::Vector3d& spot_W, double yaw) const;
+  // The goal for a pointed spot: the tool tip `height_m` above it, tool axis down, the gripper
+  // turned `yaw` about the vertical.
+  RigidTransform GoalAbove(const Eigen::Vector3d& spot_W, double yaw, double height_m) const;
   // Yaw about the vertical of the tool's jaw axis at a tool pose (for keeping the user's yaw).
   static double ToolYaw(const RigidTransform& X_WT);
 

@@ -31,6 +31,7 @@ struct AssistiveConfig {
   PaperKeyboardParams keyboard;             // X_WK from keyboard.center and keyboard.yaw
   DwellGoalParams dwell;
   double approach_height_m = 0.10;          // the tool tip stops this far above the pointed spot
+  double carry_height_m = 0.16;             // ... and this far while the gripper holds something
   // Planning (planning adapter: ArmPlannerParams, CollisionSceneParams).
   std::string planner = "RRTConnect";
   double time_limit_s = 1.0;

@@ -1,0 +1,104 @@
+// Mission "assist-ball" [T 8.3.3]: the precise pick-and-place — a 6 cm foam ball into a paper cup
+// of 9 cm inner diameter, only by where the head-worn laser points: a dwell on the ball brings
+// the gripper above it, the keyboard opens, centres, lowers and closes the gripper, lifts; the ball
+// goes over the cup by a dwell on the cup (users 2 and 3) or by the keyboard (1, 4); the user
+// lowers it until it is just over the rim and lets it go.
+// Success (from the simulator): the ball rests inside the cup, the cup stands and was not pushed
+// more than 5 cm, the arm never touched the user, the user finished every step; plus the safety
+// checks every mission owes.
+#include <cmath>
+#include <random>
+
+#include "assistive_missions.h"
+#include "assistive_plots.h"
+#include "assistive_rig.h"
+#include "marionette/mujoco/free_body.h"
+#include "pick_place_steps.h"
+#include "table_objects.h"
+
+namespace marionette {
+namespace {
+
+constexpr double kBallRadius = 0.03;
+constexpr double kCupInnerRadius = 0.045;
+constexpr double kCupRim = 0.094;  // above the cup's base
+
+class AssistBall final : public Mission {
+ public:
+  std::string name() const override { return "assist-ball"; }
+  std::string description() const override {
+    return "Assistive arm: a head-worn laser (dwell goals, paper keyboard) puts a soft ball into a paper cup";
+  }
+  std::vector<MissionFlag> flags() const override { return {{"--user", true, "N  simulated user 1..4 (default 1)"}}; }
+
+  nlohmann::json Run(const MissionOptions& options) override {
+    const int user_id = static_cast<int>(FlagNumber(options, "--user", 1, 1, 4, "user"));
+    if (FlagSet(options, "--user") && std::stod(options.flags.at("--user")) != user_id)
+      throw std::invalid_argument("--user " + options.flags.at("--user") + ": expected 1, 2, 3 or 4");
+    const AssistiveUserHabits habits = AssistiveUserHabits::ForUser(user_id, options.seed);
+    AssistiveRigParams params;
+    params.pointer.tremor_rms_rad = habits.tremor_rms_rad;
+    params.pointer.sweep_speed_m_s = habits.sweep_speed_m_s;
+    AssistiveRig rig(options, options.data_dir / "worlds/assist_ball.xml", params);
+    SimulatedRobot& robot = rig.robot();
+    Simulation& sim = robot.sim();
+    robot.SetJointPositions(robot.config().Posture("home"));
+    std::mt19937_64 rng(options.seed * 2654435761ULL + 202);
+    Eigen::Vector2d ball_xy, cup_xy;
+    DrawTwoPlaces(&rng, 0.20, &ball_xy, &cup_xy);
+    PlaceFreeBody(sim, "ball_free", {ball_xy.x(), ball_xy.y(), kAssistiveTableTop + kBallRadius + 0.0005}, 0.0);
+    PlaceFreeBody(sim, "cup_free", {cup_xy.x(), cup_xy.y(), kAssistiveTableTop + 0.0002}, 0.0);
+    sim.Forward();
+    const int ball = sim.BodyId("ball"), cup = sim.BodyId("cup");
+    const int ball_joint = sim.JointId("ball_free");
+    rig.Start({"ball_x", "ball_y", "ball_z"});
+    rig.SetExtraColumns([&] {
+      const Eigen::Vector3d b = BodyPosition(sim, ball);
+      return std::vector<double>{b.x(), b.y(), b.z()};
+    });
+    rig.RunUntil(0.3, {});
+    const Eigen::Vector3d cup_start = BodyPosition(sim, cup);
+
+    AssistiveUser user(&rig, habits, options.seed);
+    const double t0 = rig.time();
+    PickPlaceTask task;
+    task.object = "ball";
+    task.centre_W = [&] { return BodyPosition(sim, ball); };
+    task.half_height = kBallRadius;
+    task.destination = "the cup";
+    task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, cup) + Eigen::Vector3d(0, 0, kCupRim)); };
+    task.release_clearance = 0.012;
+    task.grasp_below_centre = 0.005;
+    const std::vector<UserPhase> phases = PickPlaceSteps(rig, user, task);
+    UserPhases run;
+    run.Run(phases, [&] { return rig.time(); });
+    const double completion = rig.time() - t0;
+
+    MissionChecks checks;
+    const Eigen::Vector3d b_C = BodyRotation(sim, cup).transpose() * (BodyPosition(sim, ball) - BodyPosition(sim, cup));
+    const double off_axis = b_C.head<2>().norm();
+    checks.Add("ball_in_cup",
+               off_axis <= kCupInnerRadius - kBallRadius + 0.005 && b_C.z() < kCupRim &&
+                   FreeBodySpeed(sim.model(), sim.data(), ball_joint) < 0.05,
+               "ball " + FormatMeasure(off_axis) + " m off the cup's axis (<= " + FormatMeasure(kCupInnerRadius - kBallRadius + 0.005) +
+                   "), centre " + FormatMeasure(b_C.z()) + " m over its base (< rim " + FormatMeasure(kCupRim) + ")");
+    checks.AddAtLeast("cup_upright", BodyRotation(sim, cup)(2, 2), std::cos(10.0 * M_PI / 180.0), "(cos of the tilt)");
+    checks.AddAtMost("cup_not_pushed", (BodyPosition(sim, cup) - cup_start).head<2>().norm(), 0.05, "m");
+    checks.AddAtLeast("user_never_touched", rig.min_user_clearance(), 1e-9, "m clearance");
+    run.AddCheck(&checks, phases.size());
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
+    rig.AddAssistiveSummary(&summary);
+    summary["user"] = user_id;
+    summary["completion_time_s"] = completion;
+    summary["phases"] = run.ToJson();
+    summary["user_actions"] = user.log();
+    rig.SaveCameraImage(options.out_dir / "camera.png");
+    return rig.recorder().Finish(summary, AssistivePlots(rig, "ball"));
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Mission> MakeAssistBallMission() { return std::make_unique<AssistBall>(); }
+
+}  // namespace marionette

@@ -1,0 +1,111 @@
+// Mission "assist-block" [T 8.3.3]: a user with both arms impaired puts a wooden block into a
+// container with the assistive arm, only by where the head-worn laser points: a dwell on the
+// block brings the gripper above it (planned, collision-free), the paper keyboard aligns the
+// gripper's yaw with the block, opens it, centres it, lowers it and closes it; then +z lifts,
+// and the block goes to the container by a dwell on it (users 2 and 3) or by the keyboard (1, 4);
+// -z lowers it in and "open" lets it go.
+// Success (from the simulator): the block rests inside the container, the container was not
+// pushed more than 5 cm, the arm never touched the user (min clearance > 0), the user finished
+// every step; plus the safety checks every mission owes.
+#include <cmath>
+#include <random>
+
+#include "assistive_missions.h"
+#include "assistive_plots.h"
+#include "assistive_rig.h"
+#include "pick_place_steps.h"
+#include "table_objects.h"
+#include "marionette/mujoco/free_body.h"
+
+namespace marionette {
+namespace {
+
+constexpr double kBlockHalf[3] = {0.025, 0.025, 0.04};
+constexpr double kContainerInner = 0.087;   // inner half width
+constexpr double kContainerFloor = 0.008;   // floor top above the table
+constexpr double kContainerWallTop = 0.074;
+
+class AssistBlock final : public Mission {
+ public:
+  std::string name() const override { return "assist-block"; }
+  std::string description() const override {
+    return "Assistive arm: a head-worn laser (dwell goals, paper keyboard) puts a wooden block into a container";
+  }
+  std::vector<MissionFlag> flags() const override { return {{"--user", true, "N  simulated user 1..4 (default 1)"}}; }
+
+  nlohmann::json Run(const MissionOptions& options) override {
+    const int user_id = static_cast<int>(FlagNumber(options, "--user", 1, 1, 4, "user"));
+    if (FlagSet(options, "--user") && std::stod(options.flags.at("--user")) != user_id)
+      throw std::invalid_argument("--user " + options.flags.at("--user") + ": expected 1, 2, 3 or 4");
+    const AssistiveUserHabits habits = AssistiveUserHabits::ForUser(user_id, options.seed);
+    AssistiveRigParams params;
+    params.pointer.tremor_rms_rad = habits.tremor_rms_rad;
+    params.pointer.sweep_speed_m_s = habits.sweep_speed_m_s;
+    AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml", params);
+    SimulatedRobot& robot = rig.robot();
+    Simulation& sim = robot.sim();
+    robot.SetJointPositions(robot.config().Posture("home"));
+
+    // The scene from the seed: the block and the container on the table, apart, in reach, clear
+    // of the arm's base and of the keyboard.
+    std::mt19937_64 rng(options.seed * 2654435761ULL + 101);
+    Eigen::Vector2d block_xy, container_xy;
+    DrawTwoPlaces(&rng, 0.23, &block_xy, &container_xy);
+    std::uniform_real_distribution<double> yaw(-M_PI / 4, M_PI / 4);
+    const double block_yaw = yaw(rng);
+    PlaceFreeBody(sim, "block_free", {block_xy.x(), block_xy.y(), kAssistiveTableTop + kBlockHalf[2] + 0.0005}, block_yaw);
+    PlaceFreeBody(sim, "container_free", {container_xy.x(), container_xy.y(), kAssistiveTableTop + 0.0002}, 0.0);
+    sim.Forward();
+    const int block = sim.BodyId("block"), container = sim.BodyId("container");
+    const int block_joint = sim.JointId("block_free");
+    rig.Start({"block_x", "block_y", "block_z"});
+    rig.SetExtraColumns([&] {
+      const Eigen::Vector3d b = BodyPosition(sim, block);
+      return std::vector<double>{b.x(), b.y(), b.z()};
+    });
+    rig.RunUntil(0.3, {});  // objects settle
+    const Eigen::Vector3d container_start = BodyPosition(sim, container);
+
+    AssistiveUser user(&rig, habits, options.seed);
+    const double t0 = rig.time();
+    PickPlaceTask task;
+    task.object = "block";
+    task.centre_W = [&] { return BodyPosition(sim, block); };
+    task.half_height = kBlockHalf[2];
+    task.yaw = [&] { return BodyYaw(sim, block); };
+    task.destination = "the container";
+    task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, container) + Eigen::Vector3d(0, 0, kContainerFloor)); };
+    const std::vector<UserPhase> phases = PickPlaceSteps(rig, user, task);
+    UserPhases run;
+    run.Run(phases, [&] { return rig.time(); });
+    const double completion = rig.time() - t0;
+
+    // The verdict, from the simulator.
+    MissionChecks checks;
+    const Eigen::Vector3d b_C = BodyRotation(sim, container).transpose() * (BodyPosition(sim, block) - BodyPosition(sim, container));
+    const double inside = std::max(std::abs(b_C.x()), std::abs(b_C.y()));
+    checks.Add("block_in_container",
+               inside <= kContainerInner - 0.02 && b_C.z() < kContainerWallTop && FreeBodySpeed(sim.model(), sim.data(), block_joint) < 0.05,
+               "block centre " + FormatMeasure(inside) + " m from the container's axis (<= " + FormatMeasure(kContainerInner - 0.02) +
+                   "), " + FormatMeasure(b_C.z()) + " m over its base (< " + FormatMeasure(kContainerWallTop) + ")");
+    checks.AddAtMost("container_not_pushed", (BodyPosition(sim, container) - container_start).head<2>().norm(), 0.05, "m");
+    checks.AddAtLeast("user_never_touched", rig.min_user_clearance(), 1e-9, "m clearance");
+    run.AddCheck(&checks, phases.size());
+    nlohmann::json summary = rig.recorder().Summary(*this, checks);
+    rig.AddAssistiveSummary(&summary);
+    summary["user"] = user_id;
+    summary["completion_time_s"] = completion;
+    summary["phases"] = run.ToJson();
+    summary["user_actions"] = user.log();
+    summary["habits"] = {{"tremor_rms_rad", habits.tremor_rms_rad}, {"reaction_s", habits.reaction_s},
+                         {"transport", habits.transport_by_pointing ? "pointing" : "keyboard"}};
+    rig.SaveCameraImage(options.out_dir / "camera.png");
+    return rig.recorder().Finish(summary, AssistivePlots(rig, "block"));
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Mission> MakeAssistBlockMission() { return std::make_unique<AssistBlock>(); }
+
+}  // namespace marionette
