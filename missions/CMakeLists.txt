@@ -50,6 +50,7 @@ add_library(marionette_missions
   src/assistive/assistive_rig.cc
   src/assistive/assist_block.cc
   src/assistive/assist_ball.cc
+  src/assistive/assist_bread.cc
   src/humans/assistive_user.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)

@@ -1,5 +1,6 @@
 #include "marionette/planning/shape_distance.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -14,9 +15,20 @@ namespace marionette::planning {
 
 struct ShapeDistance::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> a, b;
+  std::vector<double> ra, rb;  // bounding-sphere radii about the shapes' centres
 };
 
 namespace {
+
+double BoundingRadius(const Shape& s) {
+  switch (s.type) {
+    case Shape::Type::kSphere: return s.size[0];
+    case Shape::Type::kCapsule: return s.size[0] + s.size[1];
+    case Shape::Type::kCylinder: return std::hypot(s.size[0], s.size[1]);
+    case Shape::Type::kBox: return s.size.norm();
+  }
+  return 0.0;
+}
 
 std::unique_ptr<fcl::CollisionObjectd> Make(const Shape& s) {
   if (!((s.size.array() > 0) || (s.size.array() == 0)).all()) throw std::invalid_argument("ShapeDistance: negative size");
@@ -43,8 +55,8 @@ std::unique_ptr<fcl::CollisionObjectd> Make(const Shape& s) {
 }  // namespace
 
 ShapeDistance::ShapeDistance(const std::vector<Shape>& a, const std::vector<Shape>& b) : impl_(std::make_unique<Impl>()) {
-  for (const Shape& s : a) impl_->a.push_back(Make(s));
-  for (const Shape& s : b) impl_->b.push_back(Make(s));
+  for (const Shape& s : a) impl_->a.push_back(Make(s)), impl_->ra.push_back(BoundingRadius(s));
+  for (const Shape& s : b) impl_->b.push_back(Make(s)), impl_->rb.push_back(BoundingRadius(s));
 }
 
 ShapeDistance::~ShapeDistance() = default;
@@ -57,10 +69,12 @@ double ShapeDistance::Min(const std::vector<Eigen::Isometry3d>& X_Wa, const std:
   double best = std::numeric_limits<double>::infinity();
   fcl::DistanceRequestd request;
   request.enable_signed_distance = true;
-  for (const auto& oa : impl_->a)
-    for (const auto& ob : impl_->b) {
+  for (std::size_t i = 0; i < X_Wa.size(); ++i)
+    for (std::size_t j = 0; j < X_Wb.size(); ++j) {
+      // Bounding spheres farther apart than the best so far cannot give a smaller distance.
+      if ((X_Wa[i].translation() - X_Wb[j].translation()).norm() - impl_->ra[i] - impl_->rb[j] > best) continue;
       fcl::DistanceResultd result;
-      fcl::distance(oa.get(), ob.get(), request, result);
+      fcl::distance(impl_->a[i].get(), impl_->b[j].get(), request, result);
       best = std::min(best, result.min_distance);
     }
   return best;

@@ -6,6 +6,7 @@
 
 namespace marionette {
 
+std::unique_ptr<Mission> MakeAssistBreadMission();
 std::unique_ptr<Mission> MakeAssistBlockMission();
 std::unique_ptr<Mission> MakeAssistBallMission();
 

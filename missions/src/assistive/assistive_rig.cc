@@ -121,7 +121,7 @@ double AssistiveRig::time() const { return robot_->sim().time(); }
 
 void AssistiveRig::Start(std::vector<std::string> extra_columns) {
   recorder_ = std::make_unique<MissionRecorder>(robot_.get(), options_, RigColumns(extra_columns));
-  gripper_target_ = robot_->state().gripper_opening;
+  gripper_target_ = gripper_command_ = robot_->state().gripper_opening;
   next_frame_s_ = next_map_s_ = time();
 }
 
@@ -261,7 +261,9 @@ void AssistiveRig::Act() {
     task.velocity.tail<3>() = k.yaw_rate * X.rotation.col(2);
     c.ik().AddTask(task);
   }
-  robot_->command().gripper_opening = gripper_target_;
+  const double step = params_.gripper_rate * robot_->dt();
+  gripper_command_ += std::clamp(gripper_target_ - gripper_command_, -step, step);
+  robot_->command().gripper_opening = gripper_command_;
 }
 
 void AssistiveRig::MeasureClearance() {

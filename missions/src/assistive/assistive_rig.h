@@ -49,6 +49,7 @@ struct AssistiveRigParams {
   Eigen::Vector3d gap_T = Eigen::Vector3d(0.045, 0.0, -0.03);
   double tracking_gain = 8.0;            // 1/s, reference correction while following a plan
   double arrival_tolerance_rad = 0.01;   // a plan is done when every joint is this close
+  double gripper_rate = 1.0;             // opening per second the gripper command ramps at (DAGANA: ~1 s)
 };
 
 // One interval during which the user commanded something (the thesis's coloured areas).
@@ -143,7 +144,8 @@ class AssistiveRig {
   bool executing_ = false;
   planning::PlanResult plan_;
   Eigen::VectorXd q_plan_, qd_plan_;
-  double gripper_target_ = 1.0;
+  double gripper_target_ = 1.0;   // what the user asked (1 open, 0 closed)
+  double gripper_command_ = 1.0;  // ramped towards it
   int last_button_ = -1;
   // Statistics.
   int dwell_goals_ = 0, cancels_ = 0, keyboard_presses_ = 0, plans_ = 0, plan_failures_ = 0, path_stops_ = 0;

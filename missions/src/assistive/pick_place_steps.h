@@ -27,7 +27,8 @@ struct PickPlaceTask {
   double release_clearance = 0.015;             // the object's bottom this far over drop_W when released
 };
 
-inline std::vector<UserPhase> PickPlaceSteps(AssistiveRig& rig, AssistiveUser& user, const PickPlaceTask& task) {
+// The grasp: dwell, align, open, centre, lower, close.
+inline std::vector<UserPhase> GraspSteps(AssistiveRig& rig, AssistiveUser& user, const PickPlaceTask& task) {
   const PickPlaceTask t = task;
   std::vector<UserPhase> steps;
   steps.push_back({"look at the " + t.object + " (dwell)", [&rig, &user, t] {
@@ -45,6 +46,13 @@ inline std::vector<UserPhase> PickPlaceSteps(AssistiveRig& rig, AssistiveUser& u
   steps.push_back({"lower around the " + t.object,
                    [&user, t] { return user.MoveTipTo(t.centre_W().z() - t.grasp_below_centre, 0.008); }});
   steps.push_back({"close on the " + t.object, [&user] { return user.Gripper(false); }});
+  return steps;
+}
+
+// The grasp, then lift, carry, lower, release, withdraw.
+inline std::vector<UserPhase> PickPlaceSteps(AssistiveRig& rig, AssistiveUser& user, const PickPlaceTask& task) {
+  const PickPlaceTask t = task;
+  std::vector<UserPhase> steps = GraspSteps(rig, user, task);
   steps.push_back({"lift", [&rig, &user] {
                      user.MaybeLookAway();
                      return user.MoveTipTo(rig.TipPosition().z() + 0.12, 0.015);

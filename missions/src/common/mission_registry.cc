@@ -28,6 +28,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeLaserWaypointsMission());
     all.push_back(MakeLaserPathMission());
     all.push_back(MakeLaserPickPlaceMission());
+    all.push_back(MakeAssistBreadMission());
     all.push_back(MakeAssistBlockMission());
     all.push_back(MakeAssistBallMission());
     return all;
