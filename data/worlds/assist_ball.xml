@@ -7,11 +7,12 @@
     <material name="cup_mat" rgba="0.85 0.85 0.8 1" specular="0.1" shininess="0.2"/>
   </asset>
   <worldbody>
-    <!-- 6 cm foam ball, 25 g, soft contact -->
+    <!-- 6 cm foam ball, 25 g -->
     <body name="ball" pos="-0.15 0.05 0.78">
       <freejoint name="ball_free"/>
-      <geom name="ball" type="sphere" size="0.03" mass="0.025" material="ball_mat" condim="4" friction="1.2 0.02 0.002"
-            solref="0.01 1" solimp="0.9 0.97 0.003"/>
+      <!-- foam: grippy (rolling friction, condim 6) and slightly soft -->
+      <geom name="ball" type="sphere" size="0.03" mass="0.025" material="ball_mat" condim="6" friction="1.5 0.05 0.02"
+            solref="0.006 1" solimp="0.9 0.97 0.002"/>
     </body>
     <!-- paper cup: 9 cm inner diameter, 9 cm high, 60 g -->
     <body name="cup" pos="-0.2 -0.15 0.75">

@@ -68,7 +68,7 @@ class AssistBall final : public Mission {
     task.destination = "the cup";
     task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, cup) + Eigen::Vector3d(0, 0, kCupRim)); };
     task.release_clearance = 0.012;
-    task.grasp_below_centre = 0.005;
+    task.grasp_below_centre = 0.018;  // the fixed jaw's end well under the equator: the ball cannot roll under it
     const std::vector<UserPhase> phases = PickPlaceSteps(rig, user, task);
     UserPhases run;
     run.Run(phases, [&] { return rig.time(); });

@@ -231,8 +231,8 @@ void AssistiveRig::Act() {
     }
     last_button_ = k.button;
   }
-  if (k.gripper > 0) gripper_target_ = 1.0;
-  if (k.gripper < 0) gripper_target_ = 0.0;
+  if (k.gripper > 0) gripper_target_ = 1.0, grip_holding_ = false;
+  if (k.gripper < 0) gripper_target_ = 0.0, grip_holding_ = false;
 
   WholeBodyController& c = robot_->controller();
   const std::vector<int>& arm_q = planning_->arm_q();
@@ -261,8 +261,24 @@ void AssistiveRig::Act() {
     task.velocity.tail<3>() = k.yaw_rate * X.rotation.col(2);
     c.ik().AddTask(task);
   }
-  const double step = params_.gripper_rate * robot_->dt();
-  gripper_command_ += std::clamp(gripper_target_ - gripper_command_, -step, step);
+  // Closing: hold a gentle squeeze once the jaws have stalled on something (measured opening).
+  const double opening = robot_->state().gripper_opening;
+  if (gripper_target_ < 0.5 && !grip_holding_) {
+    // Stalled: the opening stays within 5 mrad for grip_stall_s while the command is well below it.
+    if (std::abs(opening - grip_last_opening_) > 0.005 || opening < 0.05 || gripper_command_ > opening - 0.1)
+      grip_last_opening_ = opening, grip_still_since_ = t;
+    if (t - grip_still_since_ >= params_.grip_stall_s) {
+      grip_holding_ = true;
+      gripper_command_ = std::max(0.0, opening - params_.grip_squeeze);
+    }
+  }
+  if (grip_holding_) {
+    // A steady squeeze: the command stays grip_squeeze under the jaws however the object gives.
+    gripper_command_ = std::max(0.0, opening - params_.grip_squeeze);
+  } else {
+    const double step = params_.gripper_rate * robot_->dt();
+    gripper_command_ += std::clamp(gripper_target_ - gripper_command_, -step, step);
+  }
   robot_->command().gripper_opening = gripper_command_;
 }
 

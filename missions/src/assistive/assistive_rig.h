@@ -50,6 +50,12 @@ struct AssistiveRigParams {
   double tracking_gain = 8.0;            // 1/s, reference correction while following a plan
   double arrival_tolerance_rad = 0.01;   // a plan is done when every joint is this close
   double gripper_rate = 1.0;             // opening per second the gripper command ramps at (DAGANA: ~1 s)
+  // Closing on something: once the jaws stall (opening still for `grip_stall_s` above 0.05) the
+  // command stays `grip_squeeze` under the measured opening — a steady squeeze (about
+  // kp · grip_squeeze) rather than the servo's full force, which crushes a soft ball out of the
+  // jaws, and one that does not fade as a soft object gives.
+  double grip_stall_s = 0.2;
+  double grip_squeeze = 0.08;
 };
 
 // One interval during which the user commanded something (the thesis's coloured areas).
@@ -146,6 +152,8 @@ class AssistiveRig {
   Eigen::VectorXd q_plan_, qd_plan_;
   double gripper_target_ = 1.0;   // what the user asked (1 open, 0 closed)
   double gripper_command_ = 1.0;  // ramped towards it
+  double grip_last_opening_ = 1.0, grip_still_since_ = -1.0;
+  bool grip_holding_ = false;
   int last_button_ = -1;
   // Statistics.
   int dwell_goals_ = 0, cancels_ = 0, keyboard_presses_ = 0, plans_ = 0, plan_failures_ = 0, path_stops_ = 0;

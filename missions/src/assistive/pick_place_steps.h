@@ -53,18 +53,23 @@ inline std::vector<UserPhase> GraspSteps(AssistiveRig& rig, AssistiveUser& user,
 inline std::vector<UserPhase> PickPlaceSteps(AssistiveRig& rig, AssistiveUser& user, const PickPlaceTask& task) {
   const PickPlaceTask t = task;
   std::vector<UserPhase> steps = GraspSteps(rig, user, task);
-  steps.push_back({"lift", [&rig, &user] {
+  steps.push_back({"lift", [&rig, &user, t] {
                      user.MaybeLookAway();
-                     return user.MoveTipTo(rig.TipPosition().z() + 0.12, 0.015);
+                     const auto in_jaws = [&rig, t] { return (t.centre_W() - rig.GapCentre()).norm() < 0.06; };
+                     return user.MoveTipTo(rig.TipPosition().z() + 0.12, 0.015, in_jaws) && in_jaws();
                    }});
-  steps.push_back({"carry to " + t.destination, [&user, t] {
+  // They watch that the object comes along: one that slipped out of the jaws ends the task.
+  const auto in_jaws = [&rig, t] { return (t.centre_W() - rig.GapCentre()).norm() < 0.06; };
+  steps.push_back({"carry to " + t.destination, [&user, t, in_jaws] {
+                     if (!in_jaws()) return false;
                      if (user.habits().transport_by_pointing) user.PointAt(t.drop_W());
-                     return user.CentreOver(t.drop_W().head<2>(), t.centre_W);
+                     return in_jaws() && user.CentreOver(t.drop_W().head<2>(), t.centre_W, in_jaws);
                    }});
-  steps.push_back({"lower into " + t.destination, [&rig, &user, t] {
+  steps.push_back({"lower into " + t.destination, [&rig, &user, t, in_jaws] {
+                     if (!in_jaws()) return false;
                      // They watch the object: its bottom just over the destination.
                      const double bottom = t.centre_W().z() - t.half_height;
-                     return user.MoveTipTo(rig.TipPosition().z() + t.drop_W().z() + t.release_clearance - bottom, 0.01);
+                     return user.MoveTipTo(rig.TipPosition().z() + t.drop_W().z() + t.release_clearance - bottom, 0.01, in_jaws);
                    }});
   steps.push_back({"release", [&user] { return user.Gripper(true); }});
   steps.push_back({"withdraw", [&rig, &user] {

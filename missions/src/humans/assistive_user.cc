@@ -158,12 +158,16 @@ bool AssistiveUser::Gripper(bool open) {
 }
 
 bool AssistiveUser::Drive(const std::string& plus, const std::string& minus, const std::function<double()>& error,
-                          double tolerance, double speed) {
+                          double tolerance, double speed, const std::function<bool()>& watch) {
   std::uniform_real_distribution<double> judgement(0.8, 1.2);
   const double press_s = rig_->config().keyboard.press_s;
   // The smallest step a press makes: they leave as soon as it has pressed (counting the second).
   const double min_step = speed * (0.08 + kLeaveButton_s);
   for (int attempt = 0; attempt < 8; ++attempt) {
+    if (watch && !watch()) {
+      Log("it is not in the gripper any more");
+      return false;
+    }
     const double e = error();
     if (std::abs(e) <= std::max(tolerance, 0.6 * min_step)) return true;
     const double sign = e > 0 ? 1.0 : -1.0;
@@ -179,7 +183,7 @@ bool AssistiveUser::Drive(const std::string& plus, const std::string& minus, con
       Hold(button, [&] {
         const double now = sign * error();
         if (now < best - 0.2 * speed) best = now, best_at = rig_->time();
-        stalled = rig_->time() - best_at > 2.5;
+        stalled = rig_->time() - best_at > 2.5 || (watch && !watch());
         return now <= lead || stalled;
       }, timeout);
       if (stalled) {
@@ -206,19 +210,22 @@ bool AssistiveUser::AlignYaw(double yaw, double period) {
                rig_->config().keyboard.yaw_speed);
 }
 
-bool AssistiveUser::CentreOver(const Eigen::Vector2d& xy, const std::function<Eigen::Vector3d()>& point) {
+bool AssistiveUser::CentreOver(const Eigen::Vector2d& xy, const std::function<Eigen::Vector3d()>& point,
+                               const std::function<bool()>& watch) {
   const double v = rig_->config().keyboard.linear_speed, tol = habits_.position_tolerance_m;
   const auto at = [&] { return point ? point() : rig_->TipPosition(); };
   for (int round = 0; round < 2; ++round) {
-    const bool x = Drive("+x", "-x", [&] { return xy.x() - at().x(); }, tol, v);
-    const bool y = Drive("+y", "-y", [&] { return xy.y() - at().y(); }, tol, v);
+    const bool x = Drive("+x", "-x", [&] { return xy.x() - at().x(); }, tol, v, watch);
+    if (watch && !watch()) return false;
+    const bool y = Drive("+y", "-y", [&] { return xy.y() - at().y(); }, tol, v, watch);
+    if (watch && !watch()) return false;
     if (x && y && (at().head<2>() - xy).cwiseAbs().maxCoeff() <= std::max(tol, 0.6 * v * 0.53)) return true;
   }
   return false;
 }
 
-bool AssistiveUser::MoveTipTo(double z, double tolerance_m) {
-  return Drive("+z", "-z", [&] { return z - rig_->TipPosition().z(); }, tolerance_m, rig_->config().keyboard.linear_speed);
+bool AssistiveUser::MoveTipTo(double z, double tolerance_m, const std::function<bool()>& watch) {
+  return Drive("+z", "-z", [&] { return z - rig_->TipPosition().z(); }, tolerance_m, rig_->config().keyboard.linear_speed, watch);
 }
 
 }  // namespace marionette

@@ -61,8 +61,11 @@ class AssistiveUser {
   bool AlignYaw(double yaw, double period);
   // `point`: what they line up over xy (default the tip; the gap between the jaws to grasp, the
   // carried object to put it down).
-  bool CentreOver(const Eigen::Vector2d& xy, const std::function<Eigen::Vector3d()>& point = {});
-  bool MoveTipTo(double z, double tolerance_m);
+  // `watch` (optional): what must stay true meanwhile (the object still in the jaws); they stop
+  // and give up when it is not.
+  bool CentreOver(const Eigen::Vector2d& xy, const std::function<Eigen::Vector3d()>& point = {},
+                  const std::function<bool()>& watch = {});
+  bool MoveTipTo(double z, double tolerance_m, const std::function<bool()>& watch = {});
 
   const AssistiveUserHabits& habits() const { return habits_; }
   double thinking_s() const;  // a pause before the next step
@@ -76,7 +79,7 @@ class AssistiveUser {
   // Holds a motion button while `remaining()` (signed distance to go along the button's
   // direction, m or rad) stays above what will pass during their reaction.
   bool Drive(const std::string& plus, const std::string& minus, const std::function<double()>& error, double tolerance,
-             double speed);
+             double speed, const std::function<bool()>& watch = {});
 
   AssistiveRig* rig_;
   AssistiveUserHabits habits_;
