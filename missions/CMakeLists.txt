@@ -93,6 +93,9 @@ if(MARIONETTE_BUILD_TESTS)
   # The assistive rig: dwell -> planned motion, keyboard presses, with SpotNet in the loop.
   marionette_add_test(NAME assistive_rig_test SOURCES test/assistive_rig_test.cc
                       LIBS marionette::missions LABELS integration)
+  # The assistive missions end to end (about 2 minutes).
+  marionette_add_test(NAME assistive_missions_test SOURCES test/assistive_missions_test.cc
+                      LIBS marionette::missions LABELS integration)
   # Data models (worlds, robots, cameras, grasp) checked in simulation; reads the reference
   # CENTAURO URDF from the shared folder when present.
   marionette_add_test(NAME worlds_test SOURCES test/worlds_test.cc

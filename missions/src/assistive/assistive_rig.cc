@@ -339,7 +339,7 @@ double AssistiveRig::TipYaw() const {
 
 double AssistiveRig::GripperOpening() const { return robot_->state().gripper_opening; }
 
-std::vector<double> AssistiveRig::Row() const {
+std::vector<double> AssistiveRig::Row() {
   const SpotEstimate& s = delivered_;
   std::vector<double> r = {double(s.valid), s.valid ? s.p_R.x() : kNaN, s.valid ? s.p_R.y() : kNaN, s.valid ? s.p_R.z() : kNaN};
   for (int k = 0; k < 3; ++k) r.push_back(dot_W_ ? (*dot_W_)[k] : kNaN);
@@ -360,14 +360,22 @@ std::vector<double> AssistiveRig::Row() const {
   } else {
     r.insert(r.end(), {kNaN, kNaN, kNaN});
   }
-  // Tool velocity from the measured joints (the Jacobian at the measured configuration).
-  Eigen::MatrixXd J(6, robot_->model().num_q());
+  // Tool velocity as the thesis plots it: differentiated from the sensed joint positions (the
+  // tool pose by forward kinematics), smoothed by a moving average (exponential, ~50 ms).
   const LinkFrame& tool = planning_->tool();
-  PointJacobian(robot_->model(), *measured_, tool.link, tool.X_LP.translation, J);
-  Eigen::VectorXd v;
-  robot_->MeasuredVelocity(&v);
-  const Eigen::Matrix<double, 6, 1> twist = J * v;
-  r.insert(r.end(), {twist[0], twist[1], twist[2], twist[5]});
+  const RigidTransform X = FramePose(*measured_, tool.link, tool.X_LP);
+  const double yaw = AssistivePlanning::ToolYaw(X), now = time();
+  if (velocity_time_ >= 0 && now > velocity_time_) {
+    const double dt = now - velocity_time_, alpha = std::min(1.0, dt / 0.05);
+    const Eigen::Vector3d v = (X.translation - velocity_p_) / dt;
+    const double wz = std::remainder(yaw - velocity_yaw_, 2 * M_PI) / dt;
+    velocity_filtered_.head<3>() += alpha * (v - velocity_filtered_.head<3>());
+    velocity_filtered_[3] += alpha * (wz - velocity_filtered_[3]);
+  }
+  velocity_time_ = now;
+  velocity_p_ = X.translation;
+  velocity_yaw_ = yaw;
+  r.insert(r.end(), {velocity_filtered_[0], velocity_filtered_[1], velocity_filtered_[2], velocity_filtered_[3]});
   r.push_back(robot_->state().gripper_opening);
   r.push_back(gripper_target_);
   const int jaw = mj_name2id(robot_->sim().model(), mjOBJ_ACTUATOR, "dagana_jaw");

@@ -117,7 +117,7 @@ class AssistiveRig {
   void MeasureClearance();
   void OpenInterval(const std::string& what);
   void CloseInterval(const std::string& what);
-  std::vector<double> Row() const;
+  std::vector<double> Row();
 
   MissionOptions options_;
   AssistiveRigParams params_;
@@ -164,6 +164,10 @@ class AssistiveRig {
   double min_user_clearance_ = std::numeric_limits<double>::infinity();
   std::vector<CommandInterval> commands_;
   std::vector<double> row_;
+  // The logged tool velocity (differentiated, smoothed).
+  double velocity_time_ = -1.0, velocity_yaw_ = 0.0;
+  Eigen::Vector3d velocity_p_ = Eigen::Vector3d::Zero();
+  Eigen::Vector4d velocity_filtered_ = Eigen::Vector4d::Zero();
 };
 
 }  // namespace marionette
