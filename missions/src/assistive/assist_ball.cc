@@ -10,11 +10,9 @@
 #include <random>
 
 #include "assistive_missions.h"
-#include "assistive_plots.h"
-#include "assistive_rig.h"
+#include "assistive_mission.h"
 #include "marionette/mujoco/free_body.h"
 #include "pick_place_steps.h"
-#include "table_objects.h"
 
 namespace marionette {
 namespace {
@@ -29,38 +27,20 @@ class AssistBall final : public Mission {
   std::string description() const override {
     return "Assistive arm: a head-worn laser (dwell goals, paper keyboard) puts a soft ball into a paper cup";
   }
-  std::vector<MissionFlag> flags() const override { return {{"--user", true, "N  simulated user 1..4 (default 1)"}}; }
+  std::vector<MissionFlag> flags() const override { return {kUserFlag}; }
 
   nlohmann::json Run(const MissionOptions& options) override {
-    const int user_id = static_cast<int>(FlagNumber(options, "--user", 1, 1, 4, "user"));
-    if (FlagSet(options, "--user") && std::stod(options.flags.at("--user")) != user_id)
-      throw std::invalid_argument("--user " + options.flags.at("--user") + ": expected 1, 2, 3 or 4");
-    const AssistiveUserHabits habits = AssistiveUserHabits::ForUser(user_id, options.seed);
-    AssistiveRigParams params;
-    params.pointer.tremor_rms_rad = habits.tremor_rms_rad;
-    params.pointer.sweep_speed_m_s = habits.sweep_speed_m_s;
-    AssistiveRig rig(options, options.data_dir / "worlds/assist_ball.xml", params);
-    SimulatedRobot& robot = rig.robot();
-    Simulation& sim = robot.sim();
-    robot.SetJointPositions(robot.config().Posture("home"));
+    AssistiveSession session(options, "assist_ball.xml", "ball");
+    Simulation& sim = session.sim();
     std::mt19937_64 rng(options.seed * 2654435761ULL + 202);
     Eigen::Vector2d ball_xy, cup_xy;
     DrawTwoPlaces(&rng, 0.20, &ball_xy, &cup_xy);
     PlaceFreeBody(sim, "ball_free", {ball_xy.x(), ball_xy.y(), kAssistiveTableTop + kBallRadius + 0.0005}, 0.0);
     PlaceFreeBody(sim, "cup_free", {cup_xy.x(), cup_xy.y(), kAssistiveTableTop + 0.0002}, 0.0);
-    sim.Forward();
+    session.Start();
     const int ball = sim.BodyId("ball"), cup = sim.BodyId("cup");
-    const int ball_joint = sim.JointId("ball_free");
-    rig.Start({"ball_x", "ball_y", "ball_z"});
-    rig.SetExtraColumns([&] {
-      const Eigen::Vector3d b = BodyPosition(sim, ball);
-      return std::vector<double>{b.x(), b.y(), b.z()};
-    });
-    rig.RunUntil(0.3, {});
     const Eigen::Vector3d cup_start = BodyPosition(sim, cup);
 
-    AssistiveUser user(&rig, habits, options.seed);
-    const double t0 = rig.time();
     PickPlaceTask task;
     task.object = "ball";
     task.centre_W = [&] { return BodyPosition(sim, ball); };
@@ -69,31 +49,17 @@ class AssistBall final : public Mission {
     task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, cup) + Eigen::Vector3d(0, 0, kCupRim)); };
     task.release_clearance = 0.012;
     task.grasp_below_centre = 0.018;  // the fixed jaw's end well under the equator: the ball cannot roll under it
-    const std::vector<UserPhase> phases = PickPlaceSteps(rig, user, task);
-    UserPhases run;
-    run.Run(phases, [&] { return rig.time(); });
-    const double completion = rig.time() - t0;
-
-    MissionChecks checks;
-    const Eigen::Vector3d b_C = BodyRotation(sim, cup).transpose() * (BodyPosition(sim, ball) - BodyPosition(sim, cup));
-    const double off_axis = b_C.head<2>().norm();
-    checks.Add("ball_in_cup",
-               off_axis <= kCupInnerRadius - kBallRadius + 0.005 && b_C.z() < kCupRim &&
-                   FreeBodySpeed(sim.model(), sim.data(), ball_joint) < 0.05,
-               "ball " + FormatMeasure(off_axis) + " m off the cup's axis (<= " + FormatMeasure(kCupInnerRadius - kBallRadius + 0.005) +
-                   "), centre " + FormatMeasure(b_C.z()) + " m over its base (< rim " + FormatMeasure(kCupRim) + ")");
-    checks.AddAtLeast("cup_upright", BodyRotation(sim, cup)(2, 2), std::cos(10.0 * M_PI / 180.0), "(cos of the tilt)");
-    checks.AddAtMost("cup_not_pushed", (BodyPosition(sim, cup) - cup_start).head<2>().norm(), 0.05, "m");
-    checks.AddAtLeast("user_never_touched", rig.min_user_clearance(), 1e-9, "m clearance");
-    run.AddCheck(&checks, phases.size());
-    nlohmann::json summary = rig.recorder().Summary(*this, checks);
-    rig.AddAssistiveSummary(&summary);
-    summary["user"] = user_id;
-    summary["completion_time_s"] = completion;
-    summary["phases"] = run.ToJson();
-    summary["user_actions"] = user.log();
-    rig.SaveCameraImage(options.out_dir / "camera.png");
-    return rig.recorder().Finish(summary, AssistivePlots(rig, "ball"));
+    return session.Finish(*this, options, PickPlaceSteps(*session.rig, *session.user, task), [&](MissionChecks* checks, nlohmann::json*) {
+      const Eigen::Vector3d b_C = BodyRotation(sim, cup).transpose() * (BodyPosition(sim, ball) - BodyPosition(sim, cup));
+      const double off_axis = b_C.head<2>().norm();
+      const bool at_rest = FreeBodySpeed(sim.model(), sim.data(), sim.JointId("ball_free")) < 0.05;
+      checks->Add("ball_in_cup", off_axis <= kCupInnerRadius - kBallRadius + 0.005 && b_C.z() < kCupRim && at_rest,
+                  "ball " + FormatMeasure(off_axis) + " m off the cup's axis (<= " +
+                      FormatMeasure(kCupInnerRadius - kBallRadius + 0.005) + "), centre " + FormatMeasure(b_C.z()) +
+                      " m over its base (< rim " + FormatMeasure(kCupRim) + ")" + (at_rest ? "" : ", still moving"));
+      checks->AddAtLeast("cup_upright", BodyRotation(sim, cup)(2, 2), std::cos(10.0 * M_PI / 180.0), "(cos of the tilt)");
+      checks->AddAtMost("cup_not_pushed", (BodyPosition(sim, cup) - cup_start).head<2>().norm(), 0.05, "m");
+    });
   }
 };
 

@@ -11,10 +11,8 @@
 #include <random>
 
 #include "assistive_missions.h"
-#include "assistive_plots.h"
-#include "assistive_rig.h"
+#include "assistive_mission.h"
 #include "pick_place_steps.h"
-#include "table_objects.h"
 #include "marionette/mujoco/free_body.h"
 
 namespace marionette {
@@ -31,43 +29,23 @@ class AssistBlock final : public Mission {
   std::string description() const override {
     return "Assistive arm: a head-worn laser (dwell goals, paper keyboard) puts a wooden block into a container";
   }
-  std::vector<MissionFlag> flags() const override { return {{"--user", true, "N  simulated user 1..4 (default 1)"}}; }
+  std::vector<MissionFlag> flags() const override { return {kUserFlag}; }
 
   nlohmann::json Run(const MissionOptions& options) override {
-    const int user_id = static_cast<int>(FlagNumber(options, "--user", 1, 1, 4, "user"));
-    if (FlagSet(options, "--user") && std::stod(options.flags.at("--user")) != user_id)
-      throw std::invalid_argument("--user " + options.flags.at("--user") + ": expected 1, 2, 3 or 4");
-    const AssistiveUserHabits habits = AssistiveUserHabits::ForUser(user_id, options.seed);
-    AssistiveRigParams params;
-    params.pointer.tremor_rms_rad = habits.tremor_rms_rad;
-    params.pointer.sweep_speed_m_s = habits.sweep_speed_m_s;
-    AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml", params);
-    SimulatedRobot& robot = rig.robot();
-    Simulation& sim = robot.sim();
-    robot.SetJointPositions(robot.config().Posture("home"));
-
-    // The scene from the seed: the block and the container on the table, apart, in reach, clear
-    // of the arm's base and of the keyboard.
+    AssistiveSession session(options, "assist_block.xml", "block");
+    Simulation& sim = session.sim();
+    // The scene from the seed: the block (turned up to 45 degrees) and the container on the
+    // table, apart, in reach, clear of the arm's base and of the keyboard.
     std::mt19937_64 rng(options.seed * 2654435761ULL + 101);
     Eigen::Vector2d block_xy, container_xy;
     DrawTwoPlaces(&rng, 0.23, &block_xy, &container_xy);
-    std::uniform_real_distribution<double> yaw(-M_PI / 4, M_PI / 4);
-    const double block_yaw = yaw(rng);
+    const double block_yaw = std::uniform_real_distribution<double>(-M_PI / 4, M_PI / 4)(rng);
     PlaceFreeBody(sim, "block_free", {block_xy.x(), block_xy.y(), kAssistiveTableTop + kBlockHalf[2] + 0.0005}, block_yaw);
     PlaceFreeBody(sim, "container_free", {container_xy.x(), container_xy.y(), kAssistiveTableTop + 0.0002}, 0.0);
-    sim.Forward();
+    session.Start();
     const int block = sim.BodyId("block"), container = sim.BodyId("container");
-    const int block_joint = sim.JointId("block_free");
-    rig.Start({"block_x", "block_y", "block_z"});
-    rig.SetExtraColumns([&] {
-      const Eigen::Vector3d b = BodyPosition(sim, block);
-      return std::vector<double>{b.x(), b.y(), b.z()};
-    });
-    rig.RunUntil(0.3, {});  // objects settle
     const Eigen::Vector3d container_start = BodyPosition(sim, container);
 
-    AssistiveUser user(&rig, habits, options.seed);
-    const double t0 = rig.time();
     PickPlaceTask task;
     task.object = "block";
     task.centre_W = [&] { return BodyPosition(sim, block); };
@@ -75,32 +53,16 @@ class AssistBlock final : public Mission {
     task.yaw = [&] { return BodyYaw(sim, block); };
     task.destination = "the container";
     task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, container) + Eigen::Vector3d(0, 0, kContainerFloor)); };
-    const std::vector<UserPhase> phases = PickPlaceSteps(rig, user, task);
-    UserPhases run;
-    run.Run(phases, [&] { return rig.time(); });
-    const double completion = rig.time() - t0;
-
-    // The verdict, from the simulator.
-    MissionChecks checks;
-    const Eigen::Vector3d b_C = BodyRotation(sim, container).transpose() * (BodyPosition(sim, block) - BodyPosition(sim, container));
-    const double inside = std::max(std::abs(b_C.x()), std::abs(b_C.y()));
-    checks.Add("block_in_container",
-               inside <= kContainerInner - 0.02 && b_C.z() < kContainerWallTop && FreeBodySpeed(sim.model(), sim.data(), block_joint) < 0.05,
-               "block centre " + FormatMeasure(inside) + " m from the container's axis (<= " + FormatMeasure(kContainerInner - 0.02) +
-                   "), " + FormatMeasure(b_C.z()) + " m over its base (< " + FormatMeasure(kContainerWallTop) + ")");
-    checks.AddAtMost("container_not_pushed", (BodyPosition(sim, container) - container_start).head<2>().norm(), 0.05, "m");
-    checks.AddAtLeast("user_never_touched", rig.min_user_clearance(), 1e-9, "m clearance");
-    run.AddCheck(&checks, phases.size());
-    nlohmann::json summary = rig.recorder().Summary(*this, checks);
-    rig.AddAssistiveSummary(&summary);
-    summary["user"] = user_id;
-    summary["completion_time_s"] = completion;
-    summary["phases"] = run.ToJson();
-    summary["user_actions"] = user.log();
-    summary["habits"] = {{"tremor_rms_rad", habits.tremor_rms_rad}, {"reaction_s", habits.reaction_s},
-                         {"transport", habits.transport_by_pointing ? "pointing" : "keyboard"}};
-    rig.SaveCameraImage(options.out_dir / "camera.png");
-    return rig.recorder().Finish(summary, AssistivePlots(rig, "block"));
+    return session.Finish(*this, options, PickPlaceSteps(*session.rig, *session.user, task), [&](MissionChecks* checks, nlohmann::json*) {
+      const Eigen::Vector3d b_C = BodyRotation(sim, container).transpose() * (BodyPosition(sim, block) - BodyPosition(sim, container));
+      const double inside = std::max(std::abs(b_C.x()), std::abs(b_C.y()));
+      const bool at_rest = FreeBodySpeed(sim.model(), sim.data(), sim.JointId("block_free")) < 0.05;
+      checks->Add("block_in_container", inside <= kContainerInner - 0.02 && b_C.z() < kContainerWallTop && at_rest,
+                  "block centre " + FormatMeasure(inside) + " m from the container's axis (<= " +
+                      FormatMeasure(kContainerInner - 0.02) + "), " + FormatMeasure(b_C.z()) + " m over its base (< " +
+                      FormatMeasure(kContainerWallTop) + ")" + (at_rest ? "" : ", still moving"));
+      checks->AddAtMost("container_not_pushed", (BodyPosition(sim, container) - container_start).head<2>().norm(), 0.05, "m");
+    });
   }
 };
 

@@ -10,10 +10,8 @@
 #include <random>
 
 #include "assistive_missions.h"
-#include "assistive_plots.h"
-#include "assistive_rig.h"
+#include "assistive_mission.h"
 #include "pick_place_steps.h"
-#include "table_objects.h"
 
 namespace marionette {
 namespace {
@@ -31,20 +29,13 @@ class AssistBread final : public Mission {
   std::string description() const override {
     return "Assistive arm: a head-worn laser (dwell goals, paper keyboard) has the robot hold bread while the user cuts it";
   }
-  std::vector<MissionFlag> flags() const override { return {{"--user", true, "N  simulated user 1..4 (default 1)"}}; }
+  std::vector<MissionFlag> flags() const override { return {kUserFlag}; }
 
   nlohmann::json Run(const MissionOptions& options) override {
-    const int user_id = static_cast<int>(FlagNumber(options, "--user", 1, 1, 4, "user"));
-    if (FlagSet(options, "--user") && std::stod(options.flags.at("--user")) != user_id)
-      throw std::invalid_argument("--user " + options.flags.at("--user") + ": expected 1, 2, 3 or 4");
-    const AssistiveUserHabits habits = AssistiveUserHabits::ForUser(user_id, options.seed);
-    AssistiveRigParams params;
-    params.pointer.tremor_rms_rad = habits.tremor_rms_rad;
-    params.pointer.sweep_speed_m_s = habits.sweep_speed_m_s;
-    AssistiveRig rig(options, options.data_dir / "worlds/assist_bread.xml", params);
-    SimulatedRobot& robot = rig.robot();
-    Simulation& sim = robot.sim();
-    robot.SetJointPositions(robot.config().Posture("home"));
+    AssistiveSession session(options, "assist_bread.xml", "bread");
+    Simulation& sim = session.sim();
+    AssistiveRig& rig = *session.rig;
+    AssistiveUser& user = *session.user;
     // The board in front of the user, clear of the keyboard; the loaf on it, along the table's x.
     std::mt19937_64 rng(options.seed * 2654435761ULL + 303);
     std::uniform_real_distribution<double> ux(-0.20, -0.14), uy(-0.27, -0.18), board_yaw(-0.12, 0.12), loaf(-0.15, 0.15),
@@ -52,21 +43,15 @@ class AssistBread final : public Mission {
     const Eigen::Vector2d board(ux(rng), uy(rng));
     const double yaw_board = board_yaw(rng), yaw_bread = yaw_board + loaf(rng);
     PlaceFreeBody(sim, "board_free", {board.x(), board.y(), kAssistiveTableTop + 0.0002}, yaw_board);
-    PlaceFreeBody(sim, "bread_free", {board.x() + shift(rng), board.y() + shift(rng), kAssistiveTableTop + kBoardTop + kBreadHalf[2] + 0.0005},
-                  yaw_bread);
-    sim.Forward();
+    PlaceFreeBody(sim, "bread_free",
+                  {board.x() + shift(rng), board.y() + shift(rng), kAssistiveTableTop + kBoardTop + kBreadHalf[2] + 0.0005}, yaw_bread);
+    session.Start();
     const int bread = sim.BodyId("bread"), board_body = sim.BodyId("cutting_board");
-    rig.Start({"bread_x", "bread_y", "bread_z"});
-    rig.SetExtraColumns([&] {
-      const Eigen::Vector3d b = BodyPosition(sim, bread);
-      return std::vector<double>{b.x(), b.y(), b.z()};
-    });
-    rig.RunUntil(0.3, {});
 
     // Points on the loaf (what the user sees): the end away from their healthy right hand (-x).
-    auto on_loaf = [&](double along) { return Eigen::Vector3d(BodyPosition(sim, bread) + BodyRotation(sim, bread) * Eigen::Vector3d(along, 0, 0)); };
-    AssistiveUser user(&rig, habits, options.seed);
-    const double t0 = rig.time();
+    auto on_loaf = [&](double along) {
+      return Eigen::Vector3d(BodyPosition(sim, bread) + BodyRotation(sim, bread) * Eigen::Vector3d(along, 0, 0));
+    };
     PickPlaceTask task;
     task.object = "bread";
     task.centre_W = [&] { return on_loaf(-kBreadHalf[0] + kGraspFromEnd); };
@@ -75,56 +60,45 @@ class AssistBread final : public Mission {
     task.yaw = [&] { return BodyYaw(sim, bread) + M_PI / 2; };
     task.yaw_period = M_PI;
     task.grasp_below_centre = 0.012;
-    std::vector<UserPhase> phases = GraspSteps(rig, user, task);
+    std::vector<UserPhase> steps = GraspSteps(rig, user, task);
     // Cutting: the knife's push and pull along the loaf and its press, on the near end.
     double held_motion = 0.0, turn = 0.0;
     bool on_board = true, cut = false;
-    phases.push_back({"cut the bread (healthy arm)", [&] {
-                        user.Rest(1.0);
-                        const Eigen::Vector3d held0 = task.centre_W();
-                        const double yaw0 = BodyYaw(sim, bread);
-                        const double start = rig.time();
-                        mjData* d = sim.data();
-                        rig.SetCycleHook([&] {
-                          const double t = rig.time() - start;
-                          const Eigen::Vector3d axis = BodyRotation(sim, bread).col(0);
-                          const Eigen::Vector3d force = kSawForce * std::sin(2 * M_PI * kSawHz * t) * axis - kPressForce * Eigen::Vector3d::UnitZ();
-                          const Eigen::Vector3d r = on_loaf(kBreadHalf[0] - kCutFromEnd) - BodyPosition(sim, bread);
-                          Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * bread) = force;
-                          Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * bread + 3) = r.cross(force);
-                          held_motion = std::max(held_motion, (task.centre_W() - held0).norm());
-                          turn = std::max(turn, std::abs(std::remainder(BodyYaw(sim, bread) - yaw0, 2 * M_PI)));
-                        });
-                        rig.RunUntil(kCutting_s, {});
-                        rig.SetCycleHook({});
-                        Eigen::Map<Eigen::Matrix<double, 6, 1>>(d->xfrc_applied + 6 * bread).setZero();
-                        const Eigen::Vector3d b_B = BodyRotation(sim, board_body).transpose() * (BodyPosition(sim, bread) - BodyPosition(sim, board_body));
-                        on_board = std::abs(b_B.x()) < 0.2 && std::abs(b_B.y()) < 0.11 && b_B.z() > 0;
-                        user.Rest(1.0);
-                        cut = true;
-                        return true;
-                      }});
-    UserPhases run;
-    run.Run(phases, [&] { return rig.time(); });
-    const double completion = rig.time() - t0;
-
-    MissionChecks checks;
-    checks.Add("bread_held_while_cutting", cut && held_motion <= 0.015 && turn <= 5.0 * M_PI / 180.0,
-               cut ? "held end moved " + FormatMeasure(held_motion) + " m (<= 0.015), turned " + FormatMeasure(turn * 180.0 / M_PI) +
-                         " deg (<= 5)"
-                   : "the user never cut");
-    checks.Add("bread_on_board", on_board && cut, on_board ? "on the board" : "off the board");
-    checks.AddAtLeast("user_never_touched", rig.min_user_clearance(), 1e-9, "m clearance");
-    run.AddCheck(&checks, phases.size());
-    nlohmann::json summary = rig.recorder().Summary(*this, checks);
-    rig.AddAssistiveSummary(&summary);
-    summary["user"] = user_id;
-    summary["completion_time_s"] = completion;
-    summary["held_end_motion_m"] = held_motion;
-    summary["phases"] = run.ToJson();
-    summary["user_actions"] = user.log();
-    rig.SaveCameraImage(options.out_dir / "camera.png");
-    return rig.recorder().Finish(summary, AssistivePlots(rig, "bread"));
+    steps.push_back({"cut the bread (healthy arm)", [&] {
+                       user.Rest(1.0);
+                       const Eigen::Vector3d held0 = task.centre_W();
+                       const double yaw0 = BodyYaw(sim, bread);
+                       const double start = rig.time();
+                       mjData* d = sim.data();
+                       rig.SetCycleHook([&] {
+                         const double t = rig.time() - start;
+                         const Eigen::Vector3d axis = BodyRotation(sim, bread).col(0);
+                         const Eigen::Vector3d force =
+                             kSawForce * std::sin(2 * M_PI * kSawHz * t) * axis - kPressForce * Eigen::Vector3d::UnitZ();
+                         const Eigen::Vector3d r = on_loaf(kBreadHalf[0] - kCutFromEnd) - BodyPosition(sim, bread);
+                         Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * bread) = force;
+                         Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * bread + 3) = r.cross(force);
+                         held_motion = std::max(held_motion, (task.centre_W() - held0).norm());
+                         turn = std::max(turn, std::abs(std::remainder(BodyYaw(sim, bread) - yaw0, 2 * M_PI)));
+                       });
+                       rig.RunUntil(kCutting_s, {});
+                       rig.SetCycleHook({});
+                       Eigen::Map<Eigen::Matrix<double, 6, 1>>(d->xfrc_applied + 6 * bread).setZero();
+                       const Eigen::Vector3d b_B =
+                           BodyRotation(sim, board_body).transpose() * (BodyPosition(sim, bread) - BodyPosition(sim, board_body));
+                       on_board = std::abs(b_B.x()) < 0.2 && std::abs(b_B.y()) < 0.11 && b_B.z() > 0;
+                       user.Rest(1.0);
+                       cut = true;
+                       return true;
+                     }});
+    return session.Finish(*this, options, steps, [&](MissionChecks* checks, nlohmann::json* extra) {
+      checks->Add("bread_held_while_cutting", cut && held_motion <= 0.015 && turn <= 5.0 * M_PI / 180.0,
+                  cut ? "held end moved " + FormatMeasure(held_motion) + " m (<= 0.015), turned " +
+                            FormatMeasure(turn * 180.0 / M_PI) + " deg (<= 5)"
+                      : "the user never cut");
+      checks->Add("bread_on_board", on_board && cut, on_board ? "on the board" : "off the board");
+      (*extra)["held_end_motion_m"] = held_motion;
+    });
   }
 };
 
