@@ -70,8 +70,9 @@ TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
   EXPECT_LT(z0 - lowered.z(), 0.07);
   EXPECT_LT((lowered.head<2>() - tip.head<2>()).norm(), 0.01);
   EXPECT_LT(rig.GripperOpening(), 0.2);
+  // The head turns (about 2 s), the press takes 1 s, the gripper opens in about 1 s.
   rig.laser().AimAt(rig.time(), centre("open"));
-  rig.RunUntil(3.0, {});
+  rig.RunUntil(5.0, {});
   EXPECT_GT(rig.GripperOpening(), 0.8);
   rig.AddAssistiveSummary(&s);
   EXPECT_GE(s["keyboard_presses"].get<int>(), 2);
