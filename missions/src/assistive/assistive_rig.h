@@ -55,7 +55,7 @@ struct AssistiveRigParams {
   // kp · grip_squeeze) rather than the servo's full force, which crushes a soft ball out of the
   // jaws, and one that does not fade as a soft object gives.
   double grip_stall_s = 0.2;
-  double grip_squeeze = 0.08;
+  double grip_squeeze = 0.16;
 };
 
 // One interval during which the user commanded something (the thesis's coloured areas).
