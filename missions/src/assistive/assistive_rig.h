@@ -51,9 +51,9 @@ struct AssistiveRigParams {
   double arrival_tolerance_rad = 0.01;   // a plan is done when every joint is this close
   double gripper_rate = 1.0;             // opening per second the gripper command ramps at (DAGANA: ~1 s)
   // Closing on something: once the jaws stall (opening still for `grip_stall_s` above 0.05) the
-  // command stays `grip_squeeze` under the measured opening — a steady squeeze (about
-  // kp · grip_squeeze) rather than the servo's full force, which crushes a soft ball out of the
-  // jaws, and one that does not fade as a soft object gives.
+  // command stays `grip_squeeze` under the measured opening: a squeeze that does not fade as a
+  // soft object gives (0.16 rad x kp 50 = the servo's 8 N m; at half of it a block pivoted in the
+  // jaws during planned carries).
   double grip_stall_s = 0.2;
   double grip_squeeze = 0.16;
 };
