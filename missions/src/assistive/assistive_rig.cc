@@ -110,6 +110,8 @@ AssistiveRig::AssistiveRig(const MissionOptions& options, const std::filesystem:
   clearance_ = std::make_unique<planning::ShapeDistance>(arm, user);
   // Keep the arm off the user and the chair in the controller too; the table is touched on purpose.
   robot_->SetStaticObstacleAvoidance(true, {"table"});
+  tool_site_ = robot_->sim().SiteId(config_.tool_site);
+  gripper_actuator_ = mj_name2id(m, mjOBJ_ACTUATOR, robot_->config().gripper_joint.c_str());
   q_plan_.resize(planning_->arm_q().size());
   qd_plan_.resize(planning_->arm_q().size());
   row_.reserve(48);
@@ -203,6 +205,9 @@ void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
     plan_messages_.push_back("t=" + std::to_string(time()) + ": " + planning::ToString(plan_.status) + ": " + plan_.message);
     return;
   }
+  KinematicData at_goal(robot_->model());  // the tool at the planned goal, for the log
+  ForwardKinematics(robot_->model(), plan_.q_goal, &at_goal);
+  plan_goal_W_ = FramePose(at_goal, planning_->tool().link, planning_->tool().X_LP).translation;
   executing_ = true;
   OpenInterval("environment");
 }
@@ -321,18 +326,18 @@ bool AssistiveRig::RunUntil(double seconds, const std::function<bool()>& done, c
 std::optional<Eigen::Vector3d> AssistiveRig::LaserDot() const { return dot_W_; }
 
 Eigen::Vector3d AssistiveRig::TipPosition() const {
-  const int id = robot_->sim().SiteId(config_.tool_site);
+  const int id = tool_site_;
   return Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * id);
 }
 
 Eigen::Vector3d AssistiveRig::GapCentre() const {
-  const int id = robot_->sim().SiteId(config_.tool_site);
+  const int id = tool_site_;
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(robot_->sim().data()->site_xmat + 9 * id);
   return TipPosition() + R * params_.gap_T;
 }
 
 double AssistiveRig::TipYaw() const {
-  const int id = robot_->sim().SiteId(config_.tool_site);
+  const int id = tool_site_;
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(robot_->sim().data()->site_xmat + 9 * id);
   return std::atan2(R(1, 0), R(0, 0));
 }
@@ -345,7 +350,7 @@ std::vector<double> AssistiveRig::Row() {
   for (int k = 0; k < 3; ++k) r.push_back(dot_W_ ? (*dot_W_)[k] : kNaN);
   r.push_back(static_cast<double>(last_.mode));
   r.push_back(executing_);
-  const int id = robot_->sim().SiteId(config_.tool_site);
+  const int id = tool_site_;
   const mjData* d = robot_->sim().data();
   const Eigen::Vector3d p = TipPosition();
   r.insert(r.end(), {p.x(), p.y(), p.z()});
@@ -353,10 +358,7 @@ std::vector<double> AssistiveRig::Row() {
   const Eigen::Quaterniond q{Eigen::Matrix3d(R)};
   r.insert(r.end(), {q.w(), q.x(), q.y(), q.z()});
   if (executing_ && plan_.solved()) {
-    KinematicData goal(robot_->model());
-    ForwardKinematics(robot_->model(), plan_.q_goal, &goal);
-    const Eigen::Vector3d g = FramePose(goal, planning_->tool().link, planning_->tool().X_LP).translation;
-    r.insert(r.end(), {g.x(), g.y(), g.z()});
+    r.insert(r.end(), {plan_goal_W_.x(), plan_goal_W_.y(), plan_goal_W_.z()});
   } else {
     r.insert(r.end(), {kNaN, kNaN, kNaN});
   }
@@ -378,8 +380,7 @@ std::vector<double> AssistiveRig::Row() {
   r.insert(r.end(), {velocity_filtered_[0], velocity_filtered_[1], velocity_filtered_[2], velocity_filtered_[3]});
   r.push_back(robot_->state().gripper_opening);
   r.push_back(gripper_target_);
-  const int jaw = mj_name2id(robot_->sim().model(), mjOBJ_ACTUATOR, "dagana_jaw");
-  r.push_back(jaw >= 0 ? d->actuator_force[jaw] : kNaN);
+  r.push_back(gripper_actuator_ >= 0 ? d->actuator_force[gripper_actuator_] : kNaN);
   return r;
 }
 

@@ -145,6 +145,8 @@ class AssistiveRig {
   LaserModesOutput last_;
   std::optional<Eigen::Vector3d> dot_W_;
   int user_body_ = -1;
+  int tool_site_ = -1, gripper_actuator_ = -1;  // looked up once
+  Eigen::Vector3d plan_goal_W_ = Eigen::Vector3d::Zero();
   double next_frame_s_ = 0.0, next_map_s_ = 0.0;
   // Execution.
   bool executing_ = false;
