@@ -51,7 +51,10 @@ add_library(marionette_missions
   src/assistive/assist_block.cc
   src/assistive/assist_ball.cc
   src/assistive/assist_bread.cc
+  src/assistive/assist_bottle.cc
+  src/assistive/screw_thread.cc
   src/humans/assistive_user.cc
+  src/humans/healthy_hand.cc
 )
 add_library(marionette::missions ALIAS marionette_missions)
 marionette_target_defaults(marionette_missions)
@@ -93,6 +96,8 @@ if(MARIONETTE_BUILD_TESTS)
   # The assistive rig: dwell -> planned motion, keyboard presses, with SpotNet in the loop.
   marionette_add_test(NAME assistive_rig_test SOURCES test/assistive_rig_test.cc
                       LIBS marionette::missions LABELS integration)
+  # The bottle world's thread and healthy hand (assist-bottle), no robot in the loop.
+  marionette_add_test(NAME screw_thread_test SOURCES test/screw_thread_test.cc LIBS marionette::missions)
   # The assistive missions end to end (about 2 minutes).
   marionette_add_test(NAME assistive_missions_test SOURCES test/assistive_missions_test.cc
                       LIBS marionette::missions LABELS integration)

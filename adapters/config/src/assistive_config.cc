@@ -49,7 +49,11 @@ class AssistiveReader : public YamlFields {
           return true;
         });
       } else if (key == "goal") {
-        Keys(v, "goal", "approach_height_m, carry_height_m", [&](const std::string& k, const YAML::Node& x) {
+        Keys(v, "goal", "approach_height_m, carry_height_m, table_height_m", [&](const std::string& k, const YAML::Node& x) {
+          if (k == "table_height_m") {
+            c.table_height_m = Number(x, "goal." + k);
+            return true;
+          }
           if (k != "approach_height_m" && k != "carry_height_m") return false;
           const double h = Number(x, "goal." + k, Sign::kNonNegative);
           if (h > 0.5) Fail(x, "goal." + k, "is " + Scalar(x) + ", expected metres (<= 0.5)");

@@ -20,6 +20,8 @@ dwell:                        # environment mode: a still spot becomes a goal
 goal:
   approach_height_m: 0.10     # the tip stops this far above the pointed surface, tool down
   carry_height_m: 0.16        # ... while the gripper holds something (it hangs below the tip)
+  table_height_m: 0.75        # world z of the table top: a held object reaches down to it at the grasp
+                              # (a tall one is carried high enough: that much + approach_height_m)
 
 planning:
   planner: RRTConnect         # any OMPL geometric planner by name (marionette bench plan --help)

@@ -9,5 +9,6 @@ namespace marionette {
 std::unique_ptr<Mission> MakeAssistBreadMission();
 std::unique_ptr<Mission> MakeAssistBlockMission();
 std::unique_ptr<Mission> MakeAssistBallMission();
+std::unique_ptr<Mission> MakeAssistBottleMission();
 
 }  // namespace marionette

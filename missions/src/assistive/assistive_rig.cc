@@ -102,7 +102,7 @@ AssistiveRig::AssistiveRig(const MissionOptions& options, const std::filesystem:
     if (on_arm && (m->geom_contype[g] || m->geom_conaffinity[g])) {
       arm_geoms_.push_back(g);
       arm.push_back(GeomShape(m, g));
-    } else if (b == user_body_) {
+    } else if (IsUserBody(m, b)) {
       user_geoms_.push_back(g);
       user.push_back(GeomShape(m, g));
     }
@@ -118,6 +118,13 @@ AssistiveRig::AssistiveRig(const MissionOptions& options, const std::filesystem:
 }
 
 AssistiveRig::~AssistiveRig() = default;
+
+bool AssistiveRig::IsUserBody(const mjModel* m, int body) const {
+  if (body == user_body_) return true;
+  const char* name = mj_id2name(m, mjOBJ_BODY, body);
+  const std::string prefix = params_.user_body + "_";
+  return name && std::string(name).rfind(prefix, 0) == 0;
+}
 
 double AssistiveRig::time() const { return robot_->sim().time(); }
 
@@ -191,9 +198,11 @@ void AssistiveRig::Stop() {
 void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
   const RigidTransform X_WT = FramePose(*measured_, planning_->tool().link, planning_->tool().X_LP);
   // Holding something (the gripper told to close, its jaws stopped apart): it hangs below the tip.
+  // A tall object (what reached down to the table at the grasp) is carried high enough to clear it.
   const bool holding = gripper_target_ < 0.5 && robot_->state().gripper_opening > 0.05;
-  const RigidTransform goal = planning_->GoalAbove(goal_W, AssistivePlanning::ToolYaw(X_WT),
-                                                   holding ? config_.carry_height_m : config_.approach_height_m);
+  const double height =
+      holding ? std::max(config_.carry_height_m, held_below_tip_m_ + config_.approach_height_m) : config_.approach_height_m;
+  const RigidTransform goal = planning_->GoalAbove(goal_W, AssistivePlanning::ToolYaw(X_WT), height);
   Stop();
   // From where the controller's references are (the arm is at rest between commands).
   Eigen::VectorXd q_start = robot_->controller().q();
@@ -262,8 +271,14 @@ void AssistiveRig::Act() {
     CartesianTask task;
     task.link = tool.link;
     task.p_LP = tool.X_LP.translation;
-    task.velocity.head<3>() = k.linear_T;
-    task.velocity.tail<3>() = k.yaw_rate * X.rotation.col(2);
+    // The yaw turns about the axis midway between the jaws (what they hold turns about itself):
+    // the tip moves around it.
+    const double opening = robot_->state().gripper_opening;
+    const Eigen::Vector3d pivot_T(0.5 * (params_.jaw_hinge_from_tip_m - params_.yaw_pivot_above_tip_m) * std::tan(opening), 0.0,
+                                  -params_.yaw_pivot_above_tip_m);
+    const Eigen::Vector3d omega = k.yaw_rate * X.rotation.col(2);
+    task.velocity.head<3>() = k.linear_T + omega.cross(-(X.rotation * pivot_T));
+    task.velocity.tail<3>() = omega;
     c.ik().AddTask(task);
   }
   // Closing: hold a gentle squeeze once the jaws have stalled on something (measured opening).
@@ -274,6 +289,8 @@ void AssistiveRig::Act() {
       grip_last_opening_ = opening, grip_still_since_ = t;
     if (t - grip_still_since_ >= params_.grip_stall_s) {
       grip_holding_ = true;
+      const RigidTransform X_WT = FramePose(*measured_, planning_->tool().link, planning_->tool().X_LP);
+      held_below_tip_m_ = std::max(0.0, X_WT.translation.z() - config_.table_height_m);
       gripper_command_ = std::max(0.0, opening - params_.grip_squeeze);
     }
   }
@@ -330,10 +347,12 @@ Eigen::Vector3d AssistiveRig::TipPosition() const {
   return Eigen::Map<const Eigen::Vector3d>(robot_->sim().data()->site_xpos + 3 * id);
 }
 
-Eigen::Vector3d AssistiveRig::GapCentre() const {
+Eigen::Vector3d AssistiveRig::GapCentre() const { return ToolPoint(params_.gap_T); }
+
+Eigen::Vector3d AssistiveRig::ToolPoint(const Eigen::Vector3d& p_T) const {
   const int id = tool_site_;
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(robot_->sim().data()->site_xmat + 9 * id);
-  return TipPosition() + R * params_.gap_T;
+  return TipPosition() + R * p_T;
 }
 
 double AssistiveRig::TipYaw() const {

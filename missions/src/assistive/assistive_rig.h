@@ -41,7 +41,9 @@ struct AssistiveRigParams {
   int camera_height = 720;
   double camera_rate_hz = 15.0;
   double perception_latency_s = 0.05;
-  std::string user_body = "user";        // the beam starts inside the head: not hit by it
+  // The seated user: the beam starts inside its head (not hit by it); bodies named "<user_body>_*"
+  // (a moving hand) are the user's too, for the clearance.
+  std::string user_body = "user";
   Eigen::Vector3d laser_on_head = Eigen::Vector3d(0.0, 0.06, 0.10);  // from the head centre (glasses)
   PointingOperatorParams pointer;        // head tremor and sweep speed (hand_W is set to the head)
   // Between the open jaws, from the tip (tool frame: x towards the moving jaw, z out of the
@@ -56,6 +58,10 @@ struct AssistiveRigParams {
   // jaws during planned carries).
   double grip_stall_s = 0.2;
   double grip_squeeze = 0.16;
+  // The keyboard's yaw turns about the axis midway between the jaws, this far above the tips
+  // (the middle of what they hold); the moving jaw's hinge is jaw_hinge_from_tip_m above them.
+  double yaw_pivot_above_tip_m = 0.01;
+  double jaw_hinge_from_tip_m = 0.12;
 };
 
 // One interval during which the user commanded something (the thesis's coloured areas).
@@ -95,6 +101,7 @@ class AssistiveRig {
   // The middle of the gap between the open jaws (`gap_T` in the tool frame): what a user lines up
   // over an object to grasp it.
   Eigen::Vector3d GapCentre() const;
+  Eigen::Vector3d ToolPoint(const Eigen::Vector3d& p_T) const;  // a point in the tool frame, in the world
   double TipYaw() const;
   double GripperOpening() const;
   // Smallest distance from the arm's collision geoms to the user's body so far (simulator).
@@ -115,6 +122,7 @@ class AssistiveRig {
   void StartPlan(const Eigen::Vector3d& goal_W);
   void Stop();
   void MeasureClearance();
+  bool IsUserBody(const mjModel* m, int body) const;
   void OpenInterval(const std::string& what);
   void CloseInterval(const std::string& what);
   std::vector<double> Row();
@@ -156,6 +164,7 @@ class AssistiveRig {
   double gripper_command_ = 1.0;  // ramped towards it
   double grip_last_opening_ = 1.0, grip_still_since_ = -1.0;
   bool grip_holding_ = false;
+  double held_below_tip_m_ = 0.0;  // how far the held object reached down at the grasp
   int last_button_ = -1;
   // Statistics.
   int dwell_goals_ = 0, cancels_ = 0, keyboard_presses_ = 0, plans_ = 0, plan_failures_ = 0, path_stops_ = 0;

@@ -31,6 +31,7 @@ const std::vector<std::unique_ptr<Mission>>& AllMissions() {
     all.push_back(MakeAssistBreadMission());
     all.push_back(MakeAssistBlockMission());
     all.push_back(MakeAssistBallMission());
+    all.push_back(MakeAssistBottleMission());
     return all;
   }();
   return missions;

@@ -32,6 +32,9 @@ struct AssistiveConfig {
   DwellGoalParams dwell;
   double approach_height_m = 0.10;          // the tool tip stops this far above the pointed spot
   double carry_height_m = 0.16;             // ... and this far while the gripper holds something
+  // World z of the table top: what a held object reaches down to below the tip is measured at the
+  // grasp from it, and a carry goal keeps that much (plus approach_height_m) above the spot.
+  double table_height_m = 0.75;
   // Planning (planning adapter: ArmPlannerParams, CollisionSceneParams).
   std::string planner = "RRTConnect";
   double time_limit_s = 1.0;
