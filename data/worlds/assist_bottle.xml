@@ -20,7 +20,11 @@
          Body frame: the centre of the bottom, z up the axis. -->
     <body name="bottle" pos="-0.15 0.05 0.7502">
       <freejoint name="bottle_free"/>
-      <geom name="bottle_body" type="cylinder" size="0.033 0.085" pos="0 0 0.085" mass="0.18" material="pet" friction="0.8 0.005 0.0001"/>
+      <geom name="bottle_body" type="cylinder" size="0.033 0.0845" pos="0 0 0.0855" mass="0.18" material="pet" friction="0.8 0.005 0.0001"/>
+      <!-- what it stands on: an octagon of two crossed thin boxes (contact points at its corners;
+           a cylinder on a box gets one point in MuJoCo 2.2 and balances on it) -->
+      <geom name="bottle_base_0" type="box" size="0.0225 0.0225 0.001" pos="0 0 0.001" mass="0" rgba="0 0 0 0" friction="0.8 0.005 0.0001"/>
+      <geom name="bottle_base_1" type="box" size="0.0225 0.0225 0.001" pos="0 0 0.001" quat="0.9238795 0 0 0.3826834" mass="0" rgba="0 0 0 0" friction="0.8 0.005 0.0001"/>
       <geom name="bottle_label" type="cylinder" size="0.0335 0.03" pos="0 0 0.09" mass="0" material="label" contype="0" conaffinity="0"/>
       <geom name="bottle_shoulder" type="cylinder" size="0.022 0.01" pos="0 0 0.18" mass="0.012" material="pet"/>
       <geom name="bottle_neck" type="cylinder" size="0.0135 0.0075" pos="0 0 0.1975" mass="0.008" material="pet"/>

@@ -83,10 +83,11 @@ TEST_F(ScrewThreadTest, UnscrewsRisingWithThePitchAndComesOff) {
 TEST_F(ScrewThreadTest, ItsFrictionTurnsAnUnheldBottleAlong) {
   Run(0.3, 0.0);
   const double yaw0 = Yaw(sim, bottle);
-  Run(2.0, 0.05);
+  // More torque than the table's friction holds the bottle with.
+  Run(1.0, 0.3);
   const double turned = std::abs(std::remainder(Yaw(sim, bottle) - yaw0, 2 * M_PI));
   EXPECT_GT(turned, 0.3) << "the bottle stays put while the cap turns freely";
-  EXPECT_LT(thread->unscrewed_rad(), 0.5 * turned);
+  EXPECT_LT(thread->unscrewed_rad(), 0.2 * turned);
 }
 
 TEST_F(ScrewThreadTest, EngagesAgainScrewsDownAndStopsAtClosed) {

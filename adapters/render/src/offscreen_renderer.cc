@@ -57,6 +57,28 @@ bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene) {
   return true;
 }
 
+bool AppendBoxGeom(const OverlayBox& box, mjvScene* scene) {
+  if (scene->ngeom >= scene->maxgeom) return false;
+  if (!box.centre_W.allFinite() || !box.half_size_m.allFinite() || (box.half_size_m.array() <= 0).any()) return false;
+  mjtNum pos[3] = {box.centre_W.x(), box.centre_W.y(), box.centre_W.z()};
+  mjtNum half[3] = {box.half_size_m.x(), box.half_size_m.y(), box.half_size_m.z()};
+  mjvGeom* geom = scene->geoms + scene->ngeom;
+  mjv_initGeom(geom, mjGEOM_BOX, half, pos, nullptr, box.rgba.data());
+  FinishOverlayGeom(geom, box.centre_W, "", scene);
+  return true;
+}
+
+bool AppendSegmentGeom(const OverlaySegment& s, mjvScene* scene) {
+  if (scene->ngeom >= scene->maxgeom) return false;
+  if (!s.from_W.allFinite() || !s.to_W.allFinite() || (s.to_W - s.from_W).norm() <= 1e-9 || !(s.width_m > 0)) return false;
+  mjvGeom* geom = scene->geoms + scene->ngeom;
+  mjv_initGeom(geom, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, s.rgba.data());
+  mjv_makeConnector(geom, mjGEOM_CAPSULE, s.width_m, s.from_W.x(), s.from_W.y(), s.from_W.z(), s.to_W.x(), s.to_W.y(),
+                    s.to_W.z());
+  FinishOverlayGeom(geom, 0.5 * (s.from_W + s.to_W), "", scene);
+  return true;
+}
+
 bool AppendEllipsoidGeom(const OverlayEllipsoid& e, mjvScene* scene) {
   if (scene->ngeom >= scene->maxgeom) return false;
   if (!e.centre_W.allFinite() || !e.axes_W.allFinite() || !e.semi_axes_m.allFinite() || (e.semi_axes_m.array() < 0).any())

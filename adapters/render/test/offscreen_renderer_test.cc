@@ -423,6 +423,40 @@ TEST_F(OffscreenRendererTest, FreeViewDrawsOverlayArrowsCameraImagesDoNot) {
   EXPECT_EQ(count, 0);
 }
 
+TEST_F(OffscreenRendererTest, OverlayBoxesAndSegmentsAreDrawnWhereTheyAre) {
+  const FreeViewpoint view{Eigen::Vector3d(0, 0, 0.2), 2.0, 90.0, -30.0};
+  RgbdFrame frame;
+  OverlayBox box;
+  box.centre_W = Eigen::Vector3d(0.3, 0.0, 0.5);
+  box.half_size_m = Eigen::Vector3d::Constant(0.04);
+  box.rgba = {1.0f, 0.0f, 1.0f, 1.0f};
+  OverlaySegment segment;
+  segment.from_W = Eigen::Vector3d(-0.5, 0.0, 0.5);
+  segment.to_W = Eigen::Vector3d(-0.2, 0.0, 0.5);
+  segment.width_m = 0.015;
+  segment.rgba = {1.0f, 0.0f, 1.0f, 1.0f};
+  OverlayBox flat = box;
+  flat.half_size_m.z() = 0.0;
+  renderer_->SetOverlayCallback([&](mjvScene* scene) {
+    EXPECT_TRUE(AppendBoxGeom(box, scene));
+    EXPECT_TRUE(AppendSegmentGeom(segment, scene));
+    EXPECT_FALSE(AppendBoxGeom(flat, scene));  // degenerate: refused
+    OverlaySegment point = segment;
+    point.to_W = point.from_W;
+    EXPECT_FALSE(AppendSegmentGeom(point, scene));
+  });
+  renderer_->RenderFreeView(data_, view, 640, 480, false, &frame);
+  const Eigen::Isometry3d X_CW = frame.X_WC.inverse();
+  const auto magenta_near = [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector2d uv = ProjectToPixel(frame.intrinsics, X_CW * p_W);
+    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+    return IsMagenta(frame.Rgb(u, v, 0), frame.Rgb(u, v, 1), frame.Rgb(u, v, 2));
+  };
+  EXPECT_TRUE(magenta_near(box.centre_W));
+  EXPECT_TRUE(magenta_near(0.5 * (segment.from_W + segment.to_W)));
+  EXPECT_FALSE(magenta_near(Eigen::Vector3d(0.05, 0.0, 0.5)));  // between them
+}
+
 TEST_F(OffscreenRendererTest, ReportsFrameTime) {
   RgbdFrame frame;
   for (int multisamples : {4, 0}) {

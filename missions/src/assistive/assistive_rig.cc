@@ -161,6 +161,16 @@ void AssistiveRig::Perceive() {
   if (t + 1e-9 >= next_map_s_) {
     planning_->Integrate(frame_, *measured_);
     next_map_s_ += 1.0 / config_.octomap_rate_hz;
+    if (recorder_->drawing()) {
+      map_boxes_.clear();
+      for (const planning::OccupiedCell& c : planning_->map().OccupiedCells()) {
+        SceneMarkers::Box b;
+        b.centre_W = c.center_W;
+        b.half_size_m = Eigen::Vector3d::Constant(0.45 * c.size_m);
+        b.rgba = {0.35f, 0.55f, 0.95f, 0.25f};
+        map_boxes_.push_back(b);
+      }
+    }
     // Monitoring: the rest of the executing path against the new map.
     if (executing_ && !planning_->planner().RemainderValid(plan_.trajectory, t, q_measured_)) {
       ++path_stops_;
@@ -217,6 +227,20 @@ void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
   KinematicData at_goal(robot_->model());  // the tool at the planned goal, for the log
   ForwardKinematics(robot_->model(), plan_.q_goal, &at_goal);
   plan_goal_W_ = FramePose(at_goal, planning_->tool().link, planning_->tool().X_LP).translation;
+  // The tool's path along the plan (joint-space segments, 4 points each), for the drawings.
+  path_W_.clear();
+  if (recorder_->drawing()) {
+    const std::vector<Eigen::VectorXd>& w = plan_.trajectory.waypoints();
+    KinematicData kd(robot_->model());
+    Eigen::VectorXd q = q_start;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      for (int k = (i == 0 ? 4 : 1); k <= 4; ++k) {
+        const Eigen::VectorXd qa = i == 0 ? w[0] : Eigen::VectorXd(w[i - 1] + (w[i] - w[i - 1]) * (k / 4.0));
+        for (std::size_t j = 0; j < planning_->arm_q().size(); ++j) q[planning_->arm_q()[j]] = qa[j];
+        ForwardKinematics(robot_->model(), q, &kd);
+        path_W_.push_back(FramePose(kd, planning_->tool().link, planning_->tool().X_LP).translation);
+      }
+  }
   executing_ = true;
   OpenInterval("environment");
 }
@@ -304,6 +328,19 @@ void AssistiveRig::Act() {
   robot_->command().gripper_opening = gripper_command_;
 }
 
+void AssistiveRig::DrawMarkers() {
+  // What the robot side knows, drawn into the video and the viewer: the spot it tracks (red), the
+  // goal it plans to (green), the planned tool path (blue), the octomap's occupied cells.
+  SceneMarkers m;
+  if (delivered_.valid) m.spheres.push_back({delivered_.p_R, 0.012, {1.0f, 0.1f, 0.1f, 0.85f}});
+  if (executing_) {
+    m.spheres.push_back({plan_goal_W_, 0.015, {0.1f, 0.9f, 0.2f, 0.8f}});
+    for (std::size_t i = 1; i < path_W_.size(); ++i) m.segments.push_back({path_W_[i - 1], path_W_[i], 0.004, {0.1f, 0.4f, 1.0f, 0.9f}});
+  }
+  m.boxes = map_boxes_;
+  recorder_->SetMarkers(m);
+}
+
 void AssistiveRig::MeasureClearance() {
   const mjData* d = robot_->sim().data();
   std::vector<Eigen::Isometry3d> a, b;
@@ -322,6 +359,7 @@ bool AssistiveRig::Cycle(const std::vector<double>& extra) {
   if (t + 1e-9 >= next_frame_s_) {
     Perceive();
     next_frame_s_ += 1.0 / params_.camera_rate_hz;
+    if (recorder_->drawing()) DrawMarkers();
   }
   Deliver();
   Act();

@@ -122,6 +122,7 @@ class AssistiveRig {
   void StartPlan(const Eigen::Vector3d& goal_W);
   void Stop();
   void MeasureClearance();
+  void DrawMarkers();
   bool IsUserBody(const mjModel* m, int body) const;
   void OpenInterval(const std::string& what);
   void CloseInterval(const std::string& what);
@@ -155,6 +156,9 @@ class AssistiveRig {
   int user_body_ = -1;
   int tool_site_ = -1, gripper_actuator_ = -1;  // looked up once
   Eigen::Vector3d plan_goal_W_ = Eigen::Vector3d::Zero();
+  // Drawn in the video and the viewer (only when something draws).
+  std::vector<Eigen::Vector3d> path_W_;
+  std::vector<SceneMarkers::Box> map_boxes_;
   double next_frame_s_ = 0.0, next_map_s_ = 0.0;
   // Execution.
   bool executing_ = false;

@@ -93,8 +93,8 @@ void MissionRecorder::SetArrows(const std::vector<SceneArrow>& arrows) {
 
 void MissionRecorder::SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids) {
   if (!drawing()) return;
-  std::vector<OverlayEllipsoid> overlay;
-  overlay.reserve(ellipsoids.size());
+  auto overlay = std::make_shared<std::vector<OverlayEllipsoid>>();
+  overlay->reserve(ellipsoids.size());
   for (const SceneEllipsoid& e : ellipsoids) {
     OverlayEllipsoid o;
     o.centre_W = e.centre_W;
@@ -102,10 +102,39 @@ void MissionRecorder::SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoid
     o.semi_axes_m = e.semi_axes_m;
     o.rgba = e.rgba;
     o.label = e.label;
-    overlay.push_back(o);
+    overlay->push_back(o);
   }
-  auto draw = [overlay](mjvScene* scene) {
-    for (const OverlayEllipsoid& o : overlay) AppendEllipsoidGeom(o, scene);
+  ellipsoids_ = std::move(overlay);
+  UpdateOverlayCallback();
+}
+
+void MissionRecorder::SetMarkers(const SceneMarkers& markers) {
+  if (!drawing()) return;
+  markers_ = std::make_shared<SceneMarkers>(markers);
+  UpdateOverlayCallback();
+}
+
+void MissionRecorder::UpdateOverlayCallback() {
+  // The lists are shared (not copied) into the callback: markers may be replaced at a camera's rate.
+  auto draw = [ellipsoids = ellipsoids_, markers = markers_](mjvScene* scene) {
+    if (ellipsoids)
+      for (const OverlayEllipsoid& o : *ellipsoids) AppendEllipsoidGeom(o, scene);
+    if (!markers) return;
+    for (const SceneMarkers::Segment& m : markers->segments) {
+      OverlaySegment o;
+      o.from_W = m.from_W, o.to_W = m.to_W, o.width_m = m.width_m, o.rgba = m.rgba;
+      AppendSegmentGeom(o, scene);
+    }
+    for (const SceneMarkers::Sphere& m : markers->spheres) {
+      OverlayEllipsoid o;
+      o.centre_W = m.centre_W, o.semi_axes_m = Eigen::Vector3d::Constant(m.radius_m), o.rgba = m.rgba;
+      AppendEllipsoidGeom(o, scene);
+    }
+    for (const SceneMarkers::Box& m : markers->boxes) {
+      OverlayBox o;
+      o.centre_W = m.centre_W, o.half_size_m = m.half_size_m, o.rgba = m.rgba;
+      AppendBoxGeom(o, scene);
+    }
   };
   if (video_) video_->SetOverlayCallback(draw);
   if (viewer_) viewer_->SetOverlayCallback(draw);

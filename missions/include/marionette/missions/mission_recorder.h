@@ -27,6 +27,7 @@
 namespace marionette {
 
 class SceneVideo;
+struct OverlayEllipsoid;
 class WindowViewer;
 
 // An arrow drawn into videos and the viewer (e.g. a TPO virtual force).
@@ -43,6 +44,29 @@ struct SceneEllipsoid {
   Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Zero();
   std::array<float, 4> rgba = {1.0f, 0.85f, 0.0f, 0.35f};
   std::string label;
+};
+
+// Markers drawn into videos and the viewer (e.g. the assistive interface's laser spot, goal,
+// planned path and octomap): spheres, boxes, line segments.
+struct SceneMarkers {
+  struct Sphere {
+    Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+    double radius_m = 0.01;
+    std::array<float, 4> rgba = {1.0f, 0.1f, 0.1f, 0.8f};
+  };
+  struct Box {
+    Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d half_size_m = Eigen::Vector3d::Constant(0.01);
+    std::array<float, 4> rgba = {0.3f, 0.5f, 0.9f, 0.3f};
+  };
+  struct Segment {
+    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
+    double width_m = 0.004;
+    std::array<float, 4> rgba = {0.1f, 0.4f, 1.0f, 0.9f};
+  };
+  std::vector<Sphere> spheres;
+  std::vector<Box> boxes;
+  std::vector<Segment> segments;
 };
 
 class MissionRecorder {
@@ -65,6 +89,8 @@ class MissionRecorder {
   bool drawing() const { return video_ != nullptr || viewer_ != nullptr; }
   // Ellipsoids likewise (replaces the previous set).
   void SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids);
+  // Markers likewise (replaces the previous set; drawn with the ellipsoids).
+  void SetMarkers(const SceneMarkers& markers);
   // Counts this cycle as one in which the robot touched something the mission forbids (a wall,
   // an obstacle, a passage); reported as forbidden_contact_cycles.
   void CountForbiddenContact() { ++forbidden_contact_cycles_; }
@@ -97,6 +123,9 @@ class MissionRecorder {
   std::chrono::steady_clock::time_point wall_start_;
   std::unique_ptr<SceneVideo> video_;
   std::unique_ptr<WindowViewer> viewer_;
+  void UpdateOverlayCallback();
+  std::shared_ptr<const std::vector<OverlayEllipsoid>> ellipsoids_;
+  std::shared_ptr<const SceneMarkers> markers_;
 };
 
 }  // namespace marionette

@@ -84,6 +84,20 @@ struct OverlayEllipsoid {
   std::string label;
 };
 
+// An axis-aligned box (e.g. an occupied octomap cell) and a line segment (e.g. a planned path's
+// piece), drawn as a capsule of radius `width_m`.
+struct OverlayBox {
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_size_m = Eigen::Vector3d::Constant(0.01);
+  std::array<float, 4> rgba = {0.3f, 0.5f, 0.9f, 0.3f};
+};
+struct OverlaySegment {
+  Eigen::Vector3d from_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to_W = Eigen::Vector3d::Zero();
+  double width_m = 0.004;
+  std::array<float, 4> rgba = {0.1f, 0.4f, 1.0f, 0.9f};
+};
+
 // A free (orbiting) viewpoint, as MuJoCo's interactive camera: it looks at `lookat_W` from
 // `distance_m` away; azimuth about world z, elevation above the horizontal (negative = from
 // above), degrees.
@@ -100,6 +114,9 @@ bool AppendArrowGeom(const OverlayArrow& arrow, mjvScene* scene);
 // Appends `ellipsoid` as an mjGEOM_ELLIPSOID decor geom; false when the scene is full or a
 // semi-axis is not positive (a degenerate ellipsoid is drawn with a 1 mm floor instead of 0).
 bool AppendEllipsoidGeom(const OverlayEllipsoid& ellipsoid, mjvScene* scene);
+// Appends a box / a segment (a capsule); false when the scene is full or the shape is degenerate.
+bool AppendBoxGeom(const OverlayBox& box, mjvScene* scene);
+bool AppendSegmentGeom(const OverlaySegment& segment, mjvScene* scene);
 
 class OffscreenRenderer {
  public:
