@@ -29,9 +29,10 @@ inline int UserFlag(const MissionOptions& options) {
 // The rig for `user` in `world` (data/worlds/...), the arm at home, the time series logging
 // the position of `object` (a body) as <object>_x, _y, _z. Call Start() after placing the scene.
 struct AssistiveSession {
-  AssistiveSession(const MissionOptions& options, const std::string& world, const std::string& object_body)
+  // `rig_params`: the task's rig settings (the user's habits are set here).
+  AssistiveSession(const MissionOptions& options, const std::string& world, const std::string& object_body,
+                   AssistiveRigParams params = {})
       : user_id(UserFlag(options)), habits(AssistiveUserHabits::ForUser(user_id, options.seed)), object(object_body) {
-    AssistiveRigParams params;
     params.pointer.tremor_rms_rad = habits.tremor_rms_rad;
     params.pointer.sweep_speed_m_s = habits.sweep_speed_m_s;
     rig = std::make_unique<AssistiveRig>(options, options.data_dir / "worlds" / world, params);
