@@ -164,6 +164,7 @@ void AssistiveRig::Perceive() {
     if (recorder_->drawing()) {
       map_boxes_.clear();
       for (const planning::OccupiedCell& c : planning_->map().OccupiedCells()) {
+        if (c.center_W.z() < config_.table_height_m + 0.015) continue;  // the table top itself: drawn, it hides the rest
         SceneMarkers::Box b;
         b.centre_W = c.center_W;
         b.half_size_m = Eigen::Vector3d::Constant(0.45 * c.size_m);
@@ -330,12 +331,13 @@ void AssistiveRig::Act() {
 
 void AssistiveRig::DrawMarkers() {
   // What the robot side knows, drawn into the video and the viewer: the spot it tracks (red), the
-  // goal it plans to (green), the planned tool path (blue), the octomap's occupied cells.
+  // goal it plans to (green), the planned tool path (blue), the octomap's occupied cells above
+  // the table top.
   SceneMarkers m;
-  if (delivered_.valid) m.spheres.push_back({delivered_.p_R, 0.012, {1.0f, 0.1f, 0.1f, 0.85f}});
+  if (delivered_.valid) m.spheres.push_back({delivered_.p_R, 0.015, {1.0f, 0.1f, 0.1f, 0.9f}});
   if (executing_) {
-    m.spheres.push_back({plan_goal_W_, 0.015, {0.1f, 0.9f, 0.2f, 0.8f}});
-    for (std::size_t i = 1; i < path_W_.size(); ++i) m.segments.push_back({path_W_[i - 1], path_W_[i], 0.004, {0.1f, 0.4f, 1.0f, 0.9f}});
+    m.spheres.push_back({plan_goal_W_, 0.02, {0.1f, 0.9f, 0.2f, 0.9f}});
+    for (std::size_t i = 1; i < path_W_.size(); ++i) m.segments.push_back({path_W_[i - 1], path_W_[i], 0.006, {0.1f, 0.4f, 1.0f, 0.9f}});
   }
   m.boxes = map_boxes_;
   recorder_->SetMarkers(m);
