@@ -9,16 +9,12 @@
 
 #include "../src/assistive/screw_thread.h"
 #include "../src/humans/healthy_hand.h"
+#include "marionette/mujoco/body_pose.h"
 
 namespace marionette {
 namespace {
 
-Eigen::Isometry3d Pose(const Simulation& sim, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(sim.data()->xmat + 9 * body);
-  X.translation() = Eigen::Map<const Eigen::Vector3d>(sim.data()->xpos + 3 * body);
-  return X;
-}
+Eigen::Isometry3d Pose(const Simulation& sim, int body) { return BodyPose(sim.data(), body); }
 
 double Yaw(const Simulation& sim, int body) {
   const Eigen::Matrix3d R = Pose(sim, body).linear();

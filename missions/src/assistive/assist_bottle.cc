@@ -17,6 +17,7 @@
 #include "../humans/healthy_hand.h"
 #include "assistive_missions.h"
 #include "assistive_mission.h"
+#include "marionette/mujoco/body_pose.h"
 #include "marionette/mujoco/free_body.h"
 #include "screw_thread.h"
 
@@ -31,12 +32,6 @@ constexpr double kNeckTop = 0.205;
 // the gripper): 2 cm off the fixed jaw, 1 cm up from the tips.
 const Eigen::Vector3d kSmallObjectInJaws_T(0.02, 0.0, -0.01);
 
-Eigen::Isometry3d BodyPose(const Simulation& sim, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = BodyRotation(sim, body);
-  X.translation() = BodyPosition(sim, body);
-  return X;
-}
 
 class AssistBottle final : public Mission {
  public:
@@ -144,7 +139,7 @@ class AssistBottle final : public Mission {
                      }});
     steps.push_back({"hold the bottle (healthy hand)", [&] {
                        Eigen::Isometry3d grip = Eigen::Isometry3d::Identity();
-                       grip.translation() = BodyPose(sim, bottle) * Eigen::Vector3d(0, 0, kGripHeight);
+                       grip.translation() = BodyPose(sim.data(), bottle) * Eigen::Vector3d(0, 0, kGripHeight);
                        Eigen::Isometry3d near = grip;
                        near.translation().y() -= 0.10;
                        user.Rest(0.5);
@@ -159,7 +154,7 @@ class AssistBottle final : public Mission {
                      }});
     steps.push_back({"drink", [&] {
                        // Down out of the cap, to the mouth (tilted), back.
-                       Eigen::Isometry3d X = BodyPose(sim, bottle);
+                       Eigen::Isometry3d X = BodyPose(sim.data(), bottle);
                        X.translation() -= 0.04 * X.linear().col(2);
                        hand_to(hand.HandFor(X), 1.0);
                        Eigen::Isometry3d sip = Eigen::Isometry3d::Identity();
@@ -175,7 +170,7 @@ class AssistBottle final : public Mission {
     steps.push_back({"bring the bottle back under the cap", [&] {
                        for (int attempt = 0; attempt < 4 && !thread.engaged(); ++attempt) {
                          // Upright in front of the cap, below it, then up onto it (what they see: the cap).
-                         const Eigen::Isometry3d X_WC = BodyPose(sim, cap);
+                         const Eigen::Isometry3d X_WC = BodyPose(sim.data(), cap);
                          Eigen::Isometry3d below = X_WC;
                          below.translation() -= (thread.thread_start_offset_m() + 0.025) * X_WC.linear().col(2);
                          if (attempt == 0) {
@@ -226,7 +221,7 @@ class AssistBottle final : public Mission {
                   thread.ever_off() ? (drank ? "off, the user drank" : "off, but the user did not drink") : "never came off");
       checks->Add("cap_closed", thread.engaged() && thread.unscrewed_rad() <= 0.1,
                   thread.engaged() ? "on, " + FormatMeasure(thread.unscrewed_rad()) + " rad from closed (<= 0.1)" : "not on the bottle");
-      const Eigen::Isometry3d X = BodyPose(sim, bottle);
+      const Eigen::Isometry3d X = BodyPose(sim.data(), bottle);
       const double tilt = std::acos(std::clamp(X.linear()(2, 2), -1.0, 1.0));
       const double height = X.translation().z() - kAssistiveTableTop, off = (X.translation().head<2>() - place_xy).norm();
       const bool at_rest = FreeBodySpeed(sim.model(), sim.data(), sim.JointId("bottle_free")) < 0.05;

@@ -4,17 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "marionette/mujoco/body_pose.h"
+
 namespace marionette {
 namespace {
 
 constexpr double kSeatTime_s = 0.3;  // a cap engaged again is drawn onto the axis this long
-
-Eigen::Isometry3d BodyPose(const mjData* d, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
-  X.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
-  return X;
-}
 
 }  // namespace
 

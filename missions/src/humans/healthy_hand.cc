@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "marionette/mujoco/body_pose.h"
+
 namespace marionette {
-namespace {
-
-Eigen::Isometry3d BodyPose(const mjData* d, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
-  X.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
-  return X;
-}
-
-}  // namespace
 
 HealthyHand::HealthyHand(Simulation* sim, const std::string& mocap_body, const std::string& grip_weld) : sim_(sim) {
   const mjModel* m = sim_->model();
