@@ -65,11 +65,18 @@ inline std::vector<UserPhase> PickPlaceSteps(AssistiveRig& rig, AssistiveUser& u
                      if (user.habits().transport_by_pointing) user.PointAt(t.drop_W());
                      return in_jaws() && user.CentreOver(t.drop_W().head<2>(), t.centre_W, in_jaws);
                    }});
-  steps.push_back({"lower into " + t.destination, [&rig, &user, t, in_jaws] {
-                     if (!in_jaws()) return false;
+  // Already there: over the destination and down to it (it slipped or settled the last bit).
+  const auto arrived = [t] {
+    return (t.centre_W() - t.drop_W()).head<2>().norm() < 0.03 &&
+           t.centre_W().z() - t.half_height < t.drop_W().z() + t.release_clearance + 0.01;
+  };
+  steps.push_back({"lower into " + t.destination, [&rig, &user, t, in_jaws, arrived] {
+                     if (!in_jaws()) return arrived();
                      // They watch the object: its bottom just over the destination.
                      const double bottom = t.centre_W().z() - t.half_height;
-                     return user.MoveTipTo(rig.TipPosition().z() + t.drop_W().z() + t.release_clearance - bottom, 0.01, in_jaws);
+                     const bool lowered =
+                         user.MoveTipTo(rig.TipPosition().z() + t.drop_W().z() + t.release_clearance - bottom, 0.01, in_jaws);
+                     return lowered || arrived();
                    }});
   steps.push_back({"release", [&user] { return user.Gripper(true); }});
   steps.push_back({"withdraw", [&rig, &user] {
