@@ -19,6 +19,7 @@
 #include "assistive_mission.h"
 #include "marionette/mujoco/body_pose.h"
 #include "marionette/mujoco/free_body.h"
+#include "pick_place_steps.h"
 #include "screw_thread.h"
 
 namespace marionette {
@@ -31,7 +32,6 @@ constexpr double kNeckTop = 0.205;
 // Where the user lines the cap up in the open jaws (tool frame: x towards the moving jaw, z out of
 // the gripper): 2 cm off the fixed jaw, 1 cm up from the tips.
 const Eigen::Vector3d kSmallObjectInJaws_T(0.02, 0.0, -0.01);
-
 
 class AssistBottle final : public Mission {
  public:
@@ -112,31 +112,25 @@ class AssistBottle final : public Mission {
       return done();
     };
 
-    std::vector<UserPhase> steps;
-    steps.push_back({"look at the bottle (dwell)", [&] {
-                       user.Rest(1.0);
-                       return user.PointAt(cap_W() + Eigen::Vector3d(0, 0, kCapHalfHeight));
-                     }});
-    steps.push_back({"align the gripper's yaw with the cap (keyboard)", [&] {
-                       user.MaybeLookAway();
-                       return user.AlignYaw(cap_yaw(), M_PI / 2);
-                     }});
-    steps.push_back({"open the gripper", [&] { return user.Gripper(true); }});
-    // A small object goes near the fixed jaw and the tips: there the closing jaw meets its side
-    // (further out, the beak's tip comes down on top of it).
-    steps.push_back({"centre the jaws over the cap", [&] {
-                       return user.CentreOver(cap_W().head<2>(), [&] { return rig.ToolPoint(kSmallObjectInJaws_T); });
-                     }});
-    steps.push_back({"lower around the cap", [&] { return user.MoveTipTo(cap_W().z() - kCapHalfHeight + 0.004, 0.005); }});
-    steps.push_back({"close on the cap", [&] { return user.Gripper(false); }});
+    // The grasp as any pick: a small object goes near the fixed jaw and the tips, where the
+    // closing jaw meets its side (further out, the beak's tip comes down on top of it).
+    PickPlaceTask grasp;
+    grasp.object = "cap";
+    grasp.centre_W = cap_W;
+    grasp.half_height = kCapHalfHeight;
+    grasp.yaw = cap_yaw;
+    grasp.grasp_below_centre = kCapHalfHeight - 0.004;
+    grasp.lower_tolerance_m = 0.005;
+    grasp.line_up_T = kSmallObjectInJaws_T;
+    std::vector<UserPhase> steps = GraspSteps(rig, user, grasp);
     steps.push_back({"lift the bottle", [&] {
                        user.MaybeLookAway();
                        return user.MoveTipTo(rig.TipPosition().z() + 0.04, 0.01, in_jaws) && in_jaws();
                      }});
-    steps.push_back({"bring it closer", [&] {
-                       if (user.habits().transport_by_pointing) user.PointAt(Eigen::Vector3d(handover.x(), handover.y(), kAssistiveTableTop));
-                       return in_jaws() && user.CentreOver(handover, bottom_W, in_jaws);
-                     }});
+    const auto on_table = [](const Eigen::Vector2d& xy) {
+      return [xy] { return Eigen::Vector3d(xy.x(), xy.y(), kAssistiveTableTop); };
+    };
+    steps.push_back(CarryStep(user, "bring it closer", on_table(handover), bottom_W, in_jaws));
     steps.push_back({"hold the bottle (healthy hand)", [&] {
                        Eigen::Isometry3d grip = Eigen::Isometry3d::Identity();
                        grip.translation() = BodyPose(sim.data(), bottle) * Eigen::Vector3d(0, 0, kGripHeight);
@@ -199,11 +193,7 @@ class AssistBottle final : public Mission {
                        hand_to(hand_rest, 1.5);
                        return !hand.holding() && in_jaws();
                      }});
-    steps.push_back({"put it where they want it", [&] {
-                       if (!in_jaws()) return false;
-                       if (user.habits().transport_by_pointing) user.PointAt(Eigen::Vector3d(place_xy.x(), place_xy.y(), kAssistiveTableTop));
-                       return in_jaws() && user.CentreOver(place_xy, bottom_W, in_jaws);
-                     }});
+    steps.push_back(CarryStep(user, "put it where they want it", on_table(place_xy), bottom_W, in_jaws));
     steps.push_back({"lower it onto the table", [&] {
                        if (!in_jaws()) return false;
                        const double above = bottom_W().z() - (kAssistiveTableTop + 0.006);

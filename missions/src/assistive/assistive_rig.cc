@@ -225,14 +225,13 @@ void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
     plan_messages_.push_back("t=" + std::to_string(time()) + ": " + planning::ToString(plan_.status) + ": " + plan_.message);
     return;
   }
-  KinematicData at_goal(robot_->model());  // the tool at the planned goal, for the log
-  ForwardKinematics(robot_->model(), plan_.q_goal, &at_goal);
-  plan_goal_W_ = FramePose(at_goal, planning_->tool().link, planning_->tool().X_LP).translation;
+  KinematicData kd(robot_->model());  // the tool at the planned goal, for the log and the drawings
+  ForwardKinematics(robot_->model(), plan_.q_goal, &kd);
+  plan_goal_W_ = FramePose(kd, planning_->tool().link, planning_->tool().X_LP).translation;
   // The tool's path along the plan (joint-space segments, 4 points each), for the drawings.
   path_W_.clear();
   if (recorder_->drawing()) {
     const std::vector<Eigen::VectorXd>& w = plan_.trajectory.waypoints();
-    KinematicData kd(robot_->model());
     Eigen::VectorXd q = q_start;
     for (std::size_t i = 0; i < w.size(); ++i)
       for (int k = (i == 0 ? 4 : 1); k <= 4; ++k) {
@@ -275,6 +274,7 @@ void AssistiveRig::Act() {
 
   WholeBodyController& c = robot_->controller();
   const std::vector<int>& arm_q = planning_->arm_q();
+  const double opening = robot_->state().gripper_opening;  // measured
   if (executing_) {
     plan_.trajectory.Sample(t, q_plan_, qd_plan_);
     double worst = 0.0;
@@ -298,7 +298,6 @@ void AssistiveRig::Act() {
     task.p_LP = tool.X_LP.translation;
     // The yaw turns about the axis midway between the jaws (what they hold turns about itself):
     // the tip moves around it.
-    const double opening = robot_->state().gripper_opening;
     const Eigen::Vector3d pivot_T(0.5 * (params_.jaw_hinge_from_tip_m - params_.yaw_pivot_above_tip_m) * std::tan(opening), 0.0,
                                   -params_.yaw_pivot_above_tip_m);
     const Eigen::Vector3d omega = k.yaw_rate * X.rotation.col(2);
@@ -307,7 +306,6 @@ void AssistiveRig::Act() {
     c.ik().AddTask(task);
   }
   // Closing: hold a gentle squeeze once the jaws have stalled on something (measured opening).
-  const double opening = robot_->state().gripper_opening;
   if (gripper_target_ < 0.5 && !grip_holding_) {
     // Stalled: the opening stays within 5 mrad for grip_stall_s while the command is well below it.
     if (std::abs(opening - grip_last_opening_) > 0.005 || opening < 0.05 || gripper_command_ > opening - 0.1)
@@ -340,7 +338,7 @@ void AssistiveRig::DrawMarkers() {
     for (std::size_t i = 1; i < path_W_.size(); ++i) m.segments.push_back({path_W_[i - 1], path_W_[i], 0.006, {0.1f, 0.4f, 1.0f, 0.9f}});
   }
   m.boxes = map_boxes_;
-  recorder_->SetMarkers(m);
+  recorder_->SetMarkers(std::move(m));
 }
 
 void AssistiveRig::MeasureClearance() {

@@ -4,6 +4,7 @@
 // the gripper's yaw (for objects that have one), open, centre, lower, close, lift; carry to the
 // destination by a dwell on it or by the keyboard (the user's habit), lower, release, withdraw.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct PickPlaceTask {
   std::function<double()> yaw;                  // the object's yaw (empty: round, nothing to align)
   double yaw_period = M_PI / 2;
   double grasp_below_centre = 0.02;             // the tip goes this far below the centre (negative: above)
+  double lower_tolerance_m = 0.008;             // how exactly the user lowers the tip there
+  // The point in the tool frame the user lines up over the object (empty: the gap's centre,
+  // AssistiveRig::GapCentre).
+  std::optional<Eigen::Vector3d> line_up_T;
   std::string destination = "the container";
   std::function<Eigen::Vector3d()> drop_W;      // where the object's bottom should end up (floor centre)
   double release_clearance = 0.015;             // the object's bottom this far over drop_W when released
@@ -41,12 +46,26 @@ inline std::vector<UserPhase> GraspSteps(AssistiveRig& rig, AssistiveUser& user,
                        return user.AlignYaw(t.yaw(), t.yaw_period);
                      }});
   steps.push_back({"open the gripper", [&user] { return user.Gripper(true); }});
-  steps.push_back({"centre the jaws over the " + t.object,
-                   [&rig, &user, t] { return user.CentreOver(t.centre_W().head<2>(), [&rig] { return rig.GapCentre(); }); }});
+  steps.push_back({"centre the jaws over the " + t.object, [&rig, &user, t] {
+                     return user.CentreOver(t.centre_W().head<2>(),
+                                            [&rig, t] { return t.line_up_T ? rig.ToolPoint(*t.line_up_T) : rig.GapCentre(); });
+                   }});
   steps.push_back({"lower around the " + t.object,
-                   [&user, t] { return user.MoveTipTo(t.centre_W().z() - t.grasp_below_centre, 0.008); }});
+                   [&user, t] { return user.MoveTipTo(t.centre_W().z() - t.grasp_below_centre, t.lower_tolerance_m); }});
   steps.push_back({"close on the " + t.object, [&user] { return user.Gripper(false); }});
   return steps;
+}
+
+// Carrying a held object over `to_W` (the user watches `object_W`, what they line up over it):
+// by a dwell on the place first (the user's habit), then the keyboard; they give up when it is
+// no longer in the jaws.
+inline UserPhase CarryStep(AssistiveUser& user, const std::string& name, std::function<Eigen::Vector3d()> to_W,
+                           std::function<Eigen::Vector3d()> object_W, std::function<bool()> in_jaws) {
+  return {name, [&user, to_W, object_W, in_jaws] {
+            if (!in_jaws()) return false;
+            if (user.habits().transport_by_pointing) user.PointAt(to_W());
+            return in_jaws() && user.CentreOver(to_W().head<2>(), object_W, in_jaws);
+          }};
 }
 
 // The grasp, then lift, carry, lower, release, withdraw.
@@ -60,11 +79,7 @@ inline std::vector<UserPhase> PickPlaceSteps(AssistiveRig& rig, AssistiveUser& u
                    }});
   // They watch that the object comes along: one that slipped out of the jaws ends the task.
   const auto in_jaws = [&rig, t] { return (t.centre_W() - rig.GapCentre()).norm() < 0.06; };
-  steps.push_back({"carry to " + t.destination, [&user, t, in_jaws] {
-                     if (!in_jaws()) return false;
-                     if (user.habits().transport_by_pointing) user.PointAt(t.drop_W());
-                     return in_jaws() && user.CentreOver(t.drop_W().head<2>(), t.centre_W, in_jaws);
-                   }});
+  steps.push_back(CarryStep(user, "carry to " + t.destination, t.drop_W, t.centre_W, in_jaws));
   // Already there: over the destination and down to it (it slipped or settled the last bit).
   const auto arrived = [t] {
     return (t.centre_W() - t.drop_W()).head<2>().norm() < 0.03 &&

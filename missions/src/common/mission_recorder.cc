@@ -108,9 +108,9 @@ void MissionRecorder::SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoid
   UpdateOverlayCallback();
 }
 
-void MissionRecorder::SetMarkers(const SceneMarkers& markers) {
+void MissionRecorder::SetMarkers(SceneMarkers markers) {
   if (!drawing()) return;
-  markers_ = std::make_shared<SceneMarkers>(markers);
+  markers_ = std::make_shared<SceneMarkers>(std::move(markers));
   UpdateOverlayCallback();
 }
 

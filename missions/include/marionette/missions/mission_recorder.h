@@ -90,7 +90,7 @@ class MissionRecorder {
   // Ellipsoids likewise (replaces the previous set).
   void SetEllipsoids(const std::vector<SceneEllipsoid>& ellipsoids);
   // Markers likewise (replaces the previous set; drawn with the ellipsoids).
-  void SetMarkers(const SceneMarkers& markers);
+  void SetMarkers(SceneMarkers markers);
   // Counts this cycle as one in which the robot touched something the mission forbids (a wall,
   // an obstacle, a passage); reported as forbidden_contact_cycles.
   void CountForbiddenContact() { ++forbidden_contact_cycles_; }
