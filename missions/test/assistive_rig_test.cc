@@ -79,5 +79,37 @@ TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
   EXPECT_GT(s["min_user_clearance_m"].get<double>(), 0.05);
 }
 
+// The keyboard's yaw near the wrist's end: the motion stops at the limit guard (the user sees it
+// stop and regrasps) instead of the arm contorting to go on turning with its other joints.
+TEST(AssistiveRig, KeyboardYawStopsAtTheWristLimit) {
+  MissionOptions options;
+  options.data_dir = MARIONETTE_TEST_DATA_DIR;
+  options.out_dir = std::filesystem::temp_directory_path() / "marionette_assistive_rig_limit_test";
+  options.seed = 5;
+  AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml");
+  rig.robot().SetJointPositions(rig.robot().Posture("home", {{"wrist_3", -2.6}}));
+  rig.robot().sim().Forward();
+  rig.Start();
+  const auto& keyboard = rig.config().keyboard;
+  Eigen::Vector3d minus_yaw = Eigen::Vector3d::Zero();
+  for (const KeyboardButton& b : keyboard.buttons)
+    if (b.name == "-yaw") minus_yaw = keyboard.X_WK * Eigen::Vector3d(b.centre_K.x(), b.centre_K.y(), 0);
+  const Eigen::Vector3d tip0 = rig.TipPosition();
+  const int wrist_3 = rig.robot().sim().JointId("wrist_3");
+  const mjModel* m = rig.robot().sim().model();
+  const auto q3 = [&] { return rig.robot().sim().data()->qpos[m->jnt_qposadr[wrist_3]]; };
+  // About 1 s to turn the head and 1 s to press, then at 0.25 rad/s the last 0.3 rad take 1.2 s:
+  // 6 s on the button is 3 s past the limit.
+  rig.laser().AimAt(rig.time(), minus_yaw);
+  rig.RunUntil(6.0, {});
+  nlohmann::json s;
+  rig.AddAssistiveSummary(&s);
+  EXPECT_EQ(s["keyboard_limit_stops"].get<int>(), 1) << s.dump(1);
+  const double lower = m->jnt_range[2 * wrist_3];
+  EXPECT_LT(q3(), lower + 0.08) << "the yaw did not reach the guard";
+  EXPECT_GT(q3(), lower + 0.02) << "past the guard";
+  EXPECT_LT((rig.TipPosition() - tip0).norm(), 0.01) << "the arm moved on with its other joints";
+}
+
 }  // namespace
 }  // namespace marionette

@@ -53,7 +53,15 @@
                     <body name="dagana_top_jaw" pos="0 0 0.06">
                       <inertial pos="0.007 0 0.06" mass="0.15" diaginertia="0.000205 0.000185 0.000028"/>
                       <joint name="dagana_jaw" type="hinge" axis="0 1 0" range="0 1.1" armature="0.01" damping="0.5"/>
-                      <geom name="dagana_top_jaw" class="aarm_jaw" type="box" size="0.007 0.0225 0.06" pos="0.007 0 0.06" material="aa_orange"/>
+                      <geom name="dagana_top_jaw" class="aarm_jaw" type="box" size="0.007 0.0225 0.0425" pos="0.007 0 0.0425" material="aa_orange"/>
+                      <!-- the jaw's last 3.5 cm: a pad on a sprung pivot 7 mm behind its face, which lies
+                           flat on what the jaws close on (the beak's jaws meet at an angle; a rigid jaw
+                           touches a short object at its upper edge only, tilts it and squeezes it out) -->
+                      <body name="dagana_top_pad" pos="0.007 0 0.1025">
+                        <inertial pos="0 0 0" mass="0.03" diaginertia="0.000004 0.000004 0.000002"/>
+                        <joint name="dagana_pad" type="hinge" axis="0 1 0" range="-0.6 0.2" stiffness="0.3" armature="0.0002" damping="0.01"/>
+                        <geom name="dagana_top_pad" class="aarm_jaw" type="box" size="0.007 0.0225 0.0175" material="aa_orange"/>
+                      </body>
                       <geom name="dagana_top_knuckle" class="aarm_visual" type="cylinder" size="0.014 0.0265" pos="0.006 0 0" quat="0.7071067812 0.7071067812 0 0" material="aa_dark"/>
                     </body>
                   </body>

@@ -32,6 +32,10 @@ constexpr double kNeckTop = 0.205;
 // Where the user lines the cap up in the open jaws (tool frame: x towards the moving jaw, z out of
 // the gripper): 2 cm off the fixed jaw, 1 cm up from the tips.
 const Eigen::Vector3d kSmallObjectInJaws_T(0.02, 0.0, -0.01);
+// The jaws' tips go this far below the cap's centre (4 mm over its bottom, clear of the shoulder),
+// within this.
+constexpr double kGraspBelowCentre = kCapHalfHeight - 0.004;
+constexpr double kGraspTolerance = 0.005;
 
 class AssistBottle final : public Mission {
  public:
@@ -69,7 +73,7 @@ class AssistBottle final : public Mission {
       thread.Step();
       hand.Step(rig.time());
     });
-    session.Start();
+    session.Start({"bottle_cap"});
     const int bottle = sim.BodyId("bottle"), cap = sim.BodyId("bottle_cap");
     const Eigen::Isometry3d hand_rest = hand.pose();
 
@@ -103,10 +107,18 @@ class AssistBottle final : public Mission {
         if (done()) return true;
         ++regrasps;
         if (!user.Gripper(true)) return false;
+        // Back as far as the wrist goes (it stops at its limit), for the most turn per grasp.
         const double yaw0 = rig.TipYaw();
-        user.Hold(back, [&] { return std::abs(std::remainder(rig.TipYaw() - yaw0, 2 * M_PI)) > 1.6; }, 12.0);
+        double turned = 0.0, turned_at = rig.time();
+        user.Hold(back, [&] {
+          const double now = std::abs(std::remainder(rig.TipYaw() - yaw0, 2 * M_PI));
+          if (now > turned + 0.02) turned = now, turned_at = rig.time();
+          return now > 2.8 || rig.time() - turned_at > (turned > 0.05 ? 1.5 : 6.0);
+        }, 14.0);
         user.Rest(user.thinking_s());
         user.AlignYaw(cap_yaw(), M_PI / 2);
+        user.CentreOver(cap_W().head<2>(), [&] { return rig.ToolPoint(kSmallObjectInJaws_T); });
+        user.MoveTipTo(cap_W().z() - kGraspBelowCentre, kGraspTolerance);
         if (!user.Gripper(false)) return false;
       }
       return done();
@@ -119,8 +131,8 @@ class AssistBottle final : public Mission {
     grasp.centre_W = cap_W;
     grasp.half_height = kCapHalfHeight;
     grasp.yaw = cap_yaw;
-    grasp.grasp_below_centre = kCapHalfHeight - 0.004;
-    grasp.lower_tolerance_m = 0.005;
+    grasp.grasp_below_centre = kGraspBelowCentre;
+    grasp.lower_tolerance_m = kGraspTolerance;
     grasp.line_up_T = kSmallObjectInJaws_T;
     std::vector<UserPhase> steps = GraspSteps(rig, user, grasp);
     steps.push_back({"lift the bottle", [&] {
@@ -141,6 +153,11 @@ class AssistBottle final : public Mission {
                        hand_to(grip, 1.0);
                        hand.Grasp();
                        rig.RunUntil(0.5, {});
+                       // They hold it upright under the cap (it hangs a little askew from the jaws).
+                       Eigen::Isometry3d upright = Eigen::Isometry3d::Identity();
+                       upright.linear() = Eigen::AngleAxisd(BodyYaw(sim, bottle), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                       upright.translation() = cap_W() - Eigen::Vector3d(0, 0, kCapOffset);
+                       hand_to(hand.HandFor(upright), 1.0);
                        return hand.holding();
                      }});
     steps.push_back({"unscrew the cap (-yaw)", [&] {

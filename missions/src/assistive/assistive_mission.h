@@ -40,14 +40,25 @@ struct AssistiveSession {
     user = std::make_unique<AssistiveUser>(rig.get(), habits, options.seed);
   }
   Simulation& sim() { return rig->robot().sim(); }
-  // The scene is placed: the recorder starts, objects settle for 0.3 s.
-  void Start() {
+  // The scene is placed: the recorder starts, objects settle for 0.3 s. `more_bodies` are logged
+  // after the object, the same way.
+  void Start(const std::vector<std::string>& more_bodies = {}) {
     sim().Forward();
-    const int body = sim().BodyId(object);
-    rig->Start({object + "_x", object + "_y", object + "_z"});
-    rig->SetExtraColumns([this, body] {
-      const Eigen::Vector3d p = BodyPosition(sim(), body);
-      return std::vector<double>{p.x(), p.y(), p.z()};
+    std::vector<int> bodies{sim().BodyId(object)};
+    std::vector<std::string> columns;
+    for (const std::string& name : more_bodies) bodies.push_back(sim().BodyId(name));
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      const std::string& name = i == 0 ? object : more_bodies[i - 1];
+      for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
+    }
+    rig->Start(columns);
+    rig->SetExtraColumns([this, bodies] {
+      std::vector<double> values;
+      for (const int body : bodies) {
+        const Eigen::Vector3d p = BodyPosition(sim(), body);
+        values.insert(values.end(), {p.x(), p.y(), p.z()});
+      }
+      return values;
     });
     rig->RunUntil(0.3, {});
     start_s = rig->time();

@@ -242,6 +242,7 @@ void AssistiveRig::StartPlan(const Eigen::Vector3d& goal_W) {
       }
   }
   executing_ = true;
+  yaw_pivot_T_.setZero();
   OpenInterval("environment");
 }
 
@@ -268,6 +269,7 @@ void AssistiveRig::Act() {
       Stop();  // the user takes over
     }
     last_button_ = k.button;
+    keyboard_at_limit_ = false;
   }
   if (k.gripper > 0) gripper_target_ = 1.0, grip_holding_ = false;
   if (k.gripper < 0) gripper_target_ = 0.0, grip_holding_ = false;
@@ -288,23 +290,14 @@ void AssistiveRig::Act() {
       modes_->dwell().GoalReached();
       Stop();
     }
-  } else if (k.button >= 0 && (k.linear_T.squaredNorm() > 0 || k.yaw_rate != 0)) {
-    // Keyboard motion: the tool's velocity in the table frame (the world's axes here), yaw
-    // about the tool axis; the orientation otherwise held.
-    const LinkFrame& tool = planning_->tool();
-    const RigidTransform X = FramePose(c.data(), tool.link, tool.X_LP);
-    CartesianTask task;
-    task.link = tool.link;
-    task.p_LP = tool.X_LP.translation;
-    // The yaw turns about the axis midway between the jaws (what they hold turns about itself):
-    // the tip moves around it.
-    const Eigen::Vector3d pivot_T(0.5 * (params_.jaw_hinge_from_tip_m - params_.yaw_pivot_above_tip_m) * std::tan(opening), 0.0,
-                                  -params_.yaw_pivot_above_tip_m);
-    const Eigen::Vector3d omega = k.yaw_rate * X.rotation.col(2);
-    task.velocity.head<3>() = k.linear_T + omega.cross(-(X.rotation * pivot_T));
-    task.velocity.tail<3>() = omega;
-    c.ik().AddTask(task);
   }
+  // Closed on something: the tool holds its height (see ToolTask).
+  const bool holding = grip_holding_;
+  if (!executing_) {
+    const bool moving = k.button >= 0 && (k.linear_T.squaredNorm() > 0 || k.yaw_rate != 0) && !KeyboardAtLimit(arm_q);
+    if (moving || holding) ToolTask(moving ? &k : nullptr, holding);
+  }
+  if (executing_ || !holding) height_hold_ = false;
   // Closing: hold a gentle squeeze once the jaws have stalled on something (measured opening).
   if (gripper_target_ < 0.5 && !grip_holding_) {
     // Stalled: the opening stays within 5 mrad for grip_stall_s while the command is well below it.
@@ -312,6 +305,9 @@ void AssistiveRig::Act() {
       grip_last_opening_ = opening, grip_still_since_ = t;
     if (t - grip_still_since_ >= params_.grip_stall_s) {
       grip_holding_ = true;
+      // What they hold is midway between the jaws: the keyboard's yaw turns about it.
+      yaw_pivot_T_ = Eigen::Vector3d(0.5 * (params_.jaw_hinge_from_tip_m - params_.yaw_pivot_above_tip_m) * std::tan(opening),
+                                     0.0, -params_.yaw_pivot_above_tip_m);
       const RigidTransform X_WT = FramePose(*measured_, planning_->tool().link, planning_->tool().X_LP);
       held_below_tip_m_ = std::max(0.0, X_WT.translation.z() - config_.table_height_m);
       gripper_command_ = std::max(0.0, opening - params_.grip_squeeze);
@@ -325,6 +321,59 @@ void AssistiveRig::Act() {
     gripper_command_ += std::clamp(gripper_target_ - gripper_command_, -step, step);
   }
   robot_->command().gripper_opening = gripper_command_;
+}
+
+void AssistiveRig::ToolTask(const KeyboardCommand* k, bool hold_height) {
+  // Keyboard motion (k): the tool's velocity in the table frame (the world's axes here), yaw about
+  // the tool axis; the orientation otherwise held. The yaw turns about what the jaws hold (set at
+  // the grasp); open, about where they last held it until the tool moves (a regrasp turns around
+  // what it let go of), or else about the tool's own axis.
+  WholeBodyController& c = robot_->controller();
+  const LinkFrame& tool = planning_->tool();
+  const RigidTransform X = FramePose(c.data(), tool.link, tool.X_LP);  // the reference
+  if (k != nullptr && !grip_holding_ && k->linear_T.squaredNorm() > 0) yaw_pivot_T_.setZero();
+  const Eigen::Vector3d omega = (k != nullptr ? k->yaw_rate : 0.0) * X.rotation.col(2);
+  Eigen::Vector3d v = (k != nullptr ? k->linear_T : Eigen::Vector3d::Zero()) + omega.cross(-(X.rotation * yaw_pivot_T_));
+  if (hold_height) {
+    // Holding something, the tool keeps the height it had when the jaws stalled on it (plus what
+    // the keyboard commands since) against what the squeeze and the load push: a joint-impedance
+    // arm yields another ~1.5 cm to the wedge of a beak's jaws on a cap held down while it turns.
+    // A bounded integral of the measured height's error moves the reference. (Held from the start
+    // of the close instead, it presses the jaws down on a standing bottle and they push it over.)
+    const double z = FramePose(*measured_, tool.link, tool.X_LP).translation.z();
+    if (!height_hold_) height_hold_ = true, hold_z_ = z, hold_reference_z_ = X.translation.z(), hold_offset_z_ = 0.0;
+    const double dt = robot_->dt();
+    hold_z_ += v.z() * dt;
+    hold_reference_z_ += v.z() * dt;
+    hold_offset_z_ = std::clamp(hold_offset_z_ + params_.height_hold_ki * dt * (hold_z_ - z), -params_.height_hold_max_m,
+                                params_.height_hold_max_m);
+    v.z() += params_.height_hold_gain * (hold_reference_z_ + hold_offset_z_ - X.translation.z());
+  }
+  CartesianTask task;
+  task.link = tool.link;
+  task.p_LP = tool.X_LP.translation;
+  task.velocity.head<3>() = v;
+  task.velocity.tail<3>() = omega;
+  c.ik().AddTask(task);
+}
+
+bool AssistiveRig::KeyboardAtLimit(const std::vector<int>& arm_q) {
+  if (keyboard_at_limit_) return true;
+  // Moving (the last solution) towards a limit that is within the guard: stop this press.
+  const WholeBodyController& c = robot_->controller();
+  const KinematicModel& model = robot_->model();
+  for (const int i : arm_q) {
+    const JointLimits& limits = model.joint(model.movable_joints()[i]).limits;
+    const double qd = c.qdot()[i], q = c.q()[i];
+    constexpr double kMoving = 0.02;  // rad/s: not a hold's residue
+    if ((qd > kMoving && q > limits.upper - params_.keyboard_limit_guard_rad) ||
+        (qd < -kMoving && q < limits.lower + params_.keyboard_limit_guard_rad)) {
+      keyboard_at_limit_ = true;
+      ++keyboard_limit_stops_;
+      return true;
+    }
+  }
+  return false;
 }
 
 void AssistiveRig::DrawMarkers() {
@@ -453,6 +502,7 @@ void AssistiveRig::AddAssistiveSummary(nlohmann::json* summary) const {
   s["plan_time_ms_median"] = ms.empty() ? nlohmann::json(nullptr) : nlohmann::json(ms[ms.size() / 2]);
   s["plan_failures"] = plan_failures_;
   s["path_stops"] = path_stops_;
+  s["keyboard_limit_stops"] = keyboard_limit_stops_;
   s["plan_log"] = plan_messages_;
   s["min_user_clearance_m"] = min_user_clearance_;
   s["camera_frames"] = frames_;

@@ -62,6 +62,16 @@ struct AssistiveRigParams {
   // (the middle of what they hold); the moving jaw's hinge is jaw_hinge_from_tip_m above them.
   double yaw_pivot_above_tip_m = 0.01;
   double jaw_hinge_from_tip_m = 0.12;
+  // A keyboard motion stops (until the next button) once it has brought an arm joint this close
+  // to a position limit: the arm does not contort to go on with its other joints (the user sees it
+  // stop, as at the wrist's end when unscrewing, and regrasps).
+  double keyboard_limit_guard_rad = 0.05;
+  // While the jaws hold something the tool keeps its height: reference gain (1/s), integral gain
+  // of the measured height's error (1/s) and the most the integral moves the reference (m: more
+  // stores a push that, when a cap comes off its thread, drops the jaws and the cap slides out).
+  double height_hold_gain = 5.0;
+  double height_hold_ki = 2.0;
+  double height_hold_max_m = 0.005;
 };
 
 // One interval during which the user commanded something (the thesis's coloured areas).
@@ -123,6 +133,10 @@ class AssistiveRig {
   void Stop();
   void MeasureClearance();
   void DrawMarkers();
+  // This press's motion has reached a joint limit (keyboard_limit_guard_rad): it stops.
+  bool KeyboardAtLimit(const std::vector<int>& arm_q);
+  // The tool's task outside plans: the keyboard's motion (k; null: none) and the height hold.
+  void ToolTask(const KeyboardCommand* k, bool hold_height);
   bool IsUserBody(const mjModel* m, int body) const;
   void OpenInterval(const std::string& what);
   void CloseInterval(const std::string& what);
@@ -170,6 +184,11 @@ class AssistiveRig {
   bool grip_holding_ = false;
   double held_below_tip_m_ = 0.0;  // how far the held object reached down at the grasp
   int last_button_ = -1;
+  Eigen::Vector3d yaw_pivot_T_ = Eigen::Vector3d::Zero();  // the keyboard yaw's axis, tool frame
+  bool keyboard_at_limit_ = false;
+  bool height_hold_ = false;       // the height hold is on (see ToolTask)
+  double hold_z_ = 0.0, hold_reference_z_ = 0.0, hold_offset_z_ = 0.0;  // measured and reference targets  // this press's motion reached a joint limit (stopped)
+  int keyboard_limit_stops_ = 0;
   // Statistics.
   int dwell_goals_ = 0, cancels_ = 0, keyboard_presses_ = 0, plans_ = 0, plan_failures_ = 0, path_stops_ = 0;
   int goals_reached_ = 0;
