@@ -1,7 +1,11 @@
 // The assistive rig closed in simulation: a spot held on the block for 3 s (SpotNet on the
 // workspace camera's rendered images, noisy depth) brings the gripper 0.10 m above it along a
 // planned path that never nears the user; the keyboard's -z button then lowers it at 0.025 m/s
-// while the spot stays, and "open" opens the gripper once.
+// while the spot stays, and "open" opens the gripper once. And the keyboard's limit guard.
+#include <cstdint>
+#include <map>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "../src/assistive/assistive_rig.h"
@@ -13,15 +17,25 @@ Eigen::Vector3d BodyPosition(SimulatedRobot& robot, const std::string& body) {
   return Eigen::Map<const Eigen::Vector3d>(robot.sim().data()->xpos + 3 * robot.sim().BodyId(body));
 }
 
-TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
+MissionOptions RigOptions(const std::string& out_name, std::uint64_t seed) {
   MissionOptions options;
   options.data_dir = MARIONETTE_TEST_DATA_DIR;
-  options.out_dir = std::filesystem::temp_directory_path() / "marionette_assistive_rig_test";
-  options.seed = 3;
-  AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml");
-  rig.robot().SetJointPositions(rig.robot().Posture("home", {}));
+  options.out_dir = std::filesystem::temp_directory_path() / out_name;
+  options.seed = seed;
+  return options;
+}
+
+// The arm at home (with `joints` changed), the recorder started.
+void StartAtHome(AssistiveRig& rig, const std::map<std::string, double>& joints = {}) {
+  rig.robot().SetJointPositions(rig.robot().Posture("home", joints));
   rig.robot().sim().Forward();
   rig.Start();
+}
+
+TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
+  const MissionOptions options = RigOptions("marionette_assistive_rig_test", 3);
+  AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml");
+  StartAtHome(rig);
   // The user looks at their lap (no spot on the table), then at the block's top face.
   rig.laser().SetAim(Eigen::Vector3d(0.05, -0.6, 0.45));
   rig.RunUntil(1.0, {});
@@ -82,14 +96,9 @@ TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
 // The keyboard's yaw near the wrist's end: the motion stops at the limit guard (the user sees it
 // stop and regrasps) instead of the arm contorting to go on turning with its other joints.
 TEST(AssistiveRig, KeyboardYawStopsAtTheWristLimit) {
-  MissionOptions options;
-  options.data_dir = MARIONETTE_TEST_DATA_DIR;
-  options.out_dir = std::filesystem::temp_directory_path() / "marionette_assistive_rig_limit_test";
-  options.seed = 5;
+  const MissionOptions options = RigOptions("marionette_assistive_rig_limit_test", 5);
   AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml");
-  rig.robot().SetJointPositions(rig.robot().Posture("home", {{"wrist_3", -2.6}}));
-  rig.robot().sim().Forward();
-  rig.Start();
+  StartAtHome(rig, {{"wrist_3", -2.6}});
   const auto& keyboard = rig.config().keyboard;
   Eigen::Vector3d minus_yaw = Eigen::Vector3d::Zero();
   for (const KeyboardButton& b : keyboard.buttons)

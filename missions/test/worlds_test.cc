@@ -383,8 +383,12 @@ TEST_F(AssistiveArmTest, HasSixMovableJointsAndAGripper) {
   const RobotConfig config = LoadRobotConfig(kAssistiveConfig);
   const MujocoKinematics kinematics = KinematicModelFromMujoco(m, config.root_body);
   const std::vector<std::string> arm = {"shoulder_yaw", "shoulder_pitch", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-  // The model has exactly those joints plus the gripper's, all hinges with a position range.
-  ASSERT_EQ(kinematics.model.num_q(), 7);
+  // The model has exactly those joints plus the gripper's, all hinges with a position range,
+  // and the top jaw's pad pivot: passive (sprung, no actuator).
+  ASSERT_EQ(kinematics.model.num_q(), 8);
+  EXPECT_EQ(kinematics.model.joint(kinematics.model.movable_joints()[7]).name, "dagana_pad");
+  EXPECT_LT(mj_name2id(m, mjOBJ_ACTUATOR, "dagana_pad"), 0) << "the pad's pivot is passive";
+  EXPECT_GT(m->jnt_stiffness[sim.JointId("dagana_pad")], 0.0) << "and sprung";
   std::vector<std::string> controlled;
   for (const JointConfig& joint : config.joints) controlled.push_back(joint.name);
   EXPECT_EQ(controlled, arm);
