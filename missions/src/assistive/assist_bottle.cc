@@ -32,10 +32,6 @@ constexpr double kNeckTop = 0.205;
 // Where the user lines the cap up in the open jaws (tool frame: x towards the moving jaw, z out of
 // the gripper): 2 cm off the fixed jaw, 1 cm up from the tips.
 const Eigen::Vector3d kSmallObjectInJaws_T(0.02, 0.0, -0.01);
-// Regrasping the cap on a bottle the hand holds, the user lines it up against the fixed jaw (its
-// face 2 mm off): the closing jaw cannot push the held bottle over to it, and a cap pressed by
-// the moving jaw alone drops out when it comes off the thread.
-const Eigen::Vector3d kCapAgainstFixedJaw_T(0.016, 0.0, -0.01);
 // The jaws' tips go this far below the cap's centre (4 mm over its bottom, clear of the shoulder),
 // within this.
 constexpr double kGraspBelowCentre = kCapHalfHeight - 0.004;
@@ -121,7 +117,7 @@ class AssistBottle final : public Mission {
         }, 14.0);
         user.Rest(user.thinking_s());
         user.AlignYaw(cap_yaw(), M_PI / 2);
-        user.CentreOver(cap_W().head<2>(), [&] { return rig.ToolPoint(kCapAgainstFixedJaw_T); });
+        user.CentreOver(cap_W().head<2>(), [&] { return rig.ToolPoint(kSmallObjectInJaws_T); });
         user.MoveTipTo(cap_W().z() - kGraspBelowCentre, kGraspTolerance);
         if (!user.Gripper(false)) return false;
       }
