@@ -25,6 +25,15 @@ MissionOptions RigOptions(const std::string& out_name, std::uint64_t seed) {
   return options;
 }
 
+// The printed keyboard's button `name`, its centre on the sheet (world frame).
+Eigen::Vector3d ButtonCentre(const AssistiveRig& rig, const std::string& name) {
+  const auto& keyboard = rig.config().keyboard;
+  for (const KeyboardButton& b : keyboard.buttons)
+    if (b.name == name) return keyboard.X_WK * Eigen::Vector3d(b.centre_K.x(), b.centre_K.y(), 0);
+  ADD_FAILURE() << "no button " << name;
+  return Eigen::Vector3d::Zero();
+}
+
 // The arm at home (with `joints` changed), the recorder started.
 void StartAtHome(AssistiveRig& rig, const std::map<std::string, double>& joints = {}) {
   rig.robot().SetJointPositions(rig.robot().Posture("home", joints));
@@ -61,13 +70,7 @@ TEST(AssistiveRig, DwellPlansAboveTheBlockThenTheKeyboardLowersAndOpens) {
   EXPECT_LT((tip.head<2>() - block.head<2>()).norm(), 0.03) << tip.transpose() << " vs " << block.transpose();
   EXPECT_NEAR(tip.z(), block.z() + 0.04 + 0.10, 0.03);
   // The keyboard: -z for 3 s (1 s to press, then 2 s of motion: about 5 cm).
-  const auto& buttons = rig.config().keyboard.buttons;
-  auto centre = [&](const std::string& name) {
-    for (const KeyboardButton& b : buttons)
-      if (b.name == name) return Eigen::Vector3d(rig.config().keyboard.X_WK * Eigen::Vector3d(b.centre_K.x(), b.centre_K.y(), 0));
-    ADD_FAILURE() << name;
-    return Eigen::Vector3d::Zero().eval();
-  };
+  const auto centre = [&](const std::string& name) { return ButtonCentre(rig, name); };
   rig.laser().AimAt(rig.time(), centre("-z"));
   const double z0 = rig.TipPosition().z();
   rig.RunUntil(3.6, {});
@@ -99,10 +102,7 @@ TEST(AssistiveRig, KeyboardYawStopsAtTheWristLimit) {
   const MissionOptions options = RigOptions("marionette_assistive_rig_limit_test", 5);
   AssistiveRig rig(options, options.data_dir / "worlds/assist_block.xml");
   StartAtHome(rig, {{"wrist_3", -2.6}});
-  const auto& keyboard = rig.config().keyboard;
-  Eigen::Vector3d minus_yaw = Eigen::Vector3d::Zero();
-  for (const KeyboardButton& b : keyboard.buttons)
-    if (b.name == "-yaw") minus_yaw = keyboard.X_WK * Eigen::Vector3d(b.centre_K.x(), b.centre_K.y(), 0);
+  const Eigen::Vector3d minus_yaw = ButtonCentre(rig, "-yaw");
   const Eigen::Vector3d tip0 = rig.TipPosition();
   const int wrist_3 = rig.robot().sim().JointId("wrist_3");
   const mjModel* m = rig.robot().sim().model();

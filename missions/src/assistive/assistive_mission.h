@@ -44,11 +44,12 @@ struct AssistiveSession {
   // after the object, the same way.
   void Start(const std::vector<std::string>& more_bodies = {}) {
     sim().Forward();
-    std::vector<int> bodies{sim().BodyId(object)};
+    std::vector<std::string> names{object};
+    names.insert(names.end(), more_bodies.begin(), more_bodies.end());
+    std::vector<int> bodies;
     std::vector<std::string> columns;
-    for (const std::string& name : more_bodies) bodies.push_back(sim().BodyId(name));
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      const std::string& name = i == 0 ? object : more_bodies[i - 1];
+    for (const std::string& name : names) {
+      bodies.push_back(sim().BodyId(name));
       for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
     }
     rig->Start(columns);

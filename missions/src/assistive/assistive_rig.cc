@@ -291,13 +291,12 @@ void AssistiveRig::Act() {
       Stop();
     }
   }
-  // Closed on something: the tool holds its height (see ToolTask).
-  const bool holding = grip_holding_;
+  // Closed on something, the tool also holds its height (see ToolTask).
   if (!executing_) {
     const bool moving = k.button >= 0 && (k.linear_T.squaredNorm() > 0 || k.yaw_rate != 0) && !KeyboardAtLimit(arm_q);
-    if (moving || holding) ToolTask(moving ? &k : nullptr, holding);
+    if (moving || grip_holding_) ToolTask(moving ? &k : nullptr);
   }
-  if (executing_ || !holding) height_hold_ = false;
+  if (executing_ || !grip_holding_) height_hold_ = false;
   // Closing: hold a gentle squeeze once the jaws have stalled on something (measured opening).
   if (gripper_target_ < 0.5 && !grip_holding_) {
     // Stalled: the opening stays within 5 mrad for grip_stall_s while the command is well below it.
@@ -323,7 +322,7 @@ void AssistiveRig::Act() {
   robot_->command().gripper_opening = gripper_command_;
 }
 
-void AssistiveRig::ToolTask(const KeyboardCommand* k, bool hold_height) {
+void AssistiveRig::ToolTask(const KeyboardCommand* k) {
   // Keyboard motion (k): the tool's velocity in the table frame (the world's axes here), yaw about
   // the tool axis; the orientation otherwise held. The yaw turns about what the jaws hold (set at
   // the grasp); open, about where they last held it until the tool moves (a regrasp turns around
@@ -334,7 +333,7 @@ void AssistiveRig::ToolTask(const KeyboardCommand* k, bool hold_height) {
   if (k != nullptr && !grip_holding_ && k->linear_T.squaredNorm() > 0) yaw_pivot_T_.setZero();
   const Eigen::Vector3d omega = (k != nullptr ? k->yaw_rate : 0.0) * X.rotation.col(2);
   Eigen::Vector3d v = (k != nullptr ? k->linear_T : Eigen::Vector3d::Zero()) + omega.cross(-(X.rotation * yaw_pivot_T_));
-  if (hold_height) {
+  if (grip_holding_) {
     // Holding something, the tool keeps the height it had when the jaws stalled on it (plus what
     // the keyboard commands since) against what the squeeze and the load push: a joint-impedance
     // arm yields another ~1.5 cm to the wedge of a beak's jaws on a cap held down while it turns.

@@ -135,8 +135,9 @@ class AssistiveRig {
   void DrawMarkers();
   // This press's motion has reached a joint limit (keyboard_limit_guard_rad): it stops.
   bool KeyboardAtLimit(const std::vector<int>& arm_q);
-  // The tool's task outside plans: the keyboard's motion (k; null: none) and the height hold.
-  void ToolTask(const KeyboardCommand* k, bool hold_height);
+  // The tool's task outside plans: the keyboard's motion (k; null: none) and, while the jaws
+  // hold something, the height hold.
+  void ToolTask(const KeyboardCommand* k);
   bool IsUserBody(const mjModel* m, int body) const;
   void OpenInterval(const std::string& what);
   void CloseInterval(const std::string& what);
@@ -185,9 +186,9 @@ class AssistiveRig {
   double held_below_tip_m_ = 0.0;  // how far the held object reached down at the grasp
   int last_button_ = -1;
   Eigen::Vector3d yaw_pivot_T_ = Eigen::Vector3d::Zero();  // the keyboard yaw's axis, tool frame
-  bool keyboard_at_limit_ = false;
-  bool height_hold_ = false;       // the height hold is on (see ToolTask)
-  double hold_z_ = 0.0, hold_reference_z_ = 0.0, hold_offset_z_ = 0.0;  // measured and reference targets  // this press's motion reached a joint limit (stopped)
+  bool keyboard_at_limit_ = false;  // this press's motion reached a joint limit (stopped)
+  bool height_hold_ = false;        // the height hold is on (see ToolTask)
+  double hold_z_ = 0.0, hold_reference_z_ = 0.0, hold_offset_z_ = 0.0;  // measured and reference targets
   int keyboard_limit_stops_ = 0;
   // Statistics.
   int dwell_goals_ = 0, cancels_ = 0, keyboard_presses_ = 0, plans_ = 0, plan_failures_ = 0, path_stops_ = 0;
