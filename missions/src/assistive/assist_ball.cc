@@ -48,15 +48,17 @@ class AssistBall final : public Mission {
     task.destination = "the cup";
     task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, cup) + Eigen::Vector3d(0, 0, kCupRim)); };
     task.release_clearance = 0.012;
-    task.grasp_below_centre = 0.018;  // the fixed jaw's end well under the equator: the ball cannot roll under it
+    task.grasp_below_centre = 0.025;
+    task.lower_tolerance_m = 0.004;  // the fixed jaw's end well under the equator: the ball cannot roll under it
     return session.Finish(*this, options, PickPlaceSteps(*session.rig, *session.user, task), [&](MissionChecks* checks, nlohmann::json*) {
       const Eigen::Vector3d b_C = BodyRotation(sim, cup).transpose() * (BodyPosition(sim, ball) - BodyPosition(sim, cup));
       const double off_axis = b_C.head<2>().norm();
-      const bool at_rest = FreeBodySpeed(sim.model(), sim.data(), sim.JointId("ball_free")) < 0.05;
+      const double speed = FreeBodySpeed(sim.model(), sim.data(), sim.JointId("ball_free"));
+      const bool at_rest = speed < 0.05;
       checks->Add("ball_in_cup", off_axis <= kCupInnerRadius - kBallRadius + 0.005 && b_C.z() < kCupRim && at_rest,
                   "ball " + FormatMeasure(off_axis) + " m off the cup's axis (<= " +
                       FormatMeasure(kCupInnerRadius - kBallRadius + 0.005) + "), centre " + FormatMeasure(b_C.z()) +
-                      " m over its base (< rim " + FormatMeasure(kCupRim) + ")" + (at_rest ? "" : ", still moving"));
+                      " m over its base (< rim " + FormatMeasure(kCupRim) + ")" + (at_rest ? "" : ", still moving (" + FormatMeasure(speed) + " m/s or rad/s)"));
       checks->AddAtLeast("cup_upright", BodyRotation(sim, cup)(2, 2), std::cos(10.0 * M_PI / 180.0), "(cos of the tilt)");
       checks->AddAtMost("cup_not_pushed", (BodyPosition(sim, cup) - cup_start).head<2>().norm(), 0.05, "m");
     });
