@@ -98,6 +98,8 @@ if(MARIONETTE_BUILD_TESTS)
                       LIBS marionette::missions LABELS integration)
   # The bottle world's thread and healthy hand (assist-bottle), no robot in the loop.
   marionette_add_test(NAME screw_thread_test SOURCES test/screw_thread_test.cc LIBS marionette::missions)
+  # The ball world's contacts (assist-ball), no robot in the loop.
+  marionette_add_test(NAME ball_world_test SOURCES test/ball_world_test.cc LIBS marionette::missions)
   # The assistive missions end to end (about 2 minutes).
   marionette_add_test(NAME assistive_missions_test SOURCES test/assistive_missions_test.cc
                       LIBS marionette::missions LABELS integration)
