@@ -48,8 +48,10 @@ class AssistBall final : public Mission {
     task.destination = "the cup";
     task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, cup) + Eigen::Vector3d(0, 0, kCupRim)); };
     task.release_clearance = 0.012;
+    // The tips 2.5 cm under the ball's centre (5 mm over the table, within 4 mm): the ball sits deep
+    // in the jaws and cannot roll under the fixed jaw's end (at 1.8 cm the close pushed it out).
     task.grasp_below_centre = 0.025;
-    task.lower_tolerance_m = 0.004;  // the fixed jaw's end well under the equator: the ball cannot roll under it
+    task.lower_tolerance_m = 0.004;
     return session.Finish(*this, options, PickPlaceSteps(*session.rig, *session.user, task), [&](MissionChecks* checks, nlohmann::json*) {
       const Eigen::Vector3d b_C = BodyRotation(sim, cup).transpose() * (BodyPosition(sim, ball) - BodyPosition(sim, cup));
       const double off_axis = b_C.head<2>().norm();
