@@ -49,7 +49,7 @@ class AssistBall final : public Mission {
     task.drop_W = [&] { return Eigen::Vector3d(BodyPosition(sim, cup) + Eigen::Vector3d(0, 0, kCupRim)); };
     task.release_clearance = 0.012;
     // The tips 2.5 cm under the ball's centre (5 mm over the table, within 4 mm): the ball sits deep
-    // in the jaws and cannot roll under the fixed jaw's end (at 1.8 cm the close pushed it out).
+    // in the jaws, nearer the hinge than the top jaw's pad pivot, so the pad's tip turns in on it.
     task.grasp_below_centre = 0.025;
     task.lower_tolerance_m = 0.004;
     return session.Finish(*this, options, PickPlaceSteps(*session.rig, *session.user, task), [&](MissionChecks* checks, nlohmann::json*) {
